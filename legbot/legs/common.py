@@ -1,0 +1,154 @@
+"""What every leg kind shares: joint limits, the unreachable-target error and URDF reading."""
+
+import dataclasses
+import xml.etree.ElementTree as ET
+
+from legbot.errors import UserError
+
+
+class UnreachableError(ValueError):
+    """A foot target that the leg cannot reach within its lengths and joint limits."""
+
+
+@dataclasses.dataclass(frozen=True)
+class JointLimit:
+    """A revolute joint's limits from the URDF: angles (rad), effort (N m), speed (rad/s)."""
+
+    lower: float
+    upper: float
+    effort: float
+    velocity: float
+
+    def contains(self, angle, tol=1e-9):
+        """Whether ``angle`` (rad) lies within the limits."""
+        return self.lower - tol <= angle <= self.upper + tol
+
+
+def floats(text, default):
+    """The numbers of a URDF attribute such as ``xyz="0 0.1 0"``, or ``default`` when absent."""
+    return tuple(float(v) for v in text.split()) if text is not None else default
+
+
+def close(a, b, tol=1e-6):
+    """Whether two number sequences agree element-wise within ``tol``."""
+    return all(abs(x - y) <= tol for x, y in zip(a, b))
+
+
+class Urdf:
+    """The parts of a URDF a robot card needs: joints, links, masses, foot radii, boxes."""
+
+    def __init__(self, path):
+        try:
+            root = ET.parse(path).getroot()
+        except (OSError, ET.ParseError) as exc:
+            raise UserError(f"{path}: cannot read the URDF: {exc}") from None
+        self.path = path
+        self.joints = {j.get("name"): j for j in root.iter("joint")}
+        self.links = {link.get("name"): link for link in root.iter("link")}
+        self.mass_kg = sum(float(m.get("value")) for m in root.iter("mass"))
+
+    def origin(self, joint):
+        """(xyz, rpy) of a joint element's origin."""
+        element = joint.find("origin")
+        if element is None:
+            return (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
+        return floats(element.get("xyz"), (0.0,) * 3), floats(element.get("rpy"), (0.0,) * 3)
+
+    def axis(self, joint):
+        """A joint element's axis (URDF default: x)."""
+        element = joint.find("axis")
+        return floats(element.get("xyz") if element is not None else None, (1.0, 0.0, 0.0))
+
+    def parent(self, joint):
+        """Name of a joint element's parent link."""
+        return joint.find("parent").get("link")
+
+    def child(self, joint):
+        """Name of a joint element's child link."""
+        return joint.find("child").get("link")
+
+    def limit(self, joint):
+        """The JointLimit of a revolute joint element."""
+        limit = joint.find("limit")
+        return JointLimit(float(limit.get("lower")), float(limit.get("upper")),
+                          float(limit.get("effort")), float(limit.get("velocity")))
+
+    def fixed_child_joint(self, parent, child):
+        """The fixed joint element from link ``parent`` to link ``child``, or None."""
+        for joint in self.joints.values():
+            if joint.get("type") == "fixed" and self.parent(joint) == parent and self.child(joint) == child:
+                return joint
+        return None
+
+    def sphere_radius(self, link):
+        """Radius (m) of the link's collision sphere, or 0 when it has none."""
+        sphere = self.links[link].find("collision/geometry/sphere")
+        return float(sphere.get("radius")) if sphere is not None else 0.0
+
+    def box_size(self, link):
+        """Full extents (m) of the link's collision box when it sits on the link frame, else None."""
+        collision = self.links[link].find("collision") if link in self.links else None
+        box = collision.find("geometry/box") if collision is not None else None
+        if box is None:
+            return None
+        origin = collision.find("origin")
+        xyz = floats(origin.get("xyz"), (0.0,) * 3) if origin is not None else (0.0,) * 3
+        return floats(box.get("size"), None) if close(xyz, (0, 0, 0)) else None
+
+
+def chain(spec, roles, where, urdf, base_link, problems):
+    """The revolute joints named by ``spec``'s ``roles`` fields as a parent-to-child chain.
+
+    Returns the joint elements in role order, or None after recording a problem when a joint
+    is missing, not revolute, or not the child of the previous joint's link (the first one's
+    parent is ``base_link``).
+    """
+    joints, parent = [], base_link
+    for role in roles:
+        name = getattr(spec, role)
+        joint = urdf.joints.get(name)
+        if joint is None or joint.get("type") != "revolute":
+            problems.append(f"{where}.{role}: expected a revolute joint of {urdf.path}, found {name!r}")
+            return None
+        if urdf.parent(joint) != parent:
+            problems.append(f"{where}.{role}: joint {name!r} must be a child of {parent!r}, "
+                            f"found parent {urdf.parent(joint)!r}")
+            return None
+        joints.append(joint)
+        parent = urdf.child(joint)
+    return joints
+
+
+def foot_offset(spec, where, urdf, last_link, problems):
+    """The xyz offset of the foot link fixed to ``last_link``, or None after recording a problem."""
+    joint = urdf.fixed_child_joint(last_link, spec.foot_link)
+    if joint is None:
+        problems.append(f"{where}.foot_link: expected a link fixed to {last_link!r} in {urdf.path}, "
+                        f"found {spec.foot_link!r}")
+        return None
+    return urdf.origin(joint)[0]
+
+
+def check_tactile(spec, where, urdf, problems):
+    """Record a problem when the card names a tactile link the URDF lacks; True when fine."""
+    if spec.tactile_link is not None and spec.tactile_link not in urdf.links:
+        problems.append(f"{where}.tactile_link: expected a link of {urdf.path}, found {spec.tactile_link!r}")
+        return False
+    return True
+
+
+def check_limits(leg, q, where):
+    """Raise UnreachableError when any angle of ``q`` is outside its joint's limits."""
+    for name, angle, limit in zip(leg.joints, q, leg.limits):
+        if not limit.contains(angle):
+            raise UnreachableError(f"{where} needs {name} = {angle:.3f} rad, outside its limits "
+                                   f"[{limit.lower}, {limit.upper}] rad")
+
+
+def link_roles(joints, roles, urdf, spec):
+    """URDF link name -> role: each joint's child link gets the joint's role, plus foot and plate."""
+    named = {urdf.child(joint): role for joint, role in zip(joints, roles)}
+    named[spec.foot_link] = "foot"
+    if spec.tactile_link is not None:
+        named[spec.tactile_link] = "tactile"
+    return named
