@@ -12,7 +12,9 @@ class Reading:
     ``values`` holds JSON-friendly fields (numbers, lists, strings, bools) in SI units.
     ``image`` is an (H, W, 3) uint8 RGB array, ``depth`` an (H, W) float32 array of metres
     along the optical axis, ``points`` an (N, 3) float32 array in the sensor frame (x forward,
-    y left, z up); each is None when the sensor has none.
+    y left, z up); each is None when the sensor has none. ``frame_id``: the frame of image,
+    depth and points in the log, None for the sensor's own frame (named after the sensor); a
+    reading derived from another sensor's data names that sensor's frame.
     """
 
     sensor: str
@@ -22,6 +24,7 @@ class Reading:
     image: np.ndarray | None = None
     depth: np.ndarray | None = None
     points: np.ndarray | None = None
+    frame_id: str | None = None
 
 
 def first_of_kind(readings, kind):

@@ -20,6 +20,7 @@ from legbot.readings import Reading
 from legbot.recording import channels
 from legbot.recording.provenance import git_commit, library_versions
 from legbot.recording.reader import open_log
+from legbot.recording.robot_model import robot_model
 from legbot.recording.writer import Recorder
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -54,6 +55,8 @@ def write_every_channel(path):
         rec.pose(0.25, (0.1, 0.2, 0.3), (0.0, 0.0, 0.0, 1.0))
         rec.transforms(0.25, [("world", "base", (0.1, 0.2, 0.3), (0, 0, 0, 1)),
                               ("base", "leg", (0.1, 0, 0), (0, 0, math.sin(0.5), math.cos(0.5)))])
+        rec.static_transforms(0.0, [("base", "front", (0.2, 0, 0.1), (0, 0, 0, 1))])
+        rec.robot_model(0.0, robot_model(ROOT / "robots" / "titan8.urdf")[0])
         rec.reading(reading)
         rec.json(channels.COMMANDS.topic, 0.5, {"joints": {"hip": np.float32(0.25)}})
         rec.json(channels.DECISIONS.topic, 0.5, {"t": 0.5, "kind": "climb"})
@@ -85,6 +88,11 @@ def test_round_trip_every_channel(tmp_path):
     (_, tf), = got["/tf"]
     assert [(x.parent_frame_id, x.child_frame_id) for x in tf.transforms] == [("world", "base"),
                                                                              ("base", "leg")]
+    (_, static), = got["/tf_static"]
+    assert [(x.parent_frame_id, x.child_frame_id) for x in static.transforms] == [("base", "front")]
+    (_, model), = got["/robot/model"]
+    assert "link/base" in {e.id for e in model.entities}
+    assert all(e.frame_locked and e.id == f"link/{e.frame_id}" for e in model.entities)
     (_, scene), = got["/scene"]
     assert [e.id for e in scene.entities] == ["obstacle/0", "obstacle/1", "obstacle/2", "goal"]
     assert len(scene.entities[0].cubes) == len(scene.entities[1].spheres) == 1

@@ -28,8 +28,10 @@ import math
 
 import numpy as np
 
+from legbot.analysis.frames import FrameTree
 from legbot.errors import UserError
 from legbot.locomotion.gaits import GAITS
+from legbot.recording import channels
 from legbot.recording.reader import open_log
 
 LEFT_LEGS = ("LF", "LM", "LH")
@@ -175,23 +177,20 @@ def interactions_from_events(states, contacts, stride_m, swing_s):
 
 
 def _stance_width(reader):
-    """Robot width a (m): the lateral spread of the foot links in the first /tf, base frame."""
-    for _, _, message in reader.messages(["/tf"]):
-        frames = {tf.child_frame_id: tf for tf in message.transforms}
-        base = frames.get("base")
-        yaw = 0.0
-        if base is not None:
-            q = base.rotation
-            yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
-        origin = np.array([base.translation.x, base.translation.y]) if base is not None else np.zeros(2)
-        ys = []
-        for name, tf in frames.items():
-            if name.endswith("_foot"):
-                d = np.array([tf.translation.x, tf.translation.y]) - origin
-                ys.append(-math.sin(yaw) * d[0] + math.cos(yaw) * d[1])
-        if len(ys) >= 2:
-            return float(max(ys) - min(ys))
-        break
+    """Robot width a (m): the lateral spread of the foot links at the first /tf, base frame."""
+    tree = FrameTree()
+    for topic, _, message in reader.messages([channels.TF_STATIC.topic, channels.TF.topic]):
+        tree.add(message)
+        if topic != channels.TF.topic:
+            continue
+        feet = [name for name in tree.parent if name.endswith("_foot") and tree.root(name) == "world"]
+        if len(feet) < 2:
+            break
+        base = next((tf.child_frame_id for tf in message.transforms
+                     if tf.parent_frame_id == "world" and not tf.child_frame_id.endswith("_foot")), None)
+        to_base = np.linalg.inv(tree.matrix_in_root(base)) if base else np.eye(4)
+        ys = [(to_base @ tree.matrix_in_root(name))[1, 3] for name in feet]
+        return float(max(ys) - min(ys))
     raise UserError(f"{reader.path}: no foot links in the first /tf message; cannot tell the robot width")
 
 

@@ -12,7 +12,7 @@ Where each input comes from (the titan8 controller's log contract):
   started (1-based), "action", "action_cycle", "action_cycles", "phase", "swing_leg",
   "legs": {leg: "swing" | "support"}, ...}.
 - /contacts: robot link / obstacle contact begin and end events.
-- /tf: world -> link frames; "<leg>_foot" is the foot sphere centre (m).
+- /tf_static and /tf: the link frame tree; "<leg>_foot" is the foot sphere centre (m).
 - /scene (through analyze()): the obstacles' boxes, for the height of their top faces.
 
 The functions below are pure (decoded messages in, results out); ``analyze_titan8`` reads a log
@@ -27,6 +27,7 @@ import re
 import numpy as np
 
 from legbot.analysis.analyze import Analysis, analyze
+from legbot.analysis.frames import frame_positions
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -266,20 +267,11 @@ class HeightTrace:
         return float(self.z[max(i, 0)])
 
 
-def link_heights(transforms, links=None):
-    """Link name -> HeightTrace from /tf messages ``transforms`` [(t s, FrameTransforms)] in
-    time order; ``links``: names to keep, or None for every child frame."""
-    wanted = None if links is None else set(links)
-    samples = {}
-    for t, message in transforms:
-        for tf in message.transforms:
-            name = tf.child_frame_id
-            if wanted is None or name in wanted:
-                samples.setdefault(name, ([], []))
-                samples[name][0].append(t)
-                samples[name][1].append(tf.translation.z)
-    return {name: HeightTrace(np.array(ts, dtype=float), np.array(zs, dtype=float))
-            for name, (ts, zs) in samples.items()}
+def link_heights(transforms, links):
+    """Link name -> HeightTrace (world z of the link origin) from /tf_static and /tf messages
+    ``transforms`` [(topic, t s, FrameTransforms)] in log order; ``links``: names to keep."""
+    positions = frame_positions(transforms, sorted(links))
+    return {name: HeightTrace(ts, xyz[:, 2]) for name, (ts, xyz) in positions.items()}
 
 
 def foot_traces(heights):
@@ -412,7 +404,7 @@ def analyze_titan8(log_path):
     log = open_log(log_path)
     decisions, states, contacts, transforms = [], [], [], []
     topics = (channels.DECISIONS.topic, channels.STATE.topic, channels.CONTACTS.topic,
-              channels.TF.topic)
+              channels.TF_STATIC.topic, channels.TF.topic)
     contact_links = set()
     for topic, t, payload in log.messages(topics):
         if topic == channels.DECISIONS.topic:
@@ -423,7 +415,7 @@ def analyze_titan8(log_path):
             contacts.append((t, payload))
             contact_links.add(payload.get("link"))
         else:
-            transforms.append((t, payload))
+            transforms.append((topic, t, payload))
     heights = link_heights(transforms, set(FOOT_LINKS.values()) | contact_links)
     cycles = executed_cycles(states)
     actions = match_actions(decisions, cycles)

@@ -146,7 +146,7 @@ class Titan8(Controller):
             self.sighting = sighting
         binary = np.repeat(measurement.binary[:, :, None], 3, axis=2)
         return [Reading(sensor=f"{self.params.camera}_obstacle", kind="obstacle_measurement", t=frame.t,
-                        values=measurement.to_values(), image=binary)]
+                        values=measurement.to_values(), image=binary, frame_id=frame.sensor)]
 
     def _sighting(self, seen, camera):
         """The sized obstacle of a measurement placed in the plan frame, or None."""

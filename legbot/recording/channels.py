@@ -33,7 +33,14 @@ class Channel:
 
 
 TF = Channel("/tf", "foxglove.FrameTransforms", PROTOBUF,
-             "Robot link frames as parent -> child transforms (m, quaternion x y z w).")
+             "Moving frames: world -> base link (the body pose) and parent link -> child link of "
+             "every moving joint (m, quaternion x y z w).")
+TF_STATIC = Channel("/tf_static", "foxglove.FrameTransforms", PROTOBUF,
+                    "Fixed frames, once at t = 0: parent -> child link of every fixed joint and "
+                    "mount link -> sensor name of every sensor.")
+ROBOT_MODEL = Channel("/robot/model", "foxglove.SceneUpdate", PROTOBUF,
+                      "The robot's URDF visuals at t = 0, one frame-locked entity per link "
+                      "(id link/<link>, frame_id = link), drawn where /tf puts the link.")
 POSE = Channel("/robot/pose", "foxglove.PoseInFrame", PROTOBUF,
                "Body (base link) pose in frame \"world\"; the trajectory `legbot analyze` uses.")
 SCENE = Channel("/scene", "foxglove.SceneUpdate", PROTOBUF,
@@ -61,7 +68,7 @@ CONTACTS = Channel("/contacts", "legbot.ContactEvent", JSON,
 RUN_STATUS = Channel("/run/status", "legbot.RunStatus", JSON,
                      "\"running\" at the start; the final status, reason and pose at the end.")
 
-ALL = (TF, POSE, SCENE, LOG, SENSOR_VALUES, SENSOR_IMAGE, SENSOR_DEPTH, SENSOR_POINTS,
+ALL = (TF, TF_STATIC, ROBOT_MODEL, POSE, SCENE, LOG, SENSOR_VALUES, SENSOR_IMAGE, SENSOR_DEPTH, SENSOR_POINTS,
        COMMANDS, DECISIONS, STATE, CONTACTS, RUN_STATUS)
 
 

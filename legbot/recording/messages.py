@@ -68,7 +68,8 @@ def scene_update(ns, obstacles, goal):
     """SceneUpdate with one entity per obstacle (``obstacle/<i>``) and the goal (``goal``).
 
     ``obstacles``: dicts {type: box|ellipsoid|cylinder, position [x, y, z] of the centre (m),
-    yaw (rad), size [sx, sy, sz] full extents (m)}; an ellipsoid is a sphere scaled by size, a
+    yaw (rad), size [sx, sy, sz] full extents (m), optional color [r, g, b, a] 0..1}; an
+    ellipsoid is a sphere scaled by size, a
     cylinder's sx and sy are its diameters. ``goal``: {position [x, y] (m), tolerance_m} or None;
     drawn as a flat disc of diameter 2 x tolerance on the ground.
     """
@@ -87,7 +88,7 @@ def scene_update(ns, obstacles, goal):
             primitive = entity.cylinders.add(bottom_scale=1.0, top_scale=1.0)
         _set_pose(primitive.pose, obstacle["position"], yaw_quaternion(obstacle.get("yaw", 0.0)))
         primitive.size.x, primitive.size.y, primitive.size.z = (float(v) for v in obstacle["size"])
-        _set_color(primitive.color, _OBSTACLE_COLOR)
+        _set_color(primitive.color, tuple(obstacle.get("color", _OBSTACLE_COLOR)))
     if goal is not None:
         entity = message.entities.add(frame_id=WORLD_FRAME, id="goal")
         _stamp(entity, ns)

@@ -111,9 +111,10 @@ class Recorder:
     def reading(self, reading):
         """Record a legbot.readings.Reading: values on /sensors/<name> (when not empty),
         image on /sensors/<name>/image, depth on .../depth, points on .../points; the frame id
-        of image, depth and points is the sensor name."""
+        of image, depth and points is ``reading.frame_id``, by default the sensor name."""
         ns = _ns(reading.t)
         name = reading.sensor
+        frame = reading.frame_id or name
         if reading.values:
             topic = channels.SENSOR_VALUES.topic_for(name)
             schema = None if topic in self._channels else channels.sensor_schema(reading.kind,
@@ -121,14 +122,14 @@ class Recorder:
             self._write_json(topic, ns, reading.values, schema)
         if reading.image is not None:
             self._write_proto(channels.SENSOR_IMAGE.topic_for(name), ns,
-                              messages.compressed_image(ns, name, reading.image,
+                              messages.compressed_image(ns, frame, reading.image,
                                                          self._jpeg_quality))
         if reading.depth is not None:
             self._write_proto(channels.SENSOR_DEPTH.topic_for(name), ns,
-                              messages.depth_image(ns, name, reading.depth))
+                              messages.depth_image(ns, frame, reading.depth))
         if reading.points is not None:
             self._write_proto(channels.SENSOR_POINTS.topic_for(name), ns,
-                              messages.point_cloud(ns, name, reading.points))
+                              messages.point_cloud(ns, frame, reading.points))
 
     def pose(self, t, position, quaternion_xyzw):
         """Record the body pose in the world frame (m; quaternion x, y, z, w) on /robot/pose."""
@@ -140,6 +141,16 @@ class Recorder:
         """Record (parent_frame, child_frame, xyz m, quaternion xyzw) tuples on /tf."""
         ns = _ns(t)
         self._write_proto(channels.TF.topic, ns, messages.frame_transforms(ns, transforms))
+
+    def static_transforms(self, t, transforms):
+        """Record the fixed (parent, child, xyz m, quaternion xyzw) transforms on /tf_static."""
+        ns = _ns(t)
+        self._write_proto(channels.TF_STATIC.topic, ns, messages.frame_transforms(ns, transforms))
+
+    def robot_model(self, t, update):
+        """Record the robot's link geometry (a SceneUpdate, see legbot.recording.robot_model)
+        on /robot/model."""
+        self._write_proto(channels.ROBOT_MODEL.topic, _ns(t), update)
 
     def scene(self, t, obstacles, goal):
         """Record obstacles and goal on /scene (see legbot.recording.messages.scene_update)."""

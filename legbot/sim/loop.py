@@ -15,11 +15,13 @@ from legbot.errors import UserError
 from legbot.methods.base import CONTROLLERS, ControlContext
 from legbot.recording import channels
 from legbot.recording.provenance import git_commit, library_versions
+from legbot.recording.robot_model import robot_model
 from legbot.recording.writer import Recorder
 from legbot.robots import load_robot
 from legbot.sensors.base import SENSORS, Mount
 from legbot.sim import termination as ends
 from legbot.sim.build import base_state, build_world
+from legbot.sim.tf_tree import FrameTree
 
 
 @dataclasses.dataclass
@@ -85,7 +87,8 @@ def _metadata(scenario):
 
 def _scene_obstacles(scenario):
     return [{"type": o.type, "position": [o.position[0], o.position[1], o.center_z],
-             "yaw": math.radians(o.yaw_deg), "size": list(o.size)} for o in scenario.obstacles]
+             "yaw": math.radians(o.yaw_deg), "size": list(o.size), "color": list(o.color)}
+            for o in scenario.obstacles]
 
 
 class _Actuators:
@@ -133,15 +136,6 @@ class _ContactTracker:
                    for link, obstacle in sorted(self.touching - now)]
         self.touching = now
         return events
-
-
-def _link_transforms(world):
-    """(parent, child, xyz, quat) of every robot link frame in the world frame."""
-    result = []
-    for name in world.links:
-        position, orientation = world.link_pose(name)
-        result.append(("world", name, tuple(position), tuple(orientation)))
-    return result
 
 
 def default_log_path(scenario, logs_dir="logs"):
@@ -216,6 +210,9 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
     latest = {}
     recorder.scene(0.0, _scene_obstacles(scenario), {"position": list(scenario.goal.position),
                                                      "tolerance_m": scenario.goal.tolerance_m})
+    frames = FrameTree(world, scenario.sensors)
+    recorder.static_transforms(0.0, frames.static())
+    recorder.robot_model(0.0, robot_model(world.card.urdf_path)[0])
     recorder.json(channels.RUN_STATUS.topic, 0.0, {"status": "running", "reason": ""})
     recorder.log(0.0, "info", f"run {scenario.name} seed {scenario.seed} started")
     status, reason, t = "timeout", f"time limit {scenario.duration_s:g} s reached", 0.0
@@ -235,7 +232,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                 if step % pose_every == 0:
                     recorder.pose(t, tuple(position), tuple(orientation))
                 if step % tf_every == 0:
-                    recorder.transforms(t, _link_transforms(world))
+                    recorder.transforms(t, frames.moving())
                 if step % control_every == 0:
                     command = controller.step(t, latest)
                     actuators.apply(command.joint_positions)
