@@ -26,6 +26,15 @@ def _progress_printer():
     return show
 
 
+def _echo_cost(scenario):
+    """Print the one-line sensor cost estimate on stderr when the sensors will be slow."""
+    from legbot.preflight import cost_line
+
+    line = cost_line(scenario)
+    if line:
+        click.echo(line, err=True)
+
+
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
 def cli():
     """legbot: run legged-robot obstacle experiments in PyBullet and analyse their MCAP logs.
@@ -56,6 +65,8 @@ def run(scenario, out, seed, overrides, quiet):
     from legbot.sim.loop import run_scenario
 
     loaded = load_scenario(scenario, overrides, seed)
+    if not quiet:
+        _echo_cost(loaded)
     result = run_scenario(loaded, out, progress=None if quiet else _progress_printer())
     if not quiet:
         if sys.stderr.isatty():
@@ -130,13 +141,16 @@ def validate(scenarios, overrides):
     Example:
       legbot validate scenarios/*.yaml
     """
+    from legbot.preflight import check_runnable
     from legbot.scenario import load_scenario
 
     problems = []
     for path in scenarios:
         try:
-            load_scenario(path, overrides)
+            loaded = load_scenario(path, overrides)
+            check_runnable(loaded)
             click.echo(f"{path}: ok")
+            _echo_cost(loaded)
         except UserError as exc:
             problems.extend(exc.problems)
     if problems:

@@ -80,8 +80,9 @@ class SensorSpec:
     xyz: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount offset in the link frame", unit="m")
     rpy_deg: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount rotation roll, pitch, yaw",
                                                 unit="deg")
-    rate_hz: float = field(60.0, doc="sampling rate; the physics rate must be a whole multiple of it",
-                           unit="Hz", gt=0)
+    rate_hz: float | None = field(None, doc="sampling rate; the physics rate must be a whole multiple of it. "
+                                            "Default: the real device's rate (see each type below), lowered "
+                                            "to the nearest rate that divides the physics rate", unit="Hz", gt=0)
     params: object = None
 
 
@@ -200,7 +201,13 @@ def _rate_check(problems, path, rate_hz, timestep_s):
                            f"(e.g. {examples}), found {rate_hz:g}")
 
 
-def _build_sensors(raw, problems):
+def default_rate(device_rate_hz, timestep_s):
+    """The highest rate (Hz) at or below ``device_rate_hz`` that divides the physics rate."""
+    physics_hz = 1.0 / timestep_s
+    return physics_hz / math.ceil(physics_hz / device_rate_hz - 1e-9)
+
+
+def _build_sensors(raw, problems, timestep_s):
     from legbot.sensors.base import SENSORS  # registry filled by importing legbot.sensors
     import legbot.sensors  # noqa: F401
 
@@ -228,9 +235,10 @@ def _build_sensors(raw, problems):
         if spec.name in names:
             problems.add(path + ("name",), f"sensor name {spec.name!r} is used twice")
         names.add(spec.name)
-        params_cls = SENSORS.get(sensor_type).Params
-        params = config.build(params_cls, rest, path, problems)
-        specs.append(dataclasses.replace(spec, params=params))
+        sensor_cls = SENSORS.get(sensor_type)
+        params = config.build(sensor_cls.Params, rest, path, problems)
+        rate = spec.rate_hz if spec.rate_hz is not None else default_rate(sensor_cls.device_rate_hz, timestep_s)
+        specs.append(dataclasses.replace(spec, params=params, rate_hz=rate))
     return tuple(specs)
 
 
@@ -287,7 +295,9 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None):
     sensors_raw = raw.pop("sensors", None)
     controller_raw = raw.pop("controller", None)
     scenario = config.build(Scenario, raw, (), problems)
-    sensors = _build_sensors(sensors_raw, problems)
+    physics = scenario.physics if scenario is not None else None
+    dt = physics.timestep_s if physics is not None and (physics.timestep_s or 0) > 0 else Physics().timestep_s
+    sensors = _build_sensors(sensors_raw, problems, dt)
     if controller_raw is None:
         problems.add(("controller",), "required field missing; expected a mapping with name and params")
         controller = None

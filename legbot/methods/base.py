@@ -7,7 +7,9 @@ position control until the next call.
 
 import abc
 import dataclasses
+import math
 
+from legbot.errors import UserError
 from legbot.registry import Registry
 
 CONTROLLERS = Registry("controller")
@@ -48,16 +50,43 @@ class ControlContext:
     control_dt: float
     seed: int
 
+    @classmethod
+    def of(cls, scenario):
+        """The context of a legbot.scenario.Scenario."""
+        start = scenario.robot.start
+        return cls(start_xy=(start.x, start.y), start_yaw=math.radians(start.yaw_deg),
+                   goal_xy=tuple(scenario.goal.position), goal_tolerance_m=scenario.goal.tolerance_m,
+                   control_dt=1.0 / scenario.controller.rate_hz, seed=scenario.seed)
+
 
 class Controller(abc.ABC):
     """Base class of registered controllers.
 
     Subclasses set ``Params`` (a frozen config dataclass, see legbot.config) and
-    ``required_sensors`` (sensor kinds the controller reads), and implement ``step``.
+    ``required_sensors`` (sensor kinds the controller reads), and implement ``step``. The
+    constructor raises UserError for a robot or parameters the method cannot work with; it
+    must not call PyBullet, so that ``check`` (what `legbot validate` and `legbot run` test
+    before building the world) can construct it. Override ``check`` for what only the
+    scenario shows (e.g. a parameter naming a sensor).
     """
 
     Params = None
     required_sensors = ()
+
+    @classmethod
+    def check(cls, scenario, robot):
+        """Problems (one line each) that would stop this controller from running ``scenario``
+        on ``robot`` (a RobotCard): missing sensor kinds, then whatever the constructor refuses."""
+        kinds = {s.type for s in scenario.sensors}
+        missing = [k for k in cls.required_sensors if k not in kinds]
+        if missing:
+            return [f"{scenario.source}: sensors: controller {scenario.controller.name!r} needs sensors of "
+                    f"type {', '.join(missing)}; add them to the sensors list"]
+        try:
+            cls(scenario.controller.params, robot, ControlContext.of(scenario))
+        except UserError as exc:
+            return [f"{scenario.source}: {line}" for line in exc.problems]
+        return []
 
     def __init__(self, params, robot, context):
         self.params = params

@@ -100,6 +100,17 @@ class Titan8(Controller):
     Params = Titan8Params
     required_sensors = ("camera", "ultrasonic")
 
+    @classmethod
+    def check(cls, scenario, robot):
+        """Also: ``params.camera`` names a camera sensor of the scenario."""
+        problems = super().check(scenario, robot)
+        name = scenario.controller.params.camera
+        if not any(s.name == name and s.type == "camera" for s in scenario.sensors):
+            cameras = [s.name for s in scenario.sensors if s.type == "camera"]
+            problems.append(f"{scenario.source}: controller.params.camera: expected the name of a camera sensor "
+                            f"({', '.join(cameras) or 'there is none'}), found {name!r}")
+        return problems
+
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)
         if [leg.name for leg in robot.legs] != ["LF", "RF", "LH", "RH"]:

@@ -28,6 +28,13 @@ class Sensor(abc.ABC):
 
     Params = None
     kind = None
+    #: The real device's sampling rate (Hz), the default of a scenario's ``rate_hz``.
+    device_rate_hz = 60.0
+
+    @classmethod
+    def load(cls, params):
+        """Work per sample for the cost estimate: {"rays": rays cast, "pixels": pixels rendered}."""
+        return {}
 
     def __init__(self, name, params, mount, world, rng):
         self.name = name
@@ -35,6 +42,12 @@ class Sensor(abc.ABC):
         self.mount = mount
         self.world = world
         self.rng = rng
+
+    @classmethod
+    def check(cls, name, params, robot_links):
+        """Problems (one line each) that would stop sensor ``name`` with ``params`` from being
+        built on a robot with link names ``robot_links``; checked before any world exists."""
+        return []
 
     @abc.abstractmethod
     def read(self, t):

@@ -45,6 +45,13 @@ class Camera(Sensor):
     width, height, near_m, far_m and the camera's world pose (position m, orientation x y z w).
     """
 
+    device_rate_hz = 30.0  # a USB camera's 30 fps
+
+    @classmethod
+    def load(cls, params):
+        """Rays cast or pixels rendered per sample."""
+        return {"pixels": params.width * params.height}
+
     @dataclasses.dataclass(frozen=True)
     class Params:
         width: int = field(320, doc="image width", unit="px", min=1, max=4096)

@@ -16,14 +16,15 @@ from legbot.sensors.base import Sensor, register
 from legbot.sensors.frames import check_link
 
 
-def resolve_links(world, links, suffix, where):
-    """Robot link names to sense: ``links`` as given, or when empty every link whose name ends
-    with ``suffix``; a UserError when a name is unknown or none is found."""
+def resolve_links(robot_links, links, suffix, where):
+    """Robot link names to sense: ``links`` as given, or when empty every one of the robot's
+    ``robot_links`` whose name ends with ``suffix``; a UserError when a name is unknown or none
+    is found."""
     if links:
         for i, link in enumerate(links):
-            check_link(world, link, f"{where}.links.{i}")
+            check_link(robot_links, link, f"{where}.links.{i}")
         return tuple(links)
-    found = tuple(name for name in world.links if name.endswith(suffix))
+    found = tuple(name for name in robot_links if name.endswith(suffix))
     if not found:
         raise UserError(f"{where}.links: the robot has no link whose name ends with {suffix!r};"
                         f" list the links explicitly")
@@ -46,7 +47,16 @@ class _LinkContactSensor(Sensor):
 
     def __init__(self, name, params, mount, world, rng):
         super().__init__(name, params, mount, world, rng)
-        self.links = resolve_links(world, params.links, params.suffix, f"sensors.{name}")
+        self.links = resolve_links(world.links, params.links, params.suffix, f"sensors.{name}")
+
+    @classmethod
+    def check(cls, name, params, robot_links):
+        """The contact links must exist (named) or be found by the suffix."""
+        try:
+            resolve_links(robot_links, params.links, params.suffix, f"sensors.{name}")
+        except UserError as exc:
+            return list(exc.problems)
+        return []
 
 
 @register("tactile")
@@ -57,6 +67,8 @@ class Tactile(_LinkContactSensor):
     robot carries a normal force above min_force_n (contact points of the contact margin that
     carry no force do not count). values: {"touched": {link: bool}, "any": bool}.
     """
+
+    device_rate_hz = 1000.0  # a touch switch polled at 1 kHz (read every physics step)
 
     @dataclasses.dataclass(frozen=True)
     class Params:
@@ -82,6 +94,8 @@ class FootContact(_LinkContactSensor):
     but the robot, plus Gaussian noise, clipped at 0. in_contact: that force exceeds
     contact_threshold_n. values: {"force": {link: N}, "in_contact": {link: bool}}.
     """
+
+    device_rate_hz = 1000.0  # foot force sensors on a 1 kHz bus (read every physics step)
 
     @dataclasses.dataclass(frozen=True)
     class Params:

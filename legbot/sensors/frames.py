@@ -41,20 +41,20 @@ def rotation_matrix(quaternion):
     return np.array(p.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
 
 
-def check_link(world, link, where):
-    """Raise a UserError naming ``where`` when ``link`` is not a link of the robot."""
-    if link not in world.links:
-        close = difflib.get_close_matches(link, list(world.links), n=1)
+def check_link(links, link, where):
+    """Raise a UserError naming ``where`` when ``link`` is not one of the robot's ``links``."""
+    if link not in links:
+        close = difflib.get_close_matches(link, list(links), n=1)
         hint = f" (did you mean {close[0]!r}?)" if close else ""
         raise UserError(f"{where}: unknown robot link {link!r}{hint};"
-                        f" expected one of {', '.join(world.links)}")
+                        f" expected one of {', '.join(links)}")
 
 
 class MountFrame:
     """The world pose and velocity of a sensor mount (a link plus a fixed offset)."""
 
     def __init__(self, world, mount, where):
-        check_link(world, mount.link, f"{where}.link")
+        check_link(world.links, mount.link, f"{where}.link")
         self.world = world
         self.link = mount.link
         self.offset_xyz = tuple(float(v) for v in mount.xyz)

@@ -23,6 +23,8 @@ class Imu(Sensor):
     first read has no previous one and reports gravity alone.
     """
 
+    device_rate_hz = 400.0  # HyQ's IMU (ROBOT-FACTS.md)
+
     @dataclasses.dataclass(frozen=True)
     class Params:
         gyro_noise_std: float = field(0.002, doc="std of Gaussian noise on each gyro axis",

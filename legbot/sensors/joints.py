@@ -17,6 +17,8 @@ class JointState(Sensor):
     (m, m/s and N for prismatic joints), each with optional Gaussian noise.
     """
 
+    device_rate_hz = 1000.0  # joint encoders on a 1 kHz servo loop
+
     @dataclasses.dataclass(frozen=True)
     class Params:
         position_noise_std: float = field(0.0, doc="std of Gaussian noise on each position",

@@ -18,6 +18,8 @@ class BodyPose(Sensor):
     mount point, "angular_velocity" [3] rad/s.
     """
 
+    device_rate_hz = 100.0  # a motion-capture system's 100 Hz
+
     @dataclasses.dataclass(frozen=True)
     class Params:
         """No parameters: the pose is exact."""

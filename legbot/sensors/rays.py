@@ -136,6 +136,13 @@ class Ultrasonic(_RaySensor):
     max_range_m and hit is false; an echo nearer than min_range_m reads min_range_m.
     """
 
+    device_rate_hz = 20.0  # a 50 ms ping cycle of small ultrasonic rangers
+
+    @classmethod
+    def load(cls, params):
+        """Rays cast or pixels rendered per sample."""
+        return {"rays": params.n_rays}
+
     @dataclasses.dataclass(frozen=True)
     class Params:
         cone_deg: float = field(30.0, doc="full opening angle of the sound cone", unit="deg",
@@ -177,6 +184,14 @@ class Lidar(_RaySensor):
     values: n_rays, n_points and the sensor's world pose (position m, orientation x y z w).
     """
 
+    device_rate_hz = 10.0  # a VLP-16 spins at 10 Hz (0.2 deg azimuth steps at that rate)
+
+    @classmethod
+    def load(cls, params):
+        """Rays cast or pixels rendered per sample."""
+        azimuths = max(1, round(params.horizontal_fov_deg / params.horizontal_resolution_deg))
+        return {"rays": params.n_beams * azimuths}
+
     @dataclasses.dataclass(frozen=True)
     class Params:
         n_beams: int = field(16, doc="lasers stacked in elevation", min=1, max=256)
@@ -216,6 +231,13 @@ class TimeOfFlight(_RaySensor):
     is no return; row 0 is the top. Reading.points: (N, 3) float32 returns in the sensor frame.
     values: the intrinsics fx, fy, cx, cy (pixels), n_points and the sensor's world pose.
     """
+
+    device_rate_hz = 45.0  # a CamBoard pico flexx's 45 fps (ROBOT-FACTS.md)
+
+    @classmethod
+    def load(cls, params):
+        """Rays cast or pixels rendered per sample."""
+        return {"rays": params.width * params.height}
 
     @dataclasses.dataclass(frozen=True)
     class Params:

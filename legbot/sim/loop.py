@@ -11,8 +11,8 @@ import numpy as np
 import pybullet as p
 
 import legbot
-from legbot.errors import UserError
 from legbot.methods.base import CONTROLLERS, ControlContext
+from legbot.preflight import check_runnable
 from legbot.recording import channels
 from legbot.recording.provenance import git_commit, library_versions
 from legbot.recording.robot_model import robot_model
@@ -48,9 +48,6 @@ def every_n_steps(rate_hz, timestep_s):
 def _make_sensors(scenario, world):
     sensors = []
     for i, spec in enumerate(scenario.sensors):
-        if spec.link not in world.links:
-            raise UserError(f"{scenario.source}: sensors.{i}.link: robot {world.card.name!r} has no link "
-                            f"{spec.link!r}; expected one of {', '.join(sorted(world.links))}")
         mount = Mount(spec.link, tuple(spec.xyz), tuple(math.radians(a) for a in spec.rpy_deg))
         rng = np.random.default_rng([scenario.seed, i])
         sensor = SENSORS.get(spec.type)(spec.name, spec.params, mount, world, rng)
@@ -60,17 +57,7 @@ def _make_sensors(scenario, world):
 
 def _make_controller(scenario, card):
     spec = scenario.controller
-    cls = CONTROLLERS.get(spec.name)
-    kinds = {s.type for s in scenario.sensors}
-    missing = [k for k in cls.required_sensors if k not in kinds]
-    if missing:
-        raise UserError(f"{scenario.source}: sensors: controller {spec.name!r} needs sensors of type "
-                        f"{', '.join(missing)}; add them to the sensors list")
-    start = scenario.robot.start
-    context = ControlContext(start_xy=(start.x, start.y), start_yaw=math.radians(start.yaw_deg),
-                             goal_xy=tuple(scenario.goal.position), goal_tolerance_m=scenario.goal.tolerance_m,
-                             control_dt=1.0 / spec.rate_hz, seed=scenario.seed)
-    return cls(spec.params, card, context)
+    return CONTROLLERS.get(spec.name)(spec.params, card, ControlContext.of(scenario))
 
 
 def _metadata(scenario):
@@ -151,6 +138,7 @@ def run_scenario(scenario, log_path=None, progress=None, extra_metadata=None):
     SIGTERM) ends the run with status ``interrupted`` and a complete log. ``extra_metadata``
     (str -> str) is added to the log's metadata (a sweep stores its overrides there).
     """
+    check_runnable(scenario)
     card = load_robot(scenario.robot.name)
     log_path = pathlib.Path(log_path) if log_path else default_log_path(scenario)
     log_path.parent.mkdir(parents=True, exist_ok=True)

@@ -1,0 +1,85 @@
+"""What `legbot run` would refuse, found before any world is built (no PyBullet).
+
+`legbot validate` and `legbot run` both call ``check_runnable`` after loading a scenario, so
+they print the same one-line errors. It checks, in order: the robot card and its URDF load;
+every sensor mounts on a link of the robot and its name is not a link name (it becomes a
+frame in /tf_static); each sensor type's own ``check`` (e.g. the contact links it senses);
+the controller class's ``check`` (the sensor kinds it needs, then whatever its constructor
+refuses for this robot and these parameters: legs, reach, links).
+"""
+
+import math
+import xml.etree.ElementTree as ET
+
+from legbot.errors import UserError
+from legbot.robots import load_robot
+
+#: Throughput of this kind of machine (2 cores; PLATFORM-FACTS.md): PyBullet rayTestBatch and
+#: TinyRenderer RGB-D frames. Used only for the cost estimate line.
+RAYS_PER_WALL_S = 0.9e6
+PIXELS_PER_WALL_S = 1.6e6
+#: The estimate is printed when the sensors alone need more wall time than this per sim second.
+SLOW_WALL_S_PER_SIM_S = 0.5
+
+
+def robot_links(urdf_path):
+    """Every link name of the URDF at ``urdf_path``, plus the alias "base" of the root link."""
+    try:
+        root = ET.parse(urdf_path).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise UserError(f"{urdf_path}: cannot read the URDF: {exc}") from None
+    return ["base"] + [link.get("name") for link in root.iter("link") if link.get("name") != "base"]
+
+
+def _sensor_problems(scenario, links):
+    import legbot.sensors  # noqa: F401  (registers every sensor type)
+    from legbot.sensors.base import SENSORS
+
+    problems = []
+    for i, spec in enumerate(scenario.sensors):
+        where = f"{scenario.source}: sensors.{i}"
+        if spec.link not in links:
+            problems.append(f"{where}.link: robot has no link {spec.link!r}; expected one of {', '.join(links)}")
+        if spec.name in links:
+            problems.append(f"{where}.name: {spec.name!r} is a link of the robot; a sensor's name is its frame "
+                            f"in /tf_static, so pick another")
+        problems += [f"{scenario.source}: {line}" for line in SENSORS.get(spec.type).check(spec.name, spec.params,
+                                                                                           links)]
+    return problems
+
+
+def check_runnable(scenario):
+    """Raise a UserError with one line per problem that would stop ``scenario`` from running."""
+    import legbot.methods  # noqa: F401  (registers every controller)
+    from legbot.methods.base import CONTROLLERS
+
+    card = load_robot(scenario.robot.name)
+    links = robot_links(card.urdf_path)
+    problems = _sensor_problems(scenario, links)
+    problems += CONTROLLERS.get(scenario.controller.name).check(scenario, card)
+    if problems:
+        raise UserError(problems)
+
+
+def sensor_cost(scenario):
+    """(rays per simulated s, pixels per simulated s, wall s per simulated s) of the sensors."""
+    import legbot.sensors  # noqa: F401
+    from legbot.sensors.base import SENSORS
+
+    rays = pixels = 0.0
+    for spec in scenario.sensors:
+        load = SENSORS.get(spec.type).load(spec.params)
+        rays += load.get("rays", 0) * spec.rate_hz
+        pixels += load.get("pixels", 0) * spec.rate_hz
+    return rays, pixels, rays / RAYS_PER_WALL_S + pixels / PIXELS_PER_WALL_S
+
+
+def cost_line(scenario):
+    """A one-line cost estimate when the sensors will be slow, else None."""
+    rays, pixels, wall = sensor_cost(scenario)
+    if wall <= SLOW_WALL_S_PER_SIM_S:
+        return None
+    return (f"{scenario.source}: cost: the sensors cast {rays:,.0f} rays and render {pixels:,.0f} "
+            f"pixels per simulated second, about {wall:.1f} s of wall time per simulated second on 2 cores "
+            f"(at best {1 / wall:.2f}x real time; {scenario.duration_s:g} s takes >= "
+            f"{math.ceil(wall * scenario.duration_s):,} s); lower rate_hz or the resolution to go faster")
