@@ -193,24 +193,53 @@ def to_plain(obj):
     return obj
 
 
+def _shown(value):
+    """A default value as a scenario author would write it in YAML."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return f"`{value}`" if value else '""'
+    if isinstance(value, (tuple, list)):
+        return "[" + ", ".join(_shown(v).strip("`") for v in value) + "]"
+    if isinstance(value, dict):
+        return "{}" if not value else repr(value)
+    return f"{value:g}" if isinstance(value, float) else repr(value)
+
+
 def describe_fields(cls, prefix=""):
-    """Rows (dotted name, type, unit, default, doc) for a config class, nested ones expanded."""
+    """Rows (dotted name, type, unit, default, doc) for a config class, nested ones expanded.
+
+    The type says "one of ..." for a field with ``choices``; a field whose metadata has
+    ``required=True`` (one the loader demands although the class gives it a default) reads
+    "required", one with ``shown_default`` (a default the loader fills in) shows that text;
+    both drop "or null" from the type.
+    """
     rows = []
     hints = typing.get_type_hints(cls)
     for f in dataclasses.fields(cls):
         if not f.init:
             continue
         tp = hints[f.name]
+        inner = [a for a in typing.get_args(tp) if a is not type(None)] or [tp]
         name = f"{prefix}{f.name}"
-        if f.default is not dataclasses.MISSING:
-            default = repr(f.default) if not dataclasses.is_dataclass(f.default) else "see below"
+        filled = f.metadata.get("required") or "shown_default" in f.metadata
+        shown_type = type_name(inner[0] if filled else tp)
+        if f.metadata.get("required"):
+            default = "required"
+        elif "shown_default" in f.metadata:
+            default = f.metadata["shown_default"]
+        elif f.default is not dataclasses.MISSING:
+            default = _shown(f.default) if not dataclasses.is_dataclass(f.default) else "see below"
         elif f.default_factory is not dataclasses.MISSING:
             produced = f.default_factory()
-            default = "see below" if dataclasses.is_dataclass(produced) else repr(to_plain(produced))
+            default = "see below" if dataclasses.is_dataclass(produced) else _shown(to_plain(produced))
         else:
             default = "required"
-        rows.append((name, type_name(tp), f.metadata.get("unit") or "", default, f.metadata.get("doc", "")))
-        inner = [a for a in typing.get_args(tp) if a is not type(None)] or [tp]
+        if "choices" in f.metadata:
+            shown_type += ": one of " + ", ".join(f"`{c}`" for c in f.metadata["choices"])
+        rows.append((name, shown_type, f.metadata.get("unit") or "", default, f.metadata.get("doc", "")))
         if dataclasses.is_dataclass(inner[0]):
             rows.extend(describe_fields(inner[0], prefix=f"{name}."))
     return rows

@@ -82,8 +82,9 @@ class SensorSpec:
                                                 unit="deg")
     rate_hz: float | None = field(None, doc="sampling rate; the physics rate must be a whole multiple of it. "
                                             "Default: the real device's rate (see each type below), lowered "
-                                            "to the nearest rate that divides the physics rate", unit="Hz", gt=0)
-    params: object = None
+                                            "to the nearest rate that divides the physics rate", unit="Hz", gt=0,
+                                  shown_default="the device's")
+    params: object = dataclasses.field(default=None, metadata={"doc": "the type's fields (set by the loader)"})
 
 
 SENSOR_COMMON_KEYS = tuple(f.name for f in dataclasses.fields(SensorSpec) if f.name != "params")
@@ -133,8 +134,9 @@ class Scenario:
     name: str = field(doc="scenario name, used in the log file name")
     robot: Robot = field(doc="which robot and where it starts")
     goal: Goal = field(doc="where the robot should end")
-    controller: ControllerSpec | None = field(None, doc="which method drives the robot (required)")
-    seed: int = field(0, doc="seed of every random draw (noise, generated terrain)", min=0)
+    controller: ControllerSpec | None = field(None, doc="which method drives the robot", required=True)
+    seed: int = field(0, doc="seed of every random draw: sensor noise and the generated obstacle field "
+                             "(see \"The seed\" below)", min=0)
     duration_s: float = field(60.0, doc="time limit (status timeout when reached)", unit="s", gt=0)
     description: str = field("", doc="free text")
     physics: Physics = field(doc="physics settings", factory=Physics)

@@ -16,6 +16,53 @@ zero-yaw start heading, y left, z up.
 """
 
 
+SEED = """
+## The seed
+
+`seed` (or `legbot run --seed N`) seeds every random draw of a run, and nothing else:
+
+- sensor noise: sensor i of the `sensors` list draws its noise from its own generator, seeded
+  with (seed, i), so adding a sensor does not change the noise of the others;
+- the generated `obstacle_field` (positions and sizes of its ellipsoids).
+
+The start pose is exactly `robot.start` (no start perturbation) and the physics is
+deterministic, so a scenario whose controller reads no noisy sensor (or whose sensors' noise
+std are all 0) and has no `obstacle_field` gives the same trajectory for every seed; the same
+scenario and seed always give the same run.
+"""
+
+#: Fields whose allowed values come from a registry, by their row name.
+_REGISTRY_ROWS = {"robot.name": "robots", "controller.name": "controllers", "sensors.type": "sensors"}
+
+
+def _registries():
+    import legbot.methods  # noqa: F401
+    import legbot.sensors  # noqa: F401
+    from legbot.methods.base import CONTROLLERS
+    from legbot.robots import ROBOTS
+    from legbot.sensors.base import SENSORS
+
+    return {"robots": ROBOTS, "controllers": CONTROLLERS, "sensors": SENSORS}
+
+
+def _rows(cls, prefix=""):
+    """describe_fields rows with registry names listed and the sensor type fields explained."""
+    registries = _registries()
+    rows = []
+    for name, tp, unit, default, doc in config.describe_fields(cls, prefix):
+        if name.endswith("params") and name.startswith(f"{prefix}sensors") or (prefix and name == "params"):
+            name, tp, default = name.replace("params", "<type field>"), "see the sensor type", ""
+            doc = "a sensor type's own fields sit in the sensor entry itself, beside name and type (no `params:` key)"
+        key = name.removeprefix(prefix) if prefix else name
+        if key in _REGISTRY_ROWS or (prefix and f"sensors.{key}" in _REGISTRY_ROWS):
+            names = registries[_REGISTRY_ROWS.get(key) or _REGISTRY_ROWS[f"sensors.{key}"]].names()
+            tp += ": one of " + ", ".join(f"`{n}`" for n in names)
+            if key == "robot.name":
+                tp += " or a card .yaml path"
+        rows.append((name, tp, unit, default, doc))
+    return rows
+
+
 def _table(rows):
     lines = ["| field | type | unit | default | meaning |", "|---|---|---|---|---|"]
     for name, tp, unit, default, doc in rows:
@@ -30,15 +77,18 @@ def scenario_reference():
     from legbot.methods.base import CONTROLLERS
     from legbot.sensors.base import SENSORS
 
-    parts = [INTRO, "## Top level\n", _table(config.describe_fields(sc.Scenario)),
-             "\n## Obstacles (`obstacles: [...]`, each)\n", _table(config.describe_fields(sc.Obstacle)),
+    parts = [INTRO, "## Top level\n", _table(_rows(sc.Scenario)),
+             "\n## Obstacles (`obstacles: [...]`, each)\n", _table(_rows(sc.Obstacle)),
              "\n## Sensors (`sensors: [...]`, each)\n",
-             "Every sensor has these keys, plus the fields of its type below.\n",
-             _table(row for row in config.describe_fields(sc.SensorSpec) if row[0] != "params")]
+             "Every sensor has these keys, plus the fields of its type below, written in the same "
+             "mapping:\n`- {name: front, type: lidar, link: base, rate_hz: 10, n_beams: 16}`.\n",
+             _table(row for row in _rows(sc.SensorSpec, prefix="") if row[0] != "params")]
     for name in SENSORS.names():
         cls = SENSORS.get(name)
         summary = (cls.__doc__ or "").strip().splitlines()[0] if cls.__doc__ else ""
-        parts += [f"\n### sensor type `{name}`\n", summary + "\n", _table(config.describe_fields(cls.Params))]
+        rate = (f"Default `rate_hz`: the real device's {cls.device_rate_hz:g} Hz "
+                f"({sc.default_rate(cls.device_rate_hz, sc.Physics().timestep_s):g} Hz at the default physics rate).")
+        parts += [f"\n### sensor type `{name}`\n", f"{summary} {rate}\n", _table(config.describe_fields(cls.Params))]
     parts.append("\n## Controllers (`controller.params`)\n")
     for name in CONTROLLERS.names():
         cls = CONTROLLERS.get(name)
@@ -46,4 +96,5 @@ def scenario_reference():
         needs = ", ".join(cls.required_sensors) or "none"
         parts += [f"\n### controller `{name}`\n", f"{summary}\n\nNeeds sensors of type: {needs}.\n",
                   _table(config.describe_fields(cls.Params))]
+    parts.append(SEED)
     return "\n".join(parts) + "\n"
