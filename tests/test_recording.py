@@ -61,6 +61,8 @@ def write_every_channel(path):
         rec.json(channels.COMMANDS.topic, 0.5, {"joints": {"hip": np.float32(0.25)}})
         rec.json(channels.DECISIONS.topic, 0.5, {"t": 0.5, "kind": "climb"})
         rec.json(channels.STATE.topic, 0.5, {"phase": 0.5})
+        rec.json(channels.ESTIMATES.topic, 0.5, {"t": 0.5, "source": "front", "origin": [0, 0, 0.2],
+                                                 "heading": 0.0, "width_m": 0.3, "height_m": None})
         rec.json(channels.CONTACTS.topic, 0.5, {"t": 0.5, "event": "begin", "link": "leg", "obstacle": 0})
         rec.json(channels.RUN_STATUS.topic, 1.0, {"status": "goal", "reason": "reached", "t": 1.0,
                                                   "final_position": [1.0, 2.0, 0.3], "final_yaw": 0.1})

@@ -13,7 +13,9 @@ import math
 
 import numpy as np
 
+from legbot.analysis import decisions as timeline
 from legbot.analysis import metrics
+from legbot.analysis.estimation import summarise as summarise_estimates
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -49,12 +51,16 @@ class Analysis:
     complete: bool
     duration_s: float
     path_length_m: float
+    path_length_raw_m: float
+    path_length_basis: str
     mean_speed_mps: float | None
     final_error: metrics.GoalError | None
     relative_error: float | None
     falls: int
     contact_events: int
     n_decisions: int
+    decisions: list
+    estimation: dict | None
     start: dict
     goal: dict | None
     obstacles: list
@@ -76,12 +82,16 @@ class Analysis:
             "complete": self.complete,
             "duration_s": self.duration_s,
             "path_length_m": self.path_length_m,
+            "path_length_raw_m": self.path_length_raw_m,
+            "path_length_basis": self.path_length_basis,
             "mean_speed_mps": self.mean_speed_mps,
             "final_error": error,
             "relative_error": self.relative_error,
             "falls": self.falls,
             "contact_events": self.contact_events,
             "n_decisions": self.n_decisions,
+            "decisions": timeline.timeline_json(self.decisions),
+            "estimation": self.estimation,
             "start": self.start,
             "goal": self.goal,
             "warnings": self.warnings,
@@ -103,8 +113,9 @@ def _obstacles_and_goal(scene):
             for primitive in primitives:
                 p, q, s = primitive.pose.position, primitive.pose.orientation, primitive.size
                 yaw = float(metrics.yaw_from_quaternions([[q.x, q.y, q.z, q.w]])[0])
+                c = primitive.color
                 obstacles.append({"type": kind, "position": [p.x, p.y, p.z], "yaw": yaw,
-                                  "size": [s.x, s.y, s.z]})
+                                  "size": [s.x, s.y, s.z], "color": [c.r, c.g, c.b, c.a]})
     return obstacles, goal
 
 
@@ -120,9 +131,11 @@ def analyze(log_path):
     log = open_log(log_path)
     times, positions, quaternions = [], [], []
     obstacles, goal, final = [], None, None
-    contact_events = n_decisions = 0
+    contact_events = 0
+    decisions, estimates, cycle_t, cycles = [], [], [], []
     topics = (channels.POSE.topic, channels.SCENE.topic, channels.RUN_STATUS.topic,
-              channels.CONTACTS.topic, channels.DECISIONS.topic)
+              channels.CONTACTS.topic, channels.DECISIONS.topic, channels.STATE.topic,
+              channels.ESTIMATES.topic)
     for topic, t, payload in log.messages(topics):
         if topic == channels.POSE.topic:
             p, q = payload.pose.position, payload.pose.orientation
@@ -135,8 +148,14 @@ def analyze(log_path):
             final = payload
         elif topic == channels.CONTACTS.topic:
             contact_events += payload.get("event") == "begin"
+        elif topic == channels.STATE.topic:
+            if isinstance(payload, dict) and isinstance(payload.get("cycle"), (int, float)):
+                cycle_t.append(t)
+                cycles.append(payload["cycle"])
+        elif topic == channels.ESTIMATES.topic:
+            estimates.append((t, payload.get("source", ""), payload))
         else:
-            n_decisions += 1
+            decisions.append((payload.get("t", t), payload))
     if not times:
         raise UserError(f"{log_path}: the log has no {channels.POSE.topic} messages; "
                         f"nothing to analyse")
@@ -148,7 +167,9 @@ def analyze(log_path):
     else:
         status, reason = final["status"], final.get("reason", "")
     duration = float(trajectory.t[-1] - trajectory.t[0])
-    length = metrics.path_length(trajectory.xy)
+    raw_length = metrics.path_length(trajectory.xy)
+    averaged = metrics.cycle_mean_path(trajectory.t, trajectory.xy, cycle_t, cycles)
+    length = metrics.path_length(averaged) if cycles else raw_length
     start_xy, start_yaw = trajectory.xy[0], float(trajectory.yaw[0])
     error = relative = None
     if goal is not None:
@@ -162,10 +183,12 @@ def analyze(log_path):
     return Analysis(
         log=str(log_path), scenario=info.get("scenario_name", "unknown"),
         seed=_seed(info.get("seed")), status=status, reason=reason, complete=log.complete,
-        duration_s=duration, path_length_m=length,
+        duration_s=duration, path_length_m=length, path_length_raw_m=raw_length,
+        path_length_basis="gait_cycle_mean" if cycles else "raw",
         mean_speed_mps=metrics.mean_speed(length, duration), final_error=error,
         relative_error=relative, falls=falls, contact_events=int(contact_events),
-        n_decisions=n_decisions,
+        n_decisions=len(decisions), decisions=decisions,
+        estimation=summarise_estimates(estimates, obstacles),
         start={"x_m": float(start_xy[0]), "y_m": float(start_xy[1]),
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
@@ -179,13 +202,15 @@ def _number(value, fmt, unit=""):
 def format_table(analysis):
     """A human-readable report of an Analysis, one metric per line."""
     a = analysis
+    sequence = timeline.sequence(timeline.collapse(a.decisions))
     rows = [
         ("log", a.log),
         ("scenario", f"{a.scenario} (seed {a.seed})"),
         ("status", f"{a.status}: {a.reason}" if a.reason else a.status),
         ("complete", "yes" if a.complete else "no (log truncated)"),
         ("duration", f"{a.duration_s:.2f} s"),
-        ("path length", f"{a.path_length_m:.3f} m"),
+        ("path length", f"{a.path_length_m:.3f} m" + (
+            f" (gait-cycle means; raw {a.path_length_raw_m:.3f} m)" if a.path_length_basis != "raw" else "")),
         ("mean speed", _number(a.mean_speed_mps, ".3f", " m/s")),
     ]
     if a.final_error is None:
@@ -200,7 +225,16 @@ def format_table(analysis):
                                    ".1f", " %")),
         ("falls", str(a.falls)),
         ("contact events", str(a.contact_events)),
-        ("decisions", str(a.n_decisions)),
+        ("decisions", f"{a.n_decisions}: {sequence}" if sequence else str(a.n_decisions)),
     ]
+    for key, q in ((a.estimation or {}).get("quantities") or {}).items():
+        at = "" if q["worst_at_distance_m"] is None else f" at {q['worst_at_distance_m']:.2f} m"
+        rows.append((f"estimation {key}", f"mean error {q['mean_error_m']:+.3f} m, mean |error| "
+                                          f"{q['mean_abs_error_m']:.3f} m, worst {q['worst_error_m']:+.3f} m{at} "
+                                          f"(t {q['worst_t_s']:.1f} s; {q['n']} estimates)"))
     width = max(len(name) for name, _ in rows)
-    return "\n".join(f"{name:<{width}}  {value}" for name, value in rows)
+    lines = [f"{name:<{width}}  {value}" for name, value in rows]
+    if a.decisions:
+        lines += ["", "decision timeline (t, kind, action/primitive, reason):",
+                  *timeline.format_timeline(timeline.collapse(a.decisions))]
+    return "\n".join(lines)

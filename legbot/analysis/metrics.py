@@ -101,3 +101,20 @@ def count_falls(tilt_rad, fall_rad=FALL_TILT_RAD, recover_rad=FALL_RECOVER_RAD):
         elif fallen and tilt < recover_rad:
             fallen = False
     return falls
+
+
+def cycle_mean_path(t, xy, cycle_t, cycle):
+    """The path through the mean position of each whole gait cycle (m), with the first and
+    last positions as its ends: a crawling body's side-to-side sway within a cycle averages
+    out. ``t`` (N,) s and ``xy`` (N, 2) m are the poses; ``cycle`` (M,) the gait-cycle counter
+    logged at times ``cycle_t`` (M,) s (fractional or whole); a pose belongs to the cycle
+    floor(counter) of the latest counter sample at or before it. Returns (K, 2) positions."""
+    t, xy = np.asarray(t, dtype=float), np.asarray(xy, dtype=float)
+    cycle_t, cycle = np.asarray(cycle_t, dtype=float), np.asarray(cycle, dtype=float)
+    if len(xy) < 2 or len(cycle_t) == 0:
+        return xy
+    index = np.searchsorted(cycle_t, t, side="right") - 1
+    valid = index >= 0
+    number = np.floor(cycle[np.clip(index, 0, None)])
+    means = [xy[valid & (number == n)].mean(axis=0) for n in np.unique(number[valid])]
+    return np.vstack([xy[:1], *means, xy[-1:]]) if means else xy

@@ -1,4 +1,5 @@
-"""PNG of a run: the xy path with start, goal and obstacle footprints, and yaw over time."""
+"""PNG of a run: the xy path with start, goal, obstacle footprints in their scenario colours
+and the decisions marked where they were taken, and yaw over time."""
 
 import math
 
@@ -8,6 +9,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from legbot.analysis.analyze import analyze
+from legbot.analysis.decisions import collapse
 
 matplotlib.use("Agg")
 
@@ -17,11 +19,26 @@ def _footprint(obstacle):
     x, y = obstacle["position"][:2]
     sx, sy = obstacle["size"][:2]
     yaw_deg = math.degrees(obstacle["yaw"])
-    style = {"facecolor": "tab:brown", "edgecolor": "black", "alpha": 0.5}
+    style = {"facecolor": tuple(obstacle.get("color", (0.55, 0.45, 0.35, 0.9)))[:3], "edgecolor": "black",
+             "alpha": 0.6}
     if obstacle["type"] == "box":
         return patches.Rectangle((x - sx / 2, y - sy / 2), sx, sy, angle=yaw_deg,
                                  rotation_point="center", **style)
     return patches.Ellipse((x, y), sx, sy, angle=yaw_deg, **style)
+
+
+def _mark_decisions(ax, traj, runs):
+    """A dot where the body was at each decision-timeline entry, labelled with its action
+    (or kind) and count."""
+    if not runs:
+        return
+    times = np.array([run.t for run in runs])
+    x = np.interp(times, traj.t, traj.xy[:, 0])
+    y = np.interp(times, traj.t, traj.xy[:, 1])
+    ax.plot(x, y, "o", color="tab:orange", markersize=4, label="decisions")
+    for run, xi, yi in zip(runs, x, y):
+        text = (run.label or run.kind) + (f"x{run.count}" if run.count > 1 else "")
+        ax.annotate(text, (xi, yi), textcoords="offset points", xytext=(3, 4), fontsize=7, color="tab:orange")
 
 
 def plot_analysis(analysis, png_path):
@@ -33,6 +50,7 @@ def plot_analysis(analysis, png_path):
     for obstacle in analysis.obstacles:
         ax_xy.add_patch(_footprint(obstacle))
     ax_xy.plot(traj.xy[:, 0], traj.xy[:, 1], color="tab:blue", label="path")
+    _mark_decisions(ax_xy, traj, collapse(analysis.decisions))
     ax_xy.plot(*traj.xy[0], "o", color="tab:blue", label="start")
     ax_xy.plot(*traj.xy[-1], "x", color="tab:red", label="end")
     if analysis.goal is not None:

@@ -27,6 +27,9 @@ class Command:
     ``perception``: Readings the controller derived from its sensors (an obstacle measurement
     with its binarised image, say); they are recorded like sensor readings, on
     /sensors/<reading.sensor>.
+    ``estimates``: obstacles the method estimated, dicts of the /perception/obstacle_estimates
+    shape (docs/channels.md, "Obstacle estimates"); `legbot analyze` scores them against
+    /scene as ``estimation``.
     """
 
     joint_positions: dict
@@ -34,6 +37,7 @@ class Command:
     state: dict = dataclasses.field(default_factory=dict)
     finished: bool = False
     perception: list = dataclasses.field(default_factory=list)
+    estimates: list = dataclasses.field(default_factory=list)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -93,6 +93,19 @@ def _lateral_offset(measurement, camera):
     return -(centre_px - camera.cx) / camera.fx * measurement.distance_m
 
 
+def camera_estimate(measurement, camera, frame):
+    """The /perception/obstacle_estimates entry of a camera measurement: W, H, Zo and L
+    (eqs 1-14, null where unmeasured) seen from the camera's world position along its heading."""
+    x, y, z, w = frame.values["orientation"]
+    heading = math.atan2(2 * (x * y + z * w), 1 - 2 * (y * y + z * z))  # world yaw of the optical axis
+    lateral = None
+    if measurement.corners and measurement.distance_m is not None and not measurement.spans_view:
+        lateral = _lateral_offset(measurement, camera)
+    return {"t": frame.t, "source": frame.sensor, "origin": list(frame.values["position"]), "heading": heading,
+            "lateral_m": lateral, "width_m": measurement.width_m, "height_m": measurement.height_m,
+            "depth_m": measurement.depth_m, "distance_m": measurement.distance_m}
+
+
 @CONTROLLERS.register("titan8")
 class Titan8(Controller):
     """Behaviour selection from camera + ultrasonic: A1 default, A2 stride, A3 climb, A4 detour."""
@@ -132,23 +145,24 @@ class Titan8(Controller):
         if self.executor is None:
             self.executor = CrawlExecutor(self.robot, start_t=t)
             self.planner = ActionPlanner(self.executor, ActionParams())
-        perception = self._perceive(readings)
+        perception, estimates = self._perceive(readings)
         decisions = []
         if self.executor.idle and not self.done:
             decisions.append(self._decide(readings))
         joints = self.executor.joint_targets(t)
         return Command(joint_positions=joints, decisions=decisions, state=self.executor.status().as_dict(),
-                       finished=self.done and self.executor.idle, perception=perception)
+                       finished=self.done and self.executor.idle, perception=perception, estimates=estimates)
 
     def _perceive(self, readings):
         """Measure the obstacle in a camera frame not seen before (sec. 3: grey, binary,
         surfaces, eqs 1-14) and remember it, placed in the plan frame, when it could be sized;
-        the measurement and its binary image are returned as a derived reading for the log."""
+        the measurement and its binary image are returned as a derived reading for the log,
+        with the measured W, H, Zo and L as an obstacle estimate when an obstacle was found."""
         frame = readings.get(self.params.camera)
         if frame is None or frame.kind != "camera":
             raise UserError(f"controller.params.camera: no camera sensor named {self.params.camera!r}")
         if frame.t == self.last_frame_t:
-            return []
+            return [], []
         self.last_frame_t = frame.t
         camera = CameraModel.from_reading_values(frame.values)
         measurement = measure_obstacle(frame.image, camera, distance_m=None)
@@ -156,8 +170,10 @@ class Titan8(Controller):
         if sighting is not None:
             self.sighting = sighting
         binary = np.repeat(measurement.binary[:, :, None], 3, axis=2)
-        return [Reading(sensor=f"{self.params.camera}_obstacle", kind="obstacle_measurement", t=frame.t,
-                        values=measurement.to_values(), image=binary, frame_id=frame.sensor)]
+        estimates = [camera_estimate(measurement, camera, frame)] if measurement.found else []
+        reading = Reading(sensor=f"{self.params.camera}_obstacle", kind="obstacle_measurement", t=frame.t,
+                          values=measurement.to_values(), image=binary, frame_id=frame.sensor)
+        return [reading], estimates
 
     def _sighting(self, seen, camera):
         """The sized obstacle of a measurement placed in the plan frame, or None."""

@@ -63,13 +63,16 @@ DECISIONS = Channel("/controller/decisions", "legbot.Decision", JSON,
                     "Decision events of the method (kind plus method-specific fields).")
 STATE = Channel("/controller/state", "legbot.ControllerState", JSON,
                 "Small controller state of each control step (phase, step index, ...).")
+ESTIMATES = Channel("/perception/obstacle_estimates", "legbot.ObstacleEstimate", JSON,
+                    "Obstacles as the method estimated them (Command.estimates): seen from a sensor "
+                    "(origin, heading, width/height/depth/distance) or a world box (center, size, yaw).")
 CONTACTS = Channel("/contacts", "legbot.ContactEvent", JSON,
                    "Robot-obstacle contact begin/end events: t, robot link, obstacle index.")
 RUN_STATUS = Channel("/run/status", "legbot.RunStatus", JSON,
                      "\"running\" at the start; the final status, reason and pose at the end.")
 
 ALL = (TF, TF_STATIC, ROBOT_MODEL, POSE, SCENE, LOG, SENSOR_VALUES, SENSOR_IMAGE, SENSOR_DEPTH, SENSOR_POINTS,
-       COMMANDS, DECISIONS, STATE, CONTACTS, RUN_STATUS)
+       COMMANDS, DECISIONS, STATE, ESTIMATES, CONTACTS, RUN_STATUS)
 
 
 def _object_schema(title, properties, required=()):
@@ -97,6 +100,20 @@ JSON_SCHEMAS = {
         "kind": {"type": "string", "description": "what was decided (gait switch, action, ...)"},
     }, required=("kind",)),
     STATE.topic: _object_schema(STATE.schema, {}),
+    ESTIMATES.topic: _object_schema(ESTIMATES.schema, {
+        "t": {"type": "number", "description": "simulation time of the data estimated from (s)"},
+        "source": {"type": "string", "description": "sensor the estimate comes from"},
+        "origin": {**_VECTOR3, "description": "sensor position in world (m), sensor form"},
+        "heading": {**_NUMBER, "description": "world yaw of the viewing direction (rad), sensor form"},
+        "lateral_m": {**_NUMBER, "description": "obstacle offset left of the heading (m)"},
+        "width_m": {**_NUMBER, "description": "extent across the heading (m)"},
+        "height_m": {**_NUMBER, "description": "top above the ground (m)"},
+        "depth_m": {**_NUMBER, "description": "extent along the heading (m)"},
+        "distance_m": {**_NUMBER, "description": "origin to the near face along the heading (m)"},
+        "center": {**_VECTOR3, "description": "box centre in world (m), box form"},
+        "size": {**_VECTOR3, "description": "box full extents in its own axes (m), box form"},
+        "yaw": {**_NUMBER, "description": "box yaw in world (rad), box form"},
+    }, required=("t", "source")),
     CONTACTS.topic: _object_schema(CONTACTS.schema, {
         "t": {"type": "number", "description": "simulation time (s)"},
         "event": {"enum": ["begin", "end"]},

@@ -231,6 +231,8 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                         recorder.json(channels.STATE.topic, t, command.state)
                     for derived in command.perception:
                         recorder.reading(derived)
+                    for estimate in command.estimates:
+                        recorder.json(channels.ESTIMATES.topic, t, estimate)
                     for event in contacts.events(t):
                         recorder.json(channels.CONTACTS.topic, t, event)
                     ending = _ending(term, scenario.goal, command, position, roll, pitch, standing, stuck, t)
