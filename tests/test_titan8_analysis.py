@@ -72,9 +72,9 @@ def foot_z(cycles, leg, t, raised):
     return FOOT_R + ground + bump
 
 
-def write_titan8_run(path, scenario_name, plan, contacts=(), raised=None, status="finished"):
+def write_titan8_run(path, scenario_name, plan, contacts=(), raised=None, status="finished", estimates=()):
     """A synthetic titan8 log executing ``plan``; ``contacts``: (t s, link) contact begins with
-    obstacle 0, each ended 0.1 s later."""
+    obstacle 0, each ended 0.1 s later; ``estimates``: /perception/obstacle_estimates payloads."""
     raised = raised or {}
     cycles = timeline(plan)
     end = len(cycles) * CYCLE_S + 0.5
@@ -105,6 +105,8 @@ def write_titan8_run(path, scenario_name, plan, contacts=(), raised=None, status
             rec.json(channels.STATE.topic, t, state_at(cycles, t))
             for _, event, link in [e for e in events if abs(e[0] - t) < 1e-6]:
                 rec.json(channels.CONTACTS.topic, t, {"t": t, "event": event, "link": link, "obstacle": 0})
+        for estimate in estimates:
+            rec.json(channels.ESTIMATES.topic, estimate["t"], estimate)
         rec.json(channels.DECISIONS.topic, end, {"t": end, "kind": "finished", "reason": "done"})
         rec.json(channels.RUN_STATUS.topic, end, {"status": status, "reason": "all actions done", "t": end})
 
@@ -203,7 +205,10 @@ def test_analyze_titan8_reads_a_synthetic_stride_log(tmp_path):
 def test_report_puts_the_paper_beside_ours_and_draws_the_traces(tmp_path):
     logs = tmp_path / "logs"
     logs.mkdir()
-    write_titan8_run(logs / "titan8-6.1-stride-0.mcap", "titan8-6.1-stride", expand("A1x5 A2 A1x4", (5, 6, 4)))
+    camera = [{"t": t, "source": "camera", "origin": [0.2 * t, 0.0, 0.2], "heading": 0.0, "width_m": None,
+               "height_m": 0.1 + 0.01 * t, "depth_m": 0.2, "distance_m": 0.93 - 0.2 * t} for t in (0.5, 1.0, 2.0)]
+    write_titan8_run(logs / "titan8-6.1-stride-0.mcap", "titan8-6.1-stride", expand("A1x5 A2 A1x4", (5, 6, 4)),
+                     estimates=camera)
     write_titan8_run(logs / "titan8-6.2-climb-0.mcap", "titan8-6.2-climb", expand("A1x3 A3 A1x2", (3, 11, 2)),
                      contacts=[(6.3, "LH_foot")], raised={"LH": (5.7, 0.1)}, status="goal")
     write_titan8_run(logs / "other.mcap", "demo", [("A1", 1, 1)])
@@ -223,7 +228,10 @@ def test_report_puts_the_paper_beside_ours_and_draws_the_traces(tmp_path):
     for exp in ("6.3", "6.4", "6.5"):
         assert "| not run |" in next(line for line in text.splitlines() if line.startswith(f"| {exp} "))
     assert paper.TITAN8_CONTACT_REMARKS["6.2"] in text
-    assert "`other.mcap`: scenario demo" in text
+    assert "| `other.mcap` | demo (0) | A1 | 1 = 1 |" in text  # a titan8 run of a non-paper scenario
+    height = next(line for line in text.splitlines() if "| H (height) |" in line)
+    assert height == "| 6.1 `titan8-6.1-stride-0` | H (height) | 3 | +0.012 | 0.012 | +0.020 | 0.500 |"
+    assert "| 6.1 `titan8-6.1-stride-0` | L (distance) | 3 | +0.030 | 0.030 | +0.030 | 0.800 |" in text
     for name in ("titan8-6.1.png", "titan8-6.2.png"):
         png = tmp_path / "report" / name
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and f"]({name})" in text

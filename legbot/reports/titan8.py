@@ -114,6 +114,43 @@ def actions_table(run):
     return "\n".join(lines)
 
 
+def other_runs_table(others):
+    """One row per titan8 run of a scenario that is not one of the paper's five: its sequence
+    and cycles, without a paper column."""
+    lines = ["| log | scenario (seed) | sequence | executed cycles | planned cycles | final status | falls "
+             "| swing-phase contacts | support-phase contacts | body contacts |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for run in others:
+        planned = "-" if run.planned_cycles is None else cycles_text([g.planned_cycles for g in run.groups])
+        lines.append(f"| `{pathlib.Path(run.log).name}` | {run.run.scenario} ({run.run.seed}) "
+                     f"| {run.sequence or '(no actions)'} "
+                     f"| {cycles_text([g.executed_cycles for g in run.groups], run.executed_cycles)} | {planned} "
+                     f"| {run.run.status} | {run.run.falls} | {contacts_text(run.contacts_in('swing'))} "
+                     f"| {contacts_text(run.contacts_in('support'))} | {contacts_text(run.contacts_in('body'))} |")
+    return "\n".join(lines)
+
+
+_QUANTITY_NAMES = {"width_m": "W (width)", "height_m": "H (height)", "depth_m": "Zo (depth)",
+                   "distance_m": "L (distance)"}
+
+
+def estimation_table(labelled_runs):
+    """Per run, per camera quantity (W, H, Zo, L): mean and worst error against the true box in
+    /scene, and the true distance at the worst one (legbot.analysis.estimation)."""
+    lines = ["| run | quantity | estimates | mean error (m) | mean abs error (m) | worst error (m) "
+             "| worst at distance (m) |", "|---|---|---|---|---|---|---|"]
+    for label, run in labelled_runs:
+        estimation = run.run.estimation
+        if not estimation or not estimation["quantities"]:
+            lines.append(f"| {label} | - | 0 | - | - | - | - |")
+            continue
+        for key, q in estimation["quantities"].items():
+            lines.append(f"| {label} | {_QUANTITY_NAMES.get(key, key)} | {q['n']} | {q['mean_error_m']:+.3f} "
+                         f"| {q['mean_abs_error_m']:.3f} | {q['worst_error_m']:+.3f} "
+                         f"| {_metres(q['worst_at_distance_m'])} |")
+    return "\n".join(lines)
+
+
 def _dash(value):
     return "-" if value is None else str(value)
 
@@ -165,30 +202,45 @@ def _png_name(run, several):
     return f"titan8-{run.experiment}-{stem}.png" if several else f"titan8-{run.experiment}.png"
 
 
+def _run_section(run, title, png, paper_line):
+    a = run.run
+    return f"""### {title}: `{pathlib.Path(run.log).name}`
+
+Scenario {a.scenario} (seed {a.seed}); {a.status}{': ' + a.reason if a.reason else ''}; {a.duration_s:.1f} s,
+path {a.path_length_m:.2f} m (through gait-cycle means; {a.path_length_raw_m:.2f} m with the sway)\
+{'' if run.finished else '; the controller did not log "finished"'}.
+{paper_line}Ours: {run.sequence or '(no actions)'}, \
+{cycles_text([g.executed_cycles for g in run.groups], run.executed_cycles)} cycles executed.
+
+{actions_table(run)}
+
+![{title} foot-tip heights]({png})
+"""
+
+
 def write_report(log_dir, out_dir):
     """Write report.md and one foot-height PNG per titan8 run of ``log_dir`` into ``out_dir``;
-    returns report.md's path. Experiments without a log are listed as "not run"."""
+    returns report.md's path. Experiments without a log are listed as "not run"; titan8 runs of
+    other scenarios get their own table and sections without a paper column."""
     out_dir = pathlib.Path(out_dir)
     runs, others, failed = load_runs(log_dir)
+    titan8_others = [r for r in others if r.actions or r.finished]
+    not_titan8 = [r for r in others if not (r.actions or r.finished)]
     out_dir.mkdir(parents=True, exist_ok=True)
-    sections = []
+    sections, labelled = [], []
     for exp, (name, sequence, total) in paper.TITAN8_EXPERIMENTS.items():
         for run in runs.get(exp, []):
             png = _png_name(run, len(runs[exp]) > 1)
             plot_foot_heights(run, out_dir / png)
-            a = run.run
-            sections.append(f"""### {exp} {name}: `{pathlib.Path(run.log).name}`
-
-Scenario {a.scenario} (seed {a.seed}); {a.status}{': ' + a.reason if a.reason else ''}; {a.duration_s:.1f} s,
-path {a.path_length_m:.2f} m{'' if run.finished else '; the controller did not log "finished"'}.
-Paper: {sequence}, {cycles_text(paper.TITAN8_CYCLES[exp], total)} cycles.
-Ours: {run.sequence or '(no actions)'}, {cycles_text([g.executed_cycles for g in run.groups], run.executed_cycles)}
-cycles executed.
-
-{actions_table(run)}
-
-![{exp} foot-tip heights]({png})
-""")
+            paper_line = f"Paper: {sequence}, {cycles_text(paper.TITAN8_CYCLES[exp], total)} cycles.\n"
+            sections.append(_run_section(run, f"{exp} {name}", png, paper_line))
+            labelled.append((f"{exp} `{pathlib.Path(run.log).stem}`", run))
+    other_sections = []
+    for run in titan8_others:
+        png = f"titan8-{pathlib.Path(run.log).stem}.png"
+        plot_foot_heights(run, out_dir / png)
+        other_sections.append(_run_section(run, run.run.scenario, png, ""))
+        labelled.append((f"`{pathlib.Path(run.log).stem}`", run))
     lines = [f"""# TITAN-VIII behaviour selection (vision + ultrasonic), reproduced
 
 Logs: `{log_dir}`: {sum(len(v) for v in runs.values())} titan8 experiment runs.
@@ -207,12 +259,24 @@ begins of a robot link with an obstacle, classified by the phase of the link's l
 
 {contact_table(runs)}
 
+## Obstacle sizes measured by the camera (sec. 3, eqs 1-14)
+
+Every camera frame in which the controller found an obstacle, scored from the log alone against
+the true box in /scene (`legbot analyze --json` key `estimation`): W across the view, H the
+top's height, Zo the depth along the view, L the distance to the front face; error = measured -
+true. W is not measured when the bar fills the view from side to side (it spans the path).
+
+{estimation_table(labelled)}
+
 ## Runs
 """]
     lines += sections or ["No titan8 experiment runs in this directory.\n"]
-    if others:
-        lines.append("## Other logs (not a titan8 experiment of sec. 6)\n")
-        lines += [f"- `{pathlib.Path(r.log).name}`: scenario {r.run.scenario}" for r in others]
+    if titan8_others:
+        lines.append("## Other titan8 runs (scenarios that are not one of the paper's five)\n")
+        lines += [other_runs_table(titan8_others), ""] + other_sections
+    if not_titan8:
+        lines.append("## Other logs (no titan8 actions)\n")
+        lines += [f"- `{pathlib.Path(r.log).name}`: scenario {r.run.scenario}" for r in not_titan8]
         lines.append("")
     if failed:
         lines.append("## Logs that could not be analysed\n")
