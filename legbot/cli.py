@@ -12,18 +12,14 @@ from legbot.errors import UserError
 SCENARIOS_DIR = pathlib.Path(__file__).resolve().parents[1] / "scenarios"
 
 
-def _progress_printer():
-    """A progress callback drawing a one-line bar on stderr, or None when not on a terminal."""
-    if not sys.stderr.isatty():
-        return None
+def _run_with_progress(run_scenario, scenario, out, mirror, show):
+    """run_scenario with a progress bar on stderr when ``show`` (a terminal and not --quiet)."""
+    if not show:
+        return run_scenario(scenario, out, mirror=mirror)
+    from legbot.progress import RunProgress
 
-    def show(t, duration, wall):
-        width = 30
-        done = int(width * min(t / duration, 1.0))
-        rtf = t / wall if wall > 0 else 0.0
-        click.echo(f"\r[{'#' * done}{'-' * (width - done)}] sim {t:7.1f}/{duration:g} s  {rtf:5.1f}x real time",
-                   err=True, nl=False)
-    return show
+    with RunProgress(scenario) as bar:
+        return run_scenario(scenario, out, progress=bar.update, mirror=mirror)
 
 
 def _echo_cost(scenario):
@@ -54,12 +50,20 @@ def cli():
 @click.option("--set", "overrides", multiple=True, metavar="PATH=VALUE",
               help="override a field, e.g. --set controller.params.gait=tripod (repeatable)")
 @click.option("--quiet", is_flag=True, help="print nothing but the log path")
-def run(scenario, out, seed, overrides, quiet):
+@click.option("--live", is_flag=True, help="also stream every channel to Foxglove over a WebSocket on localhost "
+                                           "(needs the extra: pip install 'legbot[live]')")
+@click.option("--live-port", type=click.IntRange(0, 65535), default=8765, show_default=True,
+              help="port of the --live server (0: any free port)")
+def run(scenario, out, seed, overrides, quiet, live, live_port):
     """Run SCENARIO headless and record it; prints the log path last.
+
+    With --live, open Foxglove's "Open connection" on ws://127.0.0.1:PORT to watch the run;
+    the log is written as without it.
 
     \b
     Example:
       legbot run scenarios/demo.yaml --set controller.params.gait=tripod --seed 3
+      legbot run scenarios/demo.yaml --live --live-port 8765
     """
     from legbot.scenario import load_scenario
     from legbot.sim.loop import run_scenario
@@ -67,10 +71,18 @@ def run(scenario, out, seed, overrides, quiet):
     loaded = load_scenario(scenario, overrides, seed)
     if not quiet:
         _echo_cost(loaded)
-    result = run_scenario(loaded, out, progress=None if quiet else _progress_printer())
+    mirror = None
+    if live:
+        from legbot.recording.live import LiveMirror
+
+        mirror = LiveMirror(live_port)
+        click.echo(f"live: {mirror.url} (Foxglove: Open connection, Foxglove WebSocket)", err=True)
+    try:
+        result = _run_with_progress(run_scenario, loaded, out, mirror, show=not quiet and sys.stderr.isatty())
+    finally:
+        if mirror is not None:
+            mirror.close()
     if not quiet:
-        if sys.stderr.isatty():
-            click.echo("", err=True)
         click.echo(f"status {result.status}: {result.reason}; {result.sim_time_s:.1f} s simulated in "
                    f"{result.wall_time_s:.1f} s ({result.real_time_factor:.1f}x real time)", err=True)
     click.echo(str(result.log_path))

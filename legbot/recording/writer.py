@@ -57,10 +57,12 @@ class Recorder:
     git_commit, plus any library versions (see ``library_versions``). ``attachments``:
     (name, bytes, media type) tuples, e.g. the robot's URDF. ``chunk_size``: uncompressed bytes
     per chunk; smaller chunks lose less when the writer is killed. ``jpeg_quality``: 1-100, of
-    camera images.
+    camera images. ``mirror``: an object with ``channel(topic, message_encoding, schema_name,
+    schema_encoding, schema_data)`` and ``message(topic, ns, data)`` that gets every channel
+    and message as well (legbot.recording.live.LiveMirror for `legbot run --live`).
     """
 
-    def __init__(self, path, metadata, attachments=(), chunk_size=64 * 1024, jpeg_quality=90):
+    def __init__(self, path, metadata, attachments=(), chunk_size=64 * 1024, jpeg_quality=90, mirror=None):
         missing = [key for key in REQUIRED_METADATA if key not in metadata]
         if missing:
             raise ValueError(f"recording metadata lacks {', '.join(missing)}")
@@ -80,6 +82,7 @@ class Recorder:
         self._schemas = {}
         self._channels = {}
         self._jpeg_quality = jpeg_quality
+        self._mirror = mirror
         self._closed = False
 
     def _channel(self, topic, encoding, schema_name, schema_encoding, schema_data):
@@ -90,7 +93,14 @@ class Recorder:
             self._schemas[key] = schema_id
         channel_id = self._writer.register_channel(topic, encoding, schema_id)
         self._channels[topic] = channel_id
+        if self._mirror is not None:
+            self._mirror.channel(topic, encoding, schema_name, schema_encoding, schema_data)
         return channel_id
+
+    def _add(self, topic, channel_id, ns, data):
+        self._writer.add_message(channel_id, ns, data, ns)
+        if self._mirror is not None:
+            self._mirror.message(topic, ns, data)
 
     def _write_proto(self, topic, ns, message):
         channel_id = self._channels.get(topic)
@@ -99,14 +109,14 @@ class Recorder:
             channel_id = self._channel(
                 topic, channels.PROTOBUF, descriptor.full_name, "protobuf",
                 build_file_descriptor_set(type(message)).SerializeToString())
-        self._writer.add_message(channel_id, ns, message.SerializeToString(), ns)
+        self._add(topic, channel_id, ns, message.SerializeToString())
 
     def _write_json(self, topic, ns, payload, schema):
         channel_id = self._channels.get(topic)
         if channel_id is None:
             channel_id = self._channel(topic, channels.JSON, schema["title"], "jsonschema",
                                        json.dumps(schema, sort_keys=True).encode())
-        self._writer.add_message(channel_id, ns, _dumps(payload), ns)
+        self._add(topic, channel_id, ns, _dumps(payload))
 
     def reading(self, reading):
         """Record a legbot.readings.Reading: values on /sensors/<name> (when not empty),

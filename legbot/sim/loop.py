@@ -131,12 +131,14 @@ def default_log_path(scenario, logs_dir="logs"):
     return pathlib.Path(logs_dir) / f"{scenario.name}-{scenario.seed}-{stamp}.mcap"
 
 
-def run_scenario(scenario, log_path=None, progress=None, extra_metadata=None):
+def run_scenario(scenario, log_path=None, progress=None, extra_metadata=None, mirror=None):
     """Run ``scenario`` headless and record it; returns a RunResult.
 
-    ``progress(t, duration_s, wall_s)`` is called about once per simulated second. Ctrl-C (or
+    ``progress(t, duration_s, wall_s, position)`` is called about once per simulated second
+    (``position``: the body's world position, m). Ctrl-C (or
     SIGTERM) ends the run with status ``interrupted`` and a complete log. ``extra_metadata``
     (str -> str) is added to the log's metadata (a sweep stores its overrides there).
+    ``mirror`` gets every channel and message too (see Recorder; `legbot run --live`).
     """
     check_runnable(scenario)
     card = load_robot(scenario.robot.name)
@@ -149,7 +151,7 @@ def run_scenario(scenario, log_path=None, progress=None, extra_metadata=None):
         attachments = [(card.urdf_path.name, card.urdf_path.read_bytes(), "application/xml")]
         metadata = {**_metadata(scenario), **(extra_metadata or {})}
         recorder = Recorder(log_path, metadata, attachments, chunk_size=scenario.recording.chunk_size_bytes,
-                            jpeg_quality=scenario.recording.jpeg_quality)
+                            jpeg_quality=scenario.recording.jpeg_quality, mirror=mirror)
         started = time.perf_counter()
         try:
             status, reason, t = _step_loop(scenario, world, sensors, controller, recorder, progress, started)
@@ -240,7 +242,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                         status, reason = ending
                         break
                 if progress and step % progress_every == 0:
-                    progress(t, scenario.duration_s, time.perf_counter() - started)
+                    progress(t, scenario.duration_s, time.perf_counter() - started, position)
                 if step < n_steps:
                     p.stepSimulation(physicsClientId=world.client)
         except Exception as exc:
