@@ -32,7 +32,8 @@ scenario and seed always give the same run.
 """
 
 #: Fields whose allowed values come from a registry, by their row name.
-_REGISTRY_ROWS = {"robot.name": "robots", "controller.name": "controllers", "sensors.type": "sensors"}
+_REGISTRY_ROWS = {"robot.name": "robots", "controller.name": "controllers", "sensors.type": "sensors",
+                  "type": "sensors"}
 
 
 def _registries():
@@ -45,19 +46,20 @@ def _registries():
     return {"robots": ROBOTS, "controllers": CONTROLLERS, "sensors": SENSORS}
 
 
-def _rows(cls, prefix=""):
-    """describe_fields rows with registry names listed and the sensor type fields explained."""
+def _rows(cls):
+    """describe_fields rows with registry names listed and the sensor type fields explained;
+    ``cls`` is Scenario or SensorSpec."""
     registries = _registries()
     rows = []
-    for name, tp, unit, default, doc in config.describe_fields(cls, prefix):
-        if name.endswith("params") and name.startswith(f"{prefix}sensors") or (prefix and name == "params"):
-            name, tp, default = name.replace("params", "<type field>"), "see the sensor type", ""
+    for name, tp, unit, default, doc in config.describe_fields(cls):
+        if name in ("params", "sensors.params"):
+            if name == "params":
+                continue
+            name, tp, default = "sensors.<type field>", "see the sensor type", ""
             doc = "a sensor type's own fields sit in the sensor entry itself, beside name and type (no `params:` key)"
-        key = name.removeprefix(prefix) if prefix else name
-        if key in _REGISTRY_ROWS or (prefix and f"sensors.{key}" in _REGISTRY_ROWS):
-            names = registries[_REGISTRY_ROWS.get(key) or _REGISTRY_ROWS[f"sensors.{key}"]].names()
-            tp += ": one of " + ", ".join(f"`{n}`" for n in names)
-            if key == "robot.name":
+        if name in _REGISTRY_ROWS:
+            tp += ": one of " + ", ".join(f"`{n}`" for n in registries[_REGISTRY_ROWS[name]].names())
+            if name == "robot.name":
                 tp += " or a card .yaml path"
         rows.append((name, tp, unit, default, doc))
     return rows
@@ -78,11 +80,11 @@ def scenario_reference():
     from legbot.sensors.base import SENSORS
 
     parts = [INTRO, "## Top level\n", _table(_rows(sc.Scenario)),
-             "\n## Obstacles (`obstacles: [...]`, each)\n", _table(_rows(sc.Obstacle)),
+             "\n## Obstacles (`obstacles: [...]`, each)\n", _table(config.describe_fields(sc.Obstacle)),
              "\n## Sensors (`sensors: [...]`, each)\n",
              "Every sensor has these keys, plus the fields of its type below, written in the same "
              "mapping:\n`- {name: front, type: lidar, link: base, rate_hz: 10, n_beams: 16}`.\n",
-             _table(row for row in _rows(sc.SensorSpec, prefix="") if row[0] != "params")]
+             _table(_rows(sc.SensorSpec))]
     for name in SENSORS.names():
         cls = SENSORS.get(name)
         summary = (cls.__doc__ or "").strip().splitlines()[0] if cls.__doc__ else ""
