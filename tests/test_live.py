@@ -18,11 +18,12 @@ from conftest import SCENARIOS
 pytest.importorskip("foxglove", reason="the optional extra `live` (foxglove-sdk) is not installed")
 client = pytest.importorskip("websockets.sync.client", reason="the websockets client is not installed")
 
-RUN = ["run", str(SCENARIOS / "demo.yaml"), "--set", "duration_s=6"]
+RUN = ["run", str(SCENARIOS / "demo.yaml"), "--set", "duration_s=8"]
 
 
-def _listen(port, seconds=15.0):
-    """Advertised channels (id -> channel) and received message payloads by topic."""
+def _listen(port, proc, seconds=30.0):
+    """Advertised channels (id -> channel) and received message payloads by topic, until the
+    run ``proc`` has ended."""
     channels, received, subscribed = {}, {}, {}
     with client.connect(f"ws://127.0.0.1:{port}", subprotocols=["foxglove.sdk.v1", "foxglove.websocket.v1"]) as ws:
         deadline = time.monotonic() + seconds
@@ -30,6 +31,8 @@ def _listen(port, seconds=15.0):
             try:
                 message = ws.recv(timeout=1.0)
             except TimeoutError:
+                if proc.poll() is not None:
+                    break
                 continue
             except Exception:  # the server stops when the run ends
                 break
@@ -61,7 +64,10 @@ def test_a_websocket_client_receives_the_live_run(tmp_path):
     try:
         line = proc.stderr.readline()
         port = int(re.match(r"live: ws://127\.0\.0\.1:(\d+) ", line).group(1))
-        channels, received = _listen(port)
+        # connect once the run is going, as a user opening Foxglove would (the SDK can refuse a
+        # subscription to a channel created in the very moment of the handshake)
+        time.sleep(1.5)
+        channels, received = _listen(port, proc)
     finally:
         out, err = proc.communicate(timeout=120)
     assert proc.returncode == 0, err

@@ -4,17 +4,24 @@ A ``LiveMirror`` is handed to the Recorder, which passes it every channel it reg
 every message it writes (the same bytes as in the log, with the same simulation-time stamps).
 It republishes them through the Foxglove SDK's WebSocket server (``foxglove-sdk``, the optional
 extra ``live``) on localhost. Messages written once at t = 0 (/tf_static, /robot/model,
-/scene) are latched: a client that subscribes later gets the last one again, so Foxglove can
-be connected after the run started. The log is written exactly as without ``--live``.
+/scene) are latched: they are sent again after every new subscription and once per wall-clock
+second (a slow client's backlog may drop a message), so Foxglove can be connected after the
+run started. The log is written exactly as without ``--live``.
 """
 
 import queue
+import time
 
 from legbot.errors import UserError
 from legbot.recording import channels
 
 #: Topics whose last message is re-sent to every new subscriber.
 LATCHED = (channels.TF_STATIC.topic, channels.ROBOT_MODEL.topic, channels.SCENE.topic)
+#: Wall-clock seconds between two re-sends of the latched messages.
+RESEND_EVERY_S = 1.0
+#: Messages buffered per client before the oldest is dropped (the SDK's default is 1024, about
+#: 0.3 s of a run with every sensor on).
+BACKLOG = 20_000
 
 
 def _foxglove():
@@ -47,13 +54,15 @@ class LiveMirror:
         self._resend = queue.SimpleQueue()  # topics to re-send, queued by the server's thread
         try:
             self._server = foxglove.start_server(name="legbot", host=host, port=port, context=self._context,
-                                                 server_listener=_latch_listener(foxglove, self._resend))
+                                                 server_listener=_latch_listener(foxglove, self._resend),
+                                                 message_backlog_size=BACKLOG)
         except RuntimeError as exc:
             raise UserError(f"--live-port {port}: cannot serve on {host}:{port}: {exc}") from None
         self.host = host
         self.port = self._server.port
         self._channels = {}
         self._latched = {}
+        self._resent_at = time.monotonic()
 
     @property
     def url(self):
@@ -68,10 +77,14 @@ class LiveMirror:
 
     def message(self, topic, ns, data):
         """Publish one message (serialized bytes, log time ``ns``) on ``topic``."""
+        again = set()
         while not self._resend.empty():
-            again = self._resend.get()
-            if again in self._latched:
-                self._channels[again].log(self._latched[again][1], log_time=self._latched[again][0])
+            again.add(self._resend.get())
+        if time.monotonic() - self._resent_at > RESEND_EVERY_S:
+            again.update(LATCHED)
+            self._resent_at = time.monotonic()
+        for latched in again & set(self._latched):
+            self._channels[latched].log(self._latched[latched][1], log_time=self._latched[latched][0])
         if topic in LATCHED:
             self._latched[topic] = (ns, data)
         self._channels[topic].log(data, log_time=ns)
