@@ -21,7 +21,7 @@ from legbot.robots import load_robot
 from legbot.sensors.base import SENSORS, Mount
 from legbot.sim import termination as ends
 from legbot.sim.build import base_state, build_world
-from legbot.sim.tf_tree import FrameTree
+from legbot.sim.tf_tree import RobotFrames
 
 
 @dataclasses.dataclass
@@ -200,7 +200,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
     latest = {}
     recorder.scene(0.0, _scene_obstacles(scenario), {"position": list(scenario.goal.position),
                                                      "tolerance_m": scenario.goal.tolerance_m})
-    frames = FrameTree(world, scenario.sensors)
+    frames = RobotFrames(world, scenario.sensors)
     recorder.static_transforms(0.0, frames.static())
     recorder.robot_model(0.0, robot_model(world.card.urdf_path)[0])
     recorder.json(channels.RUN_STATUS.topic, 0.0, {"status": "running", "reason": ""})

@@ -19,7 +19,7 @@ def _relative(parent_pose, child_pose):
     return p.multiplyTransforms(inverse[0], inverse[1], child_pose[0], child_pose[1])
 
 
-class FrameTree:
+class RobotFrames:
     """Which transforms a run publishes: ``static()`` once, ``moving()`` at every /tf sample.
 
     ``world``: a legbot.sim.world.World; ``sensors``: the scenario's SensorSpecs (their
