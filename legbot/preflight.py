@@ -1,14 +1,17 @@
 """What `legbot run` would refuse, found before any world is built (no PyBullet).
 
 `legbot validate` and `legbot run` both call ``check_runnable`` after loading a scenario, so
-they print the same one-line errors. It checks, in order: the robot card and its URDF load;
-every sensor mounts on a link of the robot and its name is not a link name (it becomes a
-frame in /tf_static); each sensor type's own ``check`` (e.g. the contact links it senses);
-the controller class's ``check`` (the sensor kinds it needs, then whatever its constructor
-refuses for this robot and these parameters: legs, reach, links).
+they print the same one-line errors. It checks, in order: the robot card and its URDF load and
+the mesh files the URDF names exist; every sensor mounts on a link of the robot and its name
+is not a link name (it becomes a frame in /tf_static); each sensor type's own ``check`` (e.g.
+the contact links it senses); the controller class's ``check`` (the sensor kinds it needs, then
+whatever its constructor refuses for this robot and these parameters: legs, reach, links).
+New sensor types and controllers plug in by overriding ``check`` (or just by raising
+UserError in a constructor that does not call PyBullet).
 """
 
 import math
+import pathlib
 import xml.etree.ElementTree as ET
 
 from legbot.errors import UserError
@@ -22,13 +25,30 @@ PIXELS_PER_WALL_S = 1.6e6
 SLOW_WALL_S_PER_SIM_S = 0.5
 
 
-def robot_links(urdf_path):
-    """Every link name of the URDF at ``urdf_path``, plus the alias "base" of the root link."""
+def _urdf(urdf_path):
     try:
-        root = ET.parse(urdf_path).getroot()
+        return ET.parse(urdf_path).getroot()
     except (OSError, ET.ParseError) as exc:
         raise UserError(f"{urdf_path}: cannot read the URDF: {exc}") from None
+
+
+def robot_links(urdf_path):
+    """Every link name of the URDF at ``urdf_path``, plus the alias "base" of the root link."""
+    root = _urdf(urdf_path)
     return ["base"] + [link.get("name") for link in root.iter("link") if link.get("name") != "base"]
+
+
+def missing_meshes(urdf_path):
+    """Problem lines for mesh files the URDF names (relative or file://) that do not exist."""
+    urdf_path = pathlib.Path(urdf_path)
+    problems = []
+    for mesh in _urdf(urdf_path).iter("mesh"):
+        name = mesh.get("filename", "")
+        if "://" in name.removeprefix("file://"):
+            continue  # package:// and other URIs are resolved by PyBullet's search path
+        if not (urdf_path.parent / name.removeprefix("file://")).is_file():
+            problems.append(f"{urdf_path}: mesh filename {name!r}: file not found")
+    return problems
 
 
 def _sensor_problems(scenario, links):
@@ -55,7 +75,7 @@ def check_runnable(scenario):
 
     card = load_robot(scenario.robot.name)
     links = robot_links(card.urdf_path)
-    problems = _sensor_problems(scenario, links)
+    problems = missing_meshes(card.urdf_path) + _sensor_problems(scenario, links)
     problems += CONTROLLERS.get(scenario.controller.name).check(scenario, card)
     if problems:
         raise UserError(problems)

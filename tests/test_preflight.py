@@ -7,7 +7,7 @@ import sys
 import pytest
 
 from legbot.errors import UserError
-from legbot.preflight import check_runnable, cost_line, sensor_cost
+from legbot.preflight import check_runnable, cost_line, missing_meshes, sensor_cost
 from legbot.scenario import default_rate, load_scenario
 
 from conftest import SCENARIOS
@@ -84,3 +84,12 @@ def test_cost_estimate_only_for_slow_sensors():
     code, out, err = legbot("validate", str(DEMO), "--set", "sensors.7.rate_hz=60",
                             "--set", "sensors.7.horizontal_resolution_deg=0.2")
     assert code == 0 and out.strip().endswith("ok") and err.strip() == line
+
+
+def test_mesh_files_the_urdf_names_must_exist(tmp_path):
+    (tmp_path / "leg.stl").write_bytes(b"solid x\nendsolid x\n")
+    urdf = tmp_path / "r.urdf"
+    urdf.write_text('<robot name="r"><link name="a"><visual><geometry><mesh filename="leg.stl"/></geometry>'
+                    '</visual><collision><geometry><mesh filename="file://gone.obj"/></geometry></collision>'
+                    '</link></robot>')
+    assert missing_meshes(urdf) == [f"{urdf}: mesh filename 'file://gone.obj': file not found"]
