@@ -204,11 +204,12 @@ def _png_name(run, several):
 
 def _run_section(run, title, png, paper_line):
     a = run.run
+    path = (f"{a.path_length_m:.2f} m (through gait-cycle means; {a.path_length_raw_m:.2f} m with the sway)"
+            if a.path_length_basis == "gait_cycle_mean" else f"{a.path_length_m:.2f} m")
     return f"""### {title}: `{pathlib.Path(run.log).name}`
 
 Scenario {a.scenario} (seed {a.seed}); {a.status}{': ' + a.reason if a.reason else ''}; {a.duration_s:.1f} s,
-path {a.path_length_m:.2f} m (through gait-cycle means; {a.path_length_raw_m:.2f} m with the sway)\
-{'' if run.finished else '; the controller did not log "finished"'}.
+path {path}{'' if run.finished else '; the controller did not log "finished"'}.
 {paper_line}Ours: {run.sequence or '(no actions)'}, \
 {cycles_text([g.executed_cycles for g in run.groups], run.executed_cycles)} cycles executed.
 
