@@ -40,23 +40,28 @@ class RobotFrames:
                          p.getQuaternionFromEuler([math.radians(a) for a in s.rpy_deg]))
                         for s in sensors]
 
-    def _edges(self, edges):
-        poses = {}
-        result = []
-        for parent, child in edges:
-            for link in (parent, child):
-                if link not in poses:
-                    poses[link] = self.world.link_pose(link)
-            xyz, quat = _relative(poses[parent], poses[child])
-            result.append((parent, child, tuple(xyz), tuple(quat)))
-        return result
+    def _poses(self, links):
+        """Link name -> world (xyz, quaternion) of ``links``, from one p.getLinkStates call (the
+        base, which PyBullet reports by its centre of mass, through World.link_pose)."""
+        world = self.world
+        indices = sorted({world.links[name] for name in links} - {-1})
+        states = p.getLinkStates(world.robot_id, indices, computeForwardKinematics=True,
+                                 physicsClientId=world.client) if indices else []
+        by_index = {index: (state[4], state[5]) for index, state in zip(indices, states)}
+        by_index[-1] = world.link_pose(self.base)
+        return {name: by_index[world.links[name]] for name in links}
+
+    def _edges(self, edges, poses):
+        return [(parent, child, *(tuple(v) for v in _relative(poses[parent], poses[child])))
+                for parent, child in edges]
 
     def static(self):
         """(parent, child, xyz m, quaternion xyzw) of fixed joints and sensor mounts."""
-        mounts = [(link, name, xyz, quat) for link, name, xyz, quat in self.sensors]
-        return self._edges(self.fixed_joints) + mounts
+        poses = self._poses({link for edge in self.fixed_joints for link in edge})
+        return self._edges(self.fixed_joints, poses) + list(self.sensors)
 
     def moving(self):
         """(parent, child, xyz m, quaternion xyzw) of the body in the world and every moving joint."""
-        position, orientation = self.world.link_pose(self.base)
-        return [(WORLD_FRAME, self.base, tuple(position), tuple(orientation))] + self._edges(self.moving_joints)
+        poses = self._poses({self.base} | {link for edge in self.moving_joints for link in edge})
+        body = (WORLD_FRAME, self.base, tuple(poses[self.base][0]), tuple(poses[self.base][1]))
+        return [body] + self._edges(self.moving_joints, poses)
