@@ -105,6 +105,13 @@ def test_estimation_scores_sensor_and_box_estimates_against_the_scene(tmp_path):
     assert q["center_m"]["mean_error_m"] == pytest.approx(0.02) and q["size_x_m"]["worst_error_m"] == pytest.approx(0.05)
 
 
+def test_a_box_estimated_turned_by_90_degrees_compares_along_its_own_axes():
+    turned = {"center": [1.0, 0.03], "size": [0.62, 0.21, 0.1], "yaw": math.pi / 2}
+    found = estimation.errors(turned, [BOX])
+    assert found["size_x_m"][0] == pytest.approx(0.02) and found["size_y_m"][0] == pytest.approx(0.01)
+    assert found["center_m"][0] == pytest.approx(0.03) and found["size_z_m"][0] == pytest.approx(0.0)
+
+
 def test_plot_marks_decisions_and_draws_obstacles_in_their_colours(tmp_path):
     path = tmp_path / "crawl.mcap"
     write_crawl(path)

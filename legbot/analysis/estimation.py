@@ -10,10 +10,11 @@ estimates"), in one of two forms:
   ``height_m`` (top above the ground), ``depth_m`` (along the heading); ``lateral_m`` (the
   obstacle's offset to the left of the heading, default 0). Its obstacle is the first one the
   horizontal ray from origin + lateral (left normal) along the heading enters.
-- a box in the world (a LiDAR segmentation): ``center`` [x, y, z] m and ``size`` [sx, sy, sz]
-  m (full extents in the box's own axes), ``yaw`` rad; its obstacle is the one with the
-  nearest centre, and the errors are ``center_m`` (distance), ``size_x_m``, ``size_y_m`` and
-  ``size_z_m``.
+- a box in the world (a LiDAR segmentation): ``center`` [x, y] or [x, y, z] m and ``size``
+  [sx, sy, sz] m (full extents, sx along ``yaw`` rad); its obstacle is the one with the
+  nearest centre (in xy), and the errors are ``center_m`` (distance, in xy when the centre has
+  no z), ``size_x_m``, ``size_y_m`` and ``size_z_m``, the true x and y extents taken along the
+  estimate's axes (a box estimated turned by 90 deg compares its x with the true y).
 
 Null quantities are not scored. True sizes come from /scene: a box's footprint is its rotated
 rectangle; an ellipsoid or cylinder is scored by its bounding box (an approximation).
@@ -78,21 +79,28 @@ def _ray_match(estimate, obstacles):
     return obstacle, truth
 
 
+def _box_errors(estimate, obstacles):
+    """Errors of a box-form estimate against the obstacle with the nearest centre in xy."""
+    centre = np.asarray(estimate["center"], dtype=float)
+    if not obstacles:
+        return None
+    obstacle = min(obstacles, key=lambda o: float(np.linalg.norm(np.asarray(o["position"][:2]) - centre[:2])))
+    offset = np.asarray(obstacle["position"][:len(centre)], dtype=float) - centre
+    sx, sy, sz = (float(v) for v in obstacle["size"])
+    turned = abs(math.cos(float(estimate.get("yaw") or 0.0) - obstacle.get("yaw", 0.0))) < math.sqrt(0.5)
+    truth = (sy, sx, sz) if turned else (sx, sy, sz)
+    found = {"center_m": (float(np.linalg.norm(offset)), None)}
+    for key, est, true in zip(BOX_QUANTITIES[1:], estimate.get("size") or (), truth):
+        if est is not None:
+            found[key] = (float(est) - true, None)
+    return found
+
+
 def errors(estimate, obstacles):
     """(quantity -> (estimated - true, true distance m or None)) for one estimate, or None when
     it matches no obstacle."""
     if "center" in estimate:
-        centre = np.asarray(estimate["center"], dtype=float)
-        obstacle = min(obstacles, key=lambda o: float(np.linalg.norm(np.asarray(o["position"]) - centre)),
-                       default=None)
-        if obstacle is None:
-            return None
-        size = estimate.get("size") or (None, None, None)
-        found = {"center_m": (float(np.linalg.norm(np.asarray(obstacle["position"]) - centre)), None)}
-        for key, est, true in zip(BOX_QUANTITIES[1:], size, obstacle["size"]):
-            if est is not None:
-                found[key] = (float(est) - float(true), None)
-        return found
+        return _box_errors(estimate, obstacles)
     match = _ray_match(estimate, obstacles)
     if match is None:
         return None
