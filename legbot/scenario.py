@@ -80,9 +80,11 @@ class SensorSpec:
     xyz: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount offset in the link frame", unit="m")
     rpy_deg: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount rotation roll, pitch, yaw",
                                                 unit="deg")
-    rate_hz: float = field(60.0, doc="sampling rate; the physics rate must be a whole multiple of it",
-                           unit="Hz", gt=0)
-    params: object = None
+    rate_hz: float | None = field(None, doc="sampling rate; the physics rate must be a whole multiple of it. "
+                                            "Default: the real device's rate (see each type below), lowered "
+                                            "to the nearest rate that divides the physics rate", unit="Hz", gt=0,
+                                  shown_default="the device's")
+    params: object = dataclasses.field(default=None, metadata={"doc": "the type's fields (set by the loader)"})
 
 
 SENSOR_COMMON_KEYS = tuple(f.name for f in dataclasses.fields(SensorSpec) if f.name != "params")
@@ -132,8 +134,9 @@ class Scenario:
     name: str = field(doc="scenario name, used in the log file name")
     robot: Robot = field(doc="which robot and where it starts")
     goal: Goal = field(doc="where the robot should end")
-    controller: ControllerSpec | None = field(None, doc="which method drives the robot (required)")
-    seed: int = field(0, doc="seed of every random draw (noise, generated terrain)", min=0)
+    controller: ControllerSpec | None = field(None, doc="which method drives the robot", required=True)
+    seed: int = field(0, doc="seed of every random draw: sensor noise and the generated obstacle field "
+                             "(see \"The seed\" below)", min=0)
     duration_s: float = field(60.0, doc="time limit (status timeout when reached)", unit="s", gt=0)
     description: str = field("", doc="free text")
     physics: Physics = field(doc="physics settings", factory=Physics)
@@ -200,7 +203,13 @@ def _rate_check(problems, path, rate_hz, timestep_s):
                            f"(e.g. {examples}), found {rate_hz:g}")
 
 
-def _build_sensors(raw, problems):
+def default_rate(device_rate_hz, timestep_s):
+    """The highest rate (Hz) at or below ``device_rate_hz`` that divides the physics rate."""
+    physics_hz = 1.0 / timestep_s
+    return physics_hz / math.ceil(physics_hz / device_rate_hz - 1e-9)
+
+
+def _build_sensors(raw, problems, timestep_s):
     from legbot.sensors.base import SENSORS  # registry filled by importing legbot.sensors
     import legbot.sensors  # noqa: F401
 
@@ -228,9 +237,10 @@ def _build_sensors(raw, problems):
         if spec.name in names:
             problems.add(path + ("name",), f"sensor name {spec.name!r} is used twice")
         names.add(spec.name)
-        params_cls = SENSORS.get(sensor_type).Params
-        params = config.build(params_cls, rest, path, problems)
-        specs.append(dataclasses.replace(spec, params=params))
+        sensor_cls = SENSORS.get(sensor_type)
+        params = config.build(sensor_cls.Params, rest, path, problems)
+        rate = spec.rate_hz if spec.rate_hz is not None else default_rate(sensor_cls.device_rate_hz, timestep_s)
+        specs.append(dataclasses.replace(spec, params=params, rate_hz=rate))
     return tuple(specs)
 
 
@@ -287,7 +297,9 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None):
     sensors_raw = raw.pop("sensors", None)
     controller_raw = raw.pop("controller", None)
     scenario = config.build(Scenario, raw, (), problems)
-    sensors = _build_sensors(sensors_raw, problems)
+    physics = scenario.physics if scenario is not None else None
+    dt = physics.timestep_s if physics is not None and (physics.timestep_s or 0) > 0 else Physics().timestep_s
+    sensors = _build_sensors(sensors_raw, problems, dt)
     if controller_raw is None:
         problems.add(("controller",), "required field missing; expected a mapping with name and params")
         controller = None

@@ -33,7 +33,14 @@ class Channel:
 
 
 TF = Channel("/tf", "foxglove.FrameTransforms", PROTOBUF,
-             "Robot link frames as parent -> child transforms (m, quaternion x y z w).")
+             "Moving frames: world -> base link (the body pose) and parent link -> child link of "
+             "every moving joint (m, quaternion x y z w).")
+TF_STATIC = Channel("/tf_static", "foxglove.FrameTransforms", PROTOBUF,
+                    "Fixed frames, once at t = 0: parent -> child link of every fixed joint and "
+                    "mount link -> sensor name of every sensor.")
+ROBOT_MODEL = Channel("/robot/model", "foxglove.SceneUpdate", PROTOBUF,
+                      "The robot's URDF visuals at t = 0, one frame-locked entity per link "
+                      "(id link/<link>, frame_id = link), drawn where /tf puts the link.")
 POSE = Channel("/robot/pose", "foxglove.PoseInFrame", PROTOBUF,
                "Body (base link) pose in frame \"world\"; the trajectory `legbot analyze` uses.")
 SCENE = Channel("/scene", "foxglove.SceneUpdate", PROTOBUF,
@@ -56,13 +63,16 @@ DECISIONS = Channel("/controller/decisions", "legbot.Decision", JSON,
                     "Decision events of the method (kind plus method-specific fields).")
 STATE = Channel("/controller/state", "legbot.ControllerState", JSON,
                 "Small controller state of each control step (phase, step index, ...).")
+ESTIMATES = Channel("/perception/obstacle_estimates", "legbot.ObstacleEstimate", JSON,
+                    "Obstacles as the method estimated them (Command.estimates): seen from a sensor "
+                    "(origin, heading, width/height/depth/distance) or a world box (center, size, yaw).")
 CONTACTS = Channel("/contacts", "legbot.ContactEvent", JSON,
                    "Robot-obstacle contact begin/end events: t, robot link, obstacle index.")
 RUN_STATUS = Channel("/run/status", "legbot.RunStatus", JSON,
                      "\"running\" at the start; the final status, reason and pose at the end.")
 
-ALL = (TF, POSE, SCENE, LOG, SENSOR_VALUES, SENSOR_IMAGE, SENSOR_DEPTH, SENSOR_POINTS,
-       COMMANDS, DECISIONS, STATE, CONTACTS, RUN_STATUS)
+ALL = (TF, TF_STATIC, ROBOT_MODEL, POSE, SCENE, LOG, SENSOR_VALUES, SENSOR_IMAGE, SENSOR_DEPTH, SENSOR_POINTS,
+       COMMANDS, DECISIONS, STATE, ESTIMATES, CONTACTS, RUN_STATUS)
 
 
 def _object_schema(title, properties, required=()):
@@ -90,6 +100,20 @@ JSON_SCHEMAS = {
         "kind": {"type": "string", "description": "what was decided (gait switch, action, ...)"},
     }, required=("kind",)),
     STATE.topic: _object_schema(STATE.schema, {}),
+    ESTIMATES.topic: _object_schema(ESTIMATES.schema, {
+        "t": {"type": "number", "description": "simulation time of the data estimated from (s)"},
+        "source": {"type": "string", "description": "sensor the estimate comes from"},
+        "origin": {**_VECTOR3, "description": "sensor position in world (m), sensor form"},
+        "heading": {**_NUMBER, "description": "world yaw of the viewing direction (rad), sensor form"},
+        "lateral_m": {**_NUMBER, "description": "obstacle offset left of the heading (m)"},
+        "width_m": {**_NUMBER, "description": "extent across the heading (m)"},
+        "height_m": {**_NUMBER, "description": "top above the ground (m)"},
+        "depth_m": {**_NUMBER, "description": "extent along the heading (m)"},
+        "distance_m": {**_NUMBER, "description": "origin to the near face along the heading (m)"},
+        "center": {**_VECTOR3, "description": "box centre in world (m), box form"},
+        "size": {**_VECTOR3, "description": "box full extents in its own axes (m), box form"},
+        "yaw": {**_NUMBER, "description": "box yaw in world (rad), box form"},
+    }, required=("t", "source")),
     CONTACTS.topic: _object_schema(CONTACTS.schema, {
         "t": {"type": "number", "description": "simulation time (s)"},
         "event": {"enum": ["begin", "end"]},

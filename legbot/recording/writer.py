@@ -57,10 +57,12 @@ class Recorder:
     git_commit, plus any library versions (see ``library_versions``). ``attachments``:
     (name, bytes, media type) tuples, e.g. the robot's URDF. ``chunk_size``: uncompressed bytes
     per chunk; smaller chunks lose less when the writer is killed. ``jpeg_quality``: 1-100, of
-    camera images.
+    camera images. ``mirror``: an object with ``channel(topic, message_encoding, schema_name,
+    schema_encoding, schema_data)`` and ``message(topic, ns, data)`` that gets every channel
+    and message as well (legbot.recording.live.LiveMirror for `legbot run --live`).
     """
 
-    def __init__(self, path, metadata, attachments=(), chunk_size=64 * 1024, jpeg_quality=90):
+    def __init__(self, path, metadata, attachments=(), chunk_size=64 * 1024, jpeg_quality=90, mirror=None):
         missing = [key for key in REQUIRED_METADATA if key not in metadata]
         if missing:
             raise ValueError(f"recording metadata lacks {', '.join(missing)}")
@@ -80,6 +82,7 @@ class Recorder:
         self._schemas = {}
         self._channels = {}
         self._jpeg_quality = jpeg_quality
+        self._mirror = mirror
         self._closed = False
 
     def _channel(self, topic, encoding, schema_name, schema_encoding, schema_data):
@@ -90,7 +93,14 @@ class Recorder:
             self._schemas[key] = schema_id
         channel_id = self._writer.register_channel(topic, encoding, schema_id)
         self._channels[topic] = channel_id
+        if self._mirror is not None:
+            self._mirror.channel(topic, encoding, schema_name, schema_encoding, schema_data)
         return channel_id
+
+    def _add(self, topic, channel_id, ns, data):
+        self._writer.add_message(channel_id, ns, data, ns)
+        if self._mirror is not None:
+            self._mirror.message(topic, ns, data)
 
     def _write_proto(self, topic, ns, message):
         channel_id = self._channels.get(topic)
@@ -99,21 +109,22 @@ class Recorder:
             channel_id = self._channel(
                 topic, channels.PROTOBUF, descriptor.full_name, "protobuf",
                 build_file_descriptor_set(type(message)).SerializeToString())
-        self._writer.add_message(channel_id, ns, message.SerializeToString(), ns)
+        self._add(topic, channel_id, ns, message.SerializeToString())
 
     def _write_json(self, topic, ns, payload, schema):
         channel_id = self._channels.get(topic)
         if channel_id is None:
             channel_id = self._channel(topic, channels.JSON, schema["title"], "jsonschema",
                                        json.dumps(schema, sort_keys=True).encode())
-        self._writer.add_message(channel_id, ns, _dumps(payload), ns)
+        self._add(topic, channel_id, ns, _dumps(payload))
 
     def reading(self, reading):
         """Record a legbot.readings.Reading: values on /sensors/<name> (when not empty),
         image on /sensors/<name>/image, depth on .../depth, points on .../points; the frame id
-        of image, depth and points is the sensor name."""
+        of image, depth and points is ``reading.frame_id``, by default the sensor name."""
         ns = _ns(reading.t)
         name = reading.sensor
+        frame = reading.frame_id or name
         if reading.values:
             topic = channels.SENSOR_VALUES.topic_for(name)
             schema = None if topic in self._channels else channels.sensor_schema(reading.kind,
@@ -121,14 +132,14 @@ class Recorder:
             self._write_json(topic, ns, reading.values, schema)
         if reading.image is not None:
             self._write_proto(channels.SENSOR_IMAGE.topic_for(name), ns,
-                              messages.compressed_image(ns, name, reading.image,
+                              messages.compressed_image(ns, frame, reading.image,
                                                          self._jpeg_quality))
         if reading.depth is not None:
             self._write_proto(channels.SENSOR_DEPTH.topic_for(name), ns,
-                              messages.depth_image(ns, name, reading.depth))
+                              messages.depth_image(ns, frame, reading.depth))
         if reading.points is not None:
             self._write_proto(channels.SENSOR_POINTS.topic_for(name), ns,
-                              messages.point_cloud(ns, name, reading.points))
+                              messages.point_cloud(ns, frame, reading.points))
 
     def pose(self, t, position, quaternion_xyzw):
         """Record the body pose in the world frame (m; quaternion x, y, z, w) on /robot/pose."""
@@ -140,6 +151,16 @@ class Recorder:
         """Record (parent_frame, child_frame, xyz m, quaternion xyzw) tuples on /tf."""
         ns = _ns(t)
         self._write_proto(channels.TF.topic, ns, messages.frame_transforms(ns, transforms))
+
+    def static_transforms(self, t, transforms):
+        """Record the fixed (parent, child, xyz m, quaternion xyzw) transforms on /tf_static."""
+        ns = _ns(t)
+        self._write_proto(channels.TF_STATIC.topic, ns, messages.frame_transforms(ns, transforms))
+
+    def robot_model(self, t, update):
+        """Record the robot's link geometry (a SceneUpdate, see legbot.recording.robot_model)
+        on /robot/model."""
+        self._write_proto(channels.ROBOT_MODEL.topic, _ns(t), update)
 
     def scene(self, t, obstacles, goal):
         """Record obstacles and goal on /scene (see legbot.recording.messages.scene_update)."""

@@ -11,15 +11,17 @@ import numpy as np
 import pybullet as p
 
 import legbot
-from legbot.errors import UserError
 from legbot.methods.base import CONTROLLERS, ControlContext
+from legbot.preflight import check_runnable
 from legbot.recording import channels
 from legbot.recording.provenance import git_commit, library_versions
+from legbot.recording.robot_model import robot_model
 from legbot.recording.writer import Recorder
 from legbot.robots import load_robot
 from legbot.sensors.base import SENSORS, Mount
 from legbot.sim import termination as ends
 from legbot.sim.build import base_state, build_world
+from legbot.sim.tf_tree import RobotFrames
 
 
 @dataclasses.dataclass
@@ -46,9 +48,6 @@ def every_n_steps(rate_hz, timestep_s):
 def _make_sensors(scenario, world):
     sensors = []
     for i, spec in enumerate(scenario.sensors):
-        if spec.link not in world.links:
-            raise UserError(f"{scenario.source}: sensors.{i}.link: robot {world.card.name!r} has no link "
-                            f"{spec.link!r}; expected one of {', '.join(sorted(world.links))}")
         mount = Mount(spec.link, tuple(spec.xyz), tuple(math.radians(a) for a in spec.rpy_deg))
         rng = np.random.default_rng([scenario.seed, i])
         sensor = SENSORS.get(spec.type)(spec.name, spec.params, mount, world, rng)
@@ -58,17 +57,7 @@ def _make_sensors(scenario, world):
 
 def _make_controller(scenario, card):
     spec = scenario.controller
-    cls = CONTROLLERS.get(spec.name)
-    kinds = {s.type for s in scenario.sensors}
-    missing = [k for k in cls.required_sensors if k not in kinds]
-    if missing:
-        raise UserError(f"{scenario.source}: sensors: controller {spec.name!r} needs sensors of type "
-                        f"{', '.join(missing)}; add them to the sensors list")
-    start = scenario.robot.start
-    context = ControlContext(start_xy=(start.x, start.y), start_yaw=math.radians(start.yaw_deg),
-                             goal_xy=tuple(scenario.goal.position), goal_tolerance_m=scenario.goal.tolerance_m,
-                             control_dt=1.0 / spec.rate_hz, seed=scenario.seed)
-    return cls(spec.params, card, context)
+    return CONTROLLERS.get(spec.name)(spec.params, card, ControlContext.of(scenario))
 
 
 def _metadata(scenario):
@@ -85,7 +74,8 @@ def _metadata(scenario):
 
 def _scene_obstacles(scenario):
     return [{"type": o.type, "position": [o.position[0], o.position[1], o.center_z],
-             "yaw": math.radians(o.yaw_deg), "size": list(o.size)} for o in scenario.obstacles]
+             "yaw": math.radians(o.yaw_deg), "size": list(o.size), "color": list(o.color)}
+            for o in scenario.obstacles]
 
 
 class _Actuators:
@@ -135,28 +125,22 @@ class _ContactTracker:
         return events
 
 
-def _link_transforms(world):
-    """(parent, child, xyz, quat) of every robot link frame in the world frame."""
-    result = []
-    for name in world.links:
-        position, orientation = world.link_pose(name)
-        result.append(("world", name, tuple(position), tuple(orientation)))
-    return result
-
-
 def default_log_path(scenario, logs_dir="logs"):
     """logs/<scenario>-<seed>-<YYYYmmdd-HHMMSS>.mcap."""
     stamp = time.strftime("%Y%m%d-%H%M%S")
     return pathlib.Path(logs_dir) / f"{scenario.name}-{scenario.seed}-{stamp}.mcap"
 
 
-def run_scenario(scenario, log_path=None, progress=None, extra_metadata=None):
+def run_scenario(scenario, log_path=None, progress=None, extra_metadata=None, mirror=None):
     """Run ``scenario`` headless and record it; returns a RunResult.
 
-    ``progress(t, duration_s, wall_s)`` is called about once per simulated second. Ctrl-C (or
+    ``progress(t, duration_s, wall_s, position)`` is called about once per simulated second
+    (``position``: the body's world position, m). Ctrl-C (or
     SIGTERM) ends the run with status ``interrupted`` and a complete log. ``extra_metadata``
     (str -> str) is added to the log's metadata (a sweep stores its overrides there).
+    ``mirror`` gets every channel and message too (see Recorder; `legbot run --live`).
     """
+    check_runnable(scenario)
     card = load_robot(scenario.robot.name)
     log_path = pathlib.Path(log_path) if log_path else default_log_path(scenario)
     log_path.parent.mkdir(parents=True, exist_ok=True)
@@ -167,7 +151,7 @@ def run_scenario(scenario, log_path=None, progress=None, extra_metadata=None):
         attachments = [(card.urdf_path.name, card.urdf_path.read_bytes(), "application/xml")]
         metadata = {**_metadata(scenario), **(extra_metadata or {})}
         recorder = Recorder(log_path, metadata, attachments, chunk_size=scenario.recording.chunk_size_bytes,
-                            jpeg_quality=scenario.recording.jpeg_quality)
+                            jpeg_quality=scenario.recording.jpeg_quality, mirror=mirror)
         started = time.perf_counter()
         try:
             status, reason, t = _step_loop(scenario, world, sensors, controller, recorder, progress, started)
@@ -216,6 +200,9 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
     latest = {}
     recorder.scene(0.0, _scene_obstacles(scenario), {"position": list(scenario.goal.position),
                                                      "tolerance_m": scenario.goal.tolerance_m})
+    frames = RobotFrames(world, scenario.sensors)
+    recorder.static_transforms(0.0, frames.static())
+    recorder.robot_model(0.0, robot_model(world.card.urdf_path)[0])
     recorder.json(channels.RUN_STATUS.topic, 0.0, {"status": "running", "reason": ""})
     recorder.log(0.0, "info", f"run {scenario.name} seed {scenario.seed} started")
     status, reason, t = "timeout", f"time limit {scenario.duration_s:g} s reached", 0.0
@@ -235,7 +222,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                 if step % pose_every == 0:
                     recorder.pose(t, tuple(position), tuple(orientation))
                 if step % tf_every == 0:
-                    recorder.transforms(t, _link_transforms(world))
+                    recorder.transforms(t, frames.moving())
                 if step % control_every == 0:
                     command = controller.step(t, latest)
                     actuators.apply(command.joint_positions)
@@ -246,6 +233,8 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                         recorder.json(channels.STATE.topic, t, command.state)
                     for derived in command.perception:
                         recorder.reading(derived)
+                    for estimate in command.estimates:
+                        recorder.json(channels.ESTIMATES.topic, t, estimate)
                     for event in contacts.events(t):
                         recorder.json(channels.CONTACTS.topic, t, event)
                     ending = _ending(term, scenario.goal, command, position, roll, pitch, standing, stuck, t)
@@ -253,7 +242,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                         status, reason = ending
                         break
                 if progress and step % progress_every == 0:
-                    progress(t, scenario.duration_s, time.perf_counter() - started)
+                    progress(t, scenario.duration_s, time.perf_counter() - started, position)
                 if step < n_steps:
                     p.stepSimulation(physicsClientId=world.client)
         except Exception as exc:
