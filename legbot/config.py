@@ -8,6 +8,7 @@ at the first one.
 
 import dataclasses
 import difflib
+import math
 import types
 import typing
 
@@ -56,13 +57,16 @@ def type_name(tp):
 
 
 def _describe(value):
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) >= 10**18:
+        return f"an integer of {len(str(abs(value)))} digits"
     if isinstance(value, dict):
         return "a mapping"
     if isinstance(value, list):
         return f"a list of {len(value)}"
     if value is None:
         return "null"
-    return f"{value!r}"
+    text = repr(value)
+    return text if len(text) <= 80 else f"{text[:77]}..."
 
 
 def convert(tp, value, path, problems):
@@ -96,10 +100,16 @@ def convert(tp, value, path, problems):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             problems.add(path, f"expected a number, found {_describe(value)}")
             return None
+        if abs(value) > 1e300 or (isinstance(value, float) and not math.isfinite(value)):  # .nan, .inf, 10**400
+            problems.add(path, f"expected a finite number, found {_describe(value)}")
+            return None
         return float(value)
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
             problems.add(path, f"expected an integer, found {_describe(value)}")
+            return None
+        if not -2**63 <= value < 2**63:
+            problems.add(path, f"expected an integer that fits in 64 bits, found {_describe(value)}")
             return None
         return value
     if tp is bool:

@@ -14,7 +14,7 @@ from legbot import config
 from legbot.config import field
 from legbot.errors import UserError
 from legbot.terrain.obstacle_field import ObstacleField, generate as generate_obstacle_field
-from legbot.yamlio import Sourced, deep_merge, load_yaml, set_path
+from legbot.yamlio import Sourced, deep_merge, load_yaml, parse_value, set_path
 
 OBSTACLE_TYPES = ("box", "ellipsoid", "cylinder")
 TERRAIN_TYPES = ("flat",)
@@ -181,11 +181,7 @@ def parse_override(text):
     if "=" not in text:
         raise UserError(f"--set {text}: expected dotted.path=value")
     key, raw = text.split("=", 1)
-    try:
-        value = yaml.safe_load(raw)
-    except yaml.YAMLError:
-        raise UserError(f"--set {text}: the value is not valid YAML") from None
-    return key.strip(), value
+    return key.strip(), parse_value(raw, f"--set {text}")
 
 
 def _rate_check(problems, path, rate_hz, timestep_s):

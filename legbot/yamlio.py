@@ -1,4 +1,9 @@
-"""YAML reading that remembers where each value came from, for file:line error messages."""
+"""YAML reading that remembers where each value came from, for file:line error messages.
+
+Hostile input is refused before it is built: a file larger than ``MAX_FILE_BYTES``, nesting
+deeper than ``MAX_DEPTH`` and anchors/aliases whose expansion passes ``MAX_NODES`` nodes (the
+"billion laughs" shape) are each one UserError, found in a single pass over the parser's events.
+"""
 
 import copy
 import pathlib
@@ -6,6 +11,12 @@ import pathlib
 import yaml
 
 from legbot.errors import UserError
+
+MAX_FILE_BYTES = 4 * 1024 * 1024  # a scenario or sweep file; the shipped ones are < 3 kB
+MAX_DEPTH = 64  # nested mappings/lists; the scenario schema needs 5
+MAX_NODES = 100_000  # scalars + collections after every alias is expanded
+
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 class Sourced:
@@ -25,43 +36,144 @@ class Sourced:
         return self.lines.get((), None)
 
 
-def _from_node(node, filename, path, lines):
-    lines[path] = f"{filename}:{node.start_mark.line + 1}"
-    if isinstance(node, yaml.MappingNode):
-        result = {}
-        for key_node, value_node in node.value:
-            key = key_node.value
-            if key in result:
-                raise UserError(f"{filename}:{key_node.start_mark.line + 1}: {'.'.join(map(str, path + (key,)))}: "
-                                f"duplicate key {key!r}")
-            result[key] = _from_node(value_node, filename, path + (key,), lines)
-        return result
-    if isinstance(node, yaml.SequenceNode):
-        return [_from_node(v, filename, path + (i,), lines) for i, v in enumerate(node.value)]
-    return yaml.safe_load(yaml.serialize(node))
+def _at(where, mark, numbered):
+    """'file:line' (or just ``where`` for a one-line --set value)."""
+    return f"{where}:{mark.line + 1}" if numbered and mark is not None else where
+
+
+def _syntax_error(exc, where, numbered):
+    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+    at = _at(where, mark, numbered)
+    problem = getattr(exc, "problem", None) or getattr(exc, "reason", None) or str(exc).splitlines()[0]
+    return UserError(f"{at}: YAML syntax error: {problem}")
+
+
+def check_bounds(text, where, numbered=True):
+    """Refuse ``text`` whose nesting passes MAX_DEPTH or whose alias expansion passes MAX_NODES.
+
+    One pass over the parser's events; each anchor's expanded size is remembered, so an alias
+    costs O(1) however large the tree it stands for.
+    """
+    sizes = {}  # anchor -> expanded node count
+    stack = []  # [anchor, count] of each open collection
+    total = 0
+    try:
+        for event in yaml.parse(text, Loader=_LOADER):
+            if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                stack.append([event.anchor, 1])
+                if len(stack) > MAX_DEPTH:
+                    raise UserError(f"{_at(where, event.start_mark, numbered)}: nested deeper than {MAX_DEPTH} "
+                                    f"levels; expected a scenario-shaped file")
+                continue
+            if isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                anchor, size = stack.pop()
+                if anchor is not None:
+                    sizes[anchor] = size
+            elif isinstance(event, yaml.AliasEvent):
+                size = sizes.get(event.anchor, 1)  # an undefined alias is the composer's error
+            elif isinstance(event, yaml.ScalarEvent):
+                size = 1
+                if event.anchor is not None:
+                    sizes[event.anchor] = 1
+            else:
+                continue
+            if stack:
+                stack[-1][1] += size
+            total += size
+            if total > MAX_NODES or (stack and stack[-1][1] > MAX_NODES):
+                raise UserError(f"{_at(where, event.start_mark, numbered)}: expands to more than {MAX_NODES} "
+                                f"values (anchors and aliases included); refusing to expand it")
+    except yaml.YAMLError as exc:
+        raise _syntax_error(exc, where, numbered) from None
+
+
+class _Builder:
+    """Plain data from a composed node tree, with 'file:line' of every path."""
+
+    def __init__(self, filename, numbered=True):
+        self.filename = filename
+        self.numbered = numbered
+        self.lines = {}
+        self.constructor = yaml.constructor.SafeConstructor()
+
+    def build(self, node, path=()):
+        self.lines[path] = _at(self.filename, node.start_mark, self.numbered)
+        if isinstance(node, yaml.MappingNode):
+            result = {}
+            for key_node, value_node in node.value:
+                where = _at(self.filename, key_node.start_mark, self.numbered)
+                if not isinstance(key_node, yaml.ScalarNode):
+                    raise UserError(f"{where}: {'.'.join(map(str, path)) or '(top level)'}: expected a plain "
+                                    f"key, found a {'list' if isinstance(key_node, yaml.SequenceNode) else 'mapping'}")
+                key = key_node.value
+                if key in result:
+                    raise UserError(f"{where}: {'.'.join(map(str, path + (key,)))}: duplicate key {key!r}")
+                result[key] = self.build(value_node, path + (key,))
+            return result
+        if isinstance(node, yaml.SequenceNode):
+            return [self.build(v, path + (i,)) for i, v in enumerate(node.value)]
+        try:
+            return self.constructor.construct_object(node, deep=True)
+        except (yaml.YAMLError, ValueError, OverflowError) as exc:
+            problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+            raise UserError(f"{self.lines[path]}: {'.'.join(map(str, path)) or '(top level)'}: "
+                            f"cannot read the value: {problem}") from None
+
+
+def parse_text(text, where, numbered=True):
+    """(data, lines) of YAML ``text``, bounded as described above; ``where`` names it in errors,
+    followed by the line number when ``numbered``."""
+    if "\x00" in text:
+        raise UserError(f"{where}: expected a YAML text file, found binary data (a NUL byte)")
+    check_bounds(text, where, numbered)
+    try:
+        node = yaml.compose(text, Loader=_LOADER)
+    except yaml.YAMLError as exc:
+        raise _syntax_error(exc, where, numbered) from None
+    builder = _Builder(where, numbered)
+    data = builder.build(node) if node is not None else None
+    return data, builder.lines
+
+
+def _read_text(path):
+    """The text of regular file ``path``, at most MAX_FILE_BYTES; a UserError otherwise."""
+    if not path.exists():
+        raise UserError(f"{path}: file not found")
+    if not path.is_file():  # a directory, FIFO or device would fail or block in read()
+        raise UserError(f"{path}: expected a regular file")
+    try:
+        with open(path, "rb") as handle:
+            raw = handle.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise UserError(f"{path}: cannot read the file ({exc.__class__.__name__})") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise UserError(f"{path}: larger than the {MAX_FILE_BYTES // (1024 * 1024)} MiB limit of a scenario "
+                        f"or sweep file")
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise UserError(f"{path}: expected UTF-8 text, found byte 0x{raw[exc.start]:02x} at offset "
+                        f"{exc.start}") from None
 
 
 def load_yaml(path):
-    """Read a YAML mapping from ``path``; a UserError for a missing file or bad syntax."""
+    """Read a YAML mapping from ``path``; a UserError for a missing, unreadable, oversized or
+    hostile file, bad syntax, or a top level that is not a mapping."""
     path = pathlib.Path(path)
-    try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise UserError(f"{path}: file not found") from None
-    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as exc:
-        raise UserError(f"{path}: cannot read the file ({exc.__class__.__name__})") from None
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"{path}:{mark.line + 1}" if mark else str(path)
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise UserError(f"{where}: YAML syntax error: {problem}") from None
-    lines = {}
-    data = _from_node(node, str(path), (), lines) if node is not None else {}
+    data, lines = parse_text(_read_text(path), str(path))
+    if data is None:
+        raise UserError(f"{path}: the file is empty; expected a YAML mapping")
     if not isinstance(data, dict):
         raise UserError(f"{path}:1: expected a mapping of scenario fields at the top level")
     return Sourced(data, lines)
+
+
+def parse_value(text, origin):
+    """One YAML value (a --set value), with the same bounds as a file; ``origin`` names it."""
+    if len(text) > MAX_FILE_BYTES:
+        raise UserError(f"{origin}: the value is longer than {MAX_FILE_BYTES} characters")
+    data, _ = parse_text(text, origin, numbered=False)
+    return data
 
 
 def deep_merge(base, override):
