@@ -88,7 +88,9 @@ def analyze(logs, as_json, plot):
     """Compute the metrics of a run from its MCAP log alone.
 
     Several logs, or a sweep directory, are grouped by their swept parameters with the mean,
-    std, min and max of each metric (--json: {"runs": [...], "groups": [...]}).
+    std, min and max of each metric (--json: {"runs": [...], "groups": [...]}). A log that
+    cannot be read is listed with its error (status "unreadable") and the others are still
+    analysed; the exit code is then 2.
 
     \b
     Example:
@@ -103,18 +105,33 @@ def analyze(logs, as_json, plot):
     paths = _expand_logs(logs)
     if plot and len(paths) > 1:
         raise UserError("--plot: expected a single log, found several")
-    results = []
-    for path in paths:
-        result = analyze_log(path)
+    if len(paths) == 1:
+        result = analyze_log(paths[0])
         for warning in result.warnings:
-            click.echo(f"warning: {path}: {warning}", err=True)
-        results.append(result)
-    if len(results) == 1:
-        click.echo(json.dumps(results[0].to_json()) if as_json else format_table(results[0]))
+            click.echo(f"warning: {paths[0]}: {warning}", err=True)
+        click.echo(json.dumps(result.to_json()) if as_json else format_table(result))
     else:
-        reports = [r.to_json() for r in results]
-        groups = group_runs(reports)
-        click.echo(json.dumps({"runs": reports, "groups": groups}) if as_json else format_groups(groups))
+        reports, problems = [], []
+        for path in paths:  # a bad log is reported in its row; the others are still analysed
+            try:
+                result = analyze_log(path)
+            except UserError as exc:
+                problems.extend(exc.problems)
+                reports.append({"log": str(path), "status": "unreadable", "error": "; ".join(exc.problems)})
+                continue
+            for warning in result.warnings:
+                click.echo(f"warning: {path}: {warning}", err=True)
+            reports.append(result.to_json())
+        groups = group_runs([r for r in reports if "error" not in r])
+        if as_json:
+            click.echo(json.dumps({"runs": reports, "groups": groups}))
+        else:
+            click.echo(format_groups(groups))
+            for report in reports:
+                if "error" in report:
+                    click.echo(f"unreadable: {report['error']}")
+        if problems:
+            raise UserError(problems)
     if plot:
         plot_run(paths[0], plot)
         click.echo(f"plot written to {plot}", err=True)

@@ -115,6 +115,17 @@ def _seed(text):
         return None
 
 
+def _why_no_poses(log_path, log):
+    """The one-line reason a log without /robot/pose messages cannot be analysed."""
+    if not log.complete:
+        return (f"{log_path}: the log breaks off before its first complete {channels.POSE.topic} chunk "
+                f"(was the run killed at the start?); nothing to analyse")
+    if channels.METADATA_NAME not in log.metadata:
+        return (f"{log_path}: not a legbot log (no {channels.METADATA_NAME!r} metadata record and no "
+                f"{channels.POSE.topic} messages); expected a log written by `legbot run`")
+    return f"{log_path}: the log has no {channels.POSE.topic} messages; nothing to analyse"
+
+
 def analyze(log_path):
     """Analyse the run recorded at ``log_path``; UserError if it has no /robot/pose."""
     log = open_log(log_path)
@@ -138,8 +149,7 @@ def analyze(log_path):
         else:
             n_decisions += 1
     if not times:
-        raise UserError(f"{log_path}: the log has no {channels.POSE.topic} messages; "
-                        f"nothing to analyse")
+        raise UserError(_why_no_poses(log_path, log))
     trajectory = Trajectory(t=np.array(times), xy=np.array(positions),
                             yaw=metrics.yaw_from_quaternions(quaternions),
                             tilt=metrics.tilt_from_quaternions(quaternions))

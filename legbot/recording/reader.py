@@ -1,8 +1,9 @@
 """Read a legbot MCAP log back, including one whose writer was killed before the footer.
 
 The log is read front to back as a stream, so a truncated file yields every message of its
-complete chunks; where a record breaks off, reading stops, ``complete`` becomes False and a
-warning says the log is incomplete.
+complete chunks; where a record breaks off (or a chunk fails its CRC), reading stops,
+``complete`` becomes False and a warning says the log is incomplete. A message that does not
+decode is skipped and counted in a warning.
 """
 
 import dataclasses
@@ -10,16 +11,13 @@ import json
 import pathlib
 import struct
 
-import zstandard
-from mcap.exceptions import EndOfFile, InvalidMagic, McapError
+from mcap.exceptions import EndOfFile, InvalidMagic
 from mcap.records import Attachment, Channel, Footer, Message, Metadata, Schema
 from mcap.stream_reader import StreamReader
 from mcap_protobuf.decoder import DecoderFactory
 
 from legbot.errors import UserError
 
-# What a record cut off mid-way raises inside the mcap stream reader.
-_BROKEN = (McapError, struct.error, zstandard.ZstdError, UnicodeDecodeError, ValueError)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -49,10 +47,11 @@ class LogReader:
 
     def _records(self, emit_chunks):
         with open(self.path, "rb") as stream:
-            reader = StreamReader(stream, emit_chunks=emit_chunks)
+            reader = StreamReader(stream, emit_chunks=emit_chunks, validate_crcs=True)
             try:
                 yield from reader.records
-            except _BROKEN as exc:
+            except Exception as exc:  # noqa: BLE001 - a record cut off or corrupt raises anything from
+                # McapError and struct.error to ZstdError or MemoryError (a garbage length): stop there
                 self._mark_incomplete(stream.tell(), exc)
 
     def _mark_incomplete(self, offset, exc):
@@ -64,13 +63,22 @@ class LogReader:
             self.warnings.append(message)
 
     def _scan(self):
-        if not self.path.is_file():
+        if not self.path.exists():
             raise UserError(f"{self.path}: no such log file")
+        if not self.path.is_file():  # a FIFO or device would block or never end
+            raise UserError(f"{self.path}: expected a regular file (an MCAP log)")
+        if self.path.stat().st_size == 0:
+            raise UserError(f"{self.path}: the file is empty; expected an MCAP log")
         with open(self.path, "rb") as stream:
             try:
                 next(StreamReader(stream).records)
-            except (InvalidMagic, EndOfFile, struct.error):
-                raise UserError(f"{self.path}: not an MCAP file") from None
+            except (InvalidMagic, EndOfFile, struct.error, StopIteration):
+                raise UserError(f"{self.path}: not an MCAP file (it does not start with the MCAP magic "
+                                f"and header)") from None
+            except OSError as exc:
+                raise UserError(f"{self.path}: cannot read the file ({exc.__class__.__name__})") from None
+            except Exception as exc:  # noqa: BLE001 - the magic is there but the header record is garbage
+                raise UserError(f"{self.path}: the MCAP header is corrupt ({exc.__class__.__name__})") from None
         footer = False
         for record in self._records(emit_chunks=True):
             if isinstance(record, Metadata):
@@ -93,26 +101,43 @@ class LogReader:
         channels = {}
         decoders = {}
         protobuf = DecoderFactory()
+        undecodable = []
         for record in self._records(emit_chunks=False):
             if isinstance(record, Message):
-                channel = channels[record.channel_id]
-                if wanted is not None and channel.topic not in wanted:
+                channel = channels.get(record.channel_id)
+                if channel is None or (wanted is not None and channel.topic not in wanted):
                     continue
                 decode = decoders.get(record.channel_id)
                 if decode is None:
                     decode = _decoder(channel, schemas.get(channel.schema_id), protobuf)
                     decoders[record.channel_id] = decode
-                yield channel.topic, record.log_time / 1e9, decode(record.data)
+                try:
+                    payload = decode(record.data)
+                except Exception as exc:  # a corrupt message or schema is skipped and counted
+                    undecodable.append((channel.topic, record.log_time / 1e9, exc))
+                    continue
+                yield channel.topic, record.log_time / 1e9, payload
             elif isinstance(record, Channel):
                 channels[record.id] = record
             elif isinstance(record, Schema):
                 schemas[record.id] = record
+        if undecodable:
+            topic, t, exc = undecodable[0]
+            message = (f"{len(undecodable)} message(s) could not be decoded and were skipped (first: {topic} "
+                       f"at t={t:.3f} s: {type(exc).__name__})")
+            if message not in self.warnings:
+                self.warnings.append(message)
 
 
 def _decoder(channel, schema, protobuf):
     if channel.message_encoding == "json":
         return json.loads
-    decode = protobuf.decoder_for(channel.message_encoding, schema)
+    try:
+        decode = protobuf.decoder_for(channel.message_encoding, schema)
+    except Exception as exc:  # a corrupt schema: every message of the channel fails to decode
+        def fail(data, exc=exc):
+            raise exc
+        return fail
     return decode if decode is not None else bytes
 
 
