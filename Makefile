@@ -9,7 +9,7 @@ STAMP := $(VENV)/.installed
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet -e '.[test,learn]'
+	$(BIN)/pip install --quiet -e '.[test,learn,cluster]'
 	touch $@
 
 # check_urdf (liburdfdom-tools) validates every robot URDF in the tests.

@@ -48,6 +48,8 @@ def cli():
 def run(scenario, out, seed, overrides, quiet):
     """Run SCENARIO headless and record it; prints the log path last.
 
+    Ctrl-C or SIGTERM ends the run with status "interrupted", a complete log and exit code 130.
+
     \b
     Example:
       legbot run scenarios/demo.yaml --set controller.params.gait=tripod --seed 3
@@ -63,6 +65,8 @@ def run(scenario, out, seed, overrides, quiet):
         click.echo(f"status {result.status}: {result.reason}; {result.sim_time_s:.1f} s simulated in "
                    f"{result.wall_time_s:.1f} s ({result.real_time_factor:.1f}x real time)", err=True)
     click.echo(str(result.log_path))
+    if result.status == "interrupted":
+        sys.exit(130)  # the log is complete; the exit code says the run did not end on its own
 
 
 def _expand_logs(paths):
@@ -185,39 +189,51 @@ def list_(what):
 
 @cli.command()
 @click.argument("sweep_file", type=click.Path(dir_okay=False, path_type=pathlib.Path))
-@click.option("--jobs", "-j", type=int, default=2, show_default=True, help="parallel processes")
+@click.option("--jobs", "-j", type=click.IntRange(min=1), default=2, show_default=True,
+              help="parallel runs (processes, or the CPUs of a local Ray instance)")
 @click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
-              help="directory for the logs and summary (default sweeps/<sweep file name>)")
-def sweep(sweep_file, jobs, out):
+              help="directory for the logs and summary (default sweeps/<sweep file name>); on a Ray "
+                   "cluster a path every node sees")
+@click.option("--backend", type=click.Choice(["processes", "ray"]), default="processes", show_default=True,
+              help="run each run as a local process or as a Ray task (needs legbot[cluster])")
+@click.option("--address", help="Ray cluster to join, e.g. ray://head:10001 or auto (default: start a local "
+                                "Ray instance with --jobs CPUs)")
+def sweep(sweep_file, jobs, out, backend, address):
     """Run a grid of overrides x seeds over a base scenario; skips runs already logged.
 
-    Writes one log per run plus summary.csv and summary.json into the output directory.
+    Writes one log per run plus summary.csv and summary.json into the output directory. Every
+    run is checked before the first starts (a mistake: one line, exit 2). Ctrl-C or SIGTERM
+    stops the sweep: running runs end "interrupted" with complete logs, queued runs do not
+    start, the summary is written, exit code 130; run it again to redo those. Exit code 1 when
+    runs failed. File format: docs/sweep.md.
 
     \b
     Example:
       legbot sweep scenarios/hexapod/sweep.yaml --jobs 2 --out sweeps/hexapod
+      legbot sweep scenarios/hexapod/sweep.yaml --backend ray --address auto --out /shared/hexapod
     """
-    from legbot.sweep import load_sweep, run_sweep
+    from legbot.sweep import SweepInterrupted, load_sweep, run_sweep
+    from legbot.sweep_progress import FailurePrinter, SweepProgress
 
+    if address and backend != "ray":
+        raise UserError("--address: only with --backend ray")
     loaded = load_sweep(sweep_file)
     out = out or pathlib.Path("sweeps") / sweep_file.stem
-    on_terminal = sys.stderr.isatty()
-
-    def show(done, total, run, error):
-        if error:
-            click.echo(f"\n{run.log_path.name}: failed: {error}" if on_terminal else
-                       f"{run.log_path.name}: failed: {error}", err=True)
-        if on_terminal:
-            click.echo(f"\r{done}/{total} runs", err=True, nl=False)
-        elif run is not None:
-            click.echo(f"{done}/{total} {run.log_path.name}", err=True)
-
-    rows = run_sweep(loaded, out, jobs=jobs, progress=show)
-    if on_terminal:
-        click.echo("", err=True)
+    progress = SweepProgress() if sys.stderr.isatty() else FailurePrinter(lambda line: click.echo(line, err=True))
+    interrupted = False
+    try:
+        rows = run_sweep(loaded, out, jobs=jobs, progress=progress, backend=backend, address=address)
+    except SweepInterrupted as stopped:
+        rows, interrupted = stopped.rows, True
     failed = sum(1 for row in rows if row.get("error"))
-    click.echo(f"{len(rows)} runs ({failed} failed); summary in {out / 'summary.csv'}", err=True)
+    stopped_runs = sum(1 for row in rows if row.get("status") == "interrupted")
+    ending = f"interrupted ({stopped_runs} runs stopped, run it again to finish); " if interrupted else ""
+    click.echo(f"{ending}{len(rows)} runs ({failed} failed); summary in {out / 'summary.csv'}", err=True)
     click.echo(str(out))
+    if interrupted:
+        sys.exit(130)
+    if failed:
+        sys.exit(1)
 
 
 @cli.command()

@@ -276,8 +276,10 @@ def robot_names():
     return ROBOTS.names()
 
 
-def build_scenario(data, source="<scenario>", locate=None, base_dir=None):
-    """A validated Scenario from plain data; a UserError listing every problem, one per line."""
+def build_scenario(data, source="<scenario>", locate=None, base_dir=None, generate=True):
+    """A validated Scenario from plain data; a UserError listing every problem, one per line.
+
+    ``generate=False`` leaves the obstacle field undrawn (a check of the fields alone)."""
     problems = config.Problems(locate)
     raw = dict(data)
     sensors_raw = raw.pop("sensors", None)
@@ -298,7 +300,7 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None):
             _rate_check(problems, ("sensors", i, "rate_hz"), spec.rate_hz, dt)
     if problems.lines:
         raise UserError(problems.lines)
-    if scenario.obstacle_field is not None:
+    if scenario.obstacle_field is not None and generate:
         scenario = _with_generated_obstacles(scenario, problems)
         if problems.lines:
             raise UserError(problems.lines)
@@ -311,10 +313,12 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None):
     return scenario
 
 
-def load_scenario(path, overrides=(), seed=None):
+def load_scenario(path, overrides=(), seed=None, generate=True):
     """Load, merge (``extends``), override (``--set`` strings) and validate a scenario file.
 
-    ``seed`` replaces the file's seed when given. Raises UserError with one line per problem.
+    ``seed`` replaces the file's seed when given. ``generate=False`` skips drawing the obstacle
+    field (a sweep checks its runs that way before the first). Raises UserError with one line
+    per problem.
     """
     path = pathlib.Path(path)
     sourced = _resolve_extends(path)
@@ -325,7 +329,7 @@ def load_scenario(path, overrides=(), seed=None):
         sourced.lines[tuple(int(k) if k.isdigit() else k for k in key.split("."))] = f"--set {key}"
     if seed is not None:
         data["seed"] = seed
-    return build_scenario(data, source=str(path), locate=sourced.locate, base_dir=path.parent)
+    return build_scenario(data, source=str(path), locate=sourced.locate, base_dir=path.parent, generate=generate)
 
 
 def goal_distance(scenario):

@@ -1,28 +1,42 @@
 """`legbot sweep`: one base scenario, a grid of --set overrides and a list of seeds, run in
-parallel processes, with a summary of every run's analysis.
+parallel (local processes, or Ray tasks with ``backend="ray"``), with a summary of every run's
+analysis. The file format is documented in docs/sweep.md (`legbot schema sweep`), generated
+from ``SWEEP_KEYS`` below.
 
-A sweep file:
-
-    base: ../scenarios/hexapod/base.yaml     # relative to the sweep file
-    grid:                                    # every combination of these overrides
-      controller.params.gait: [wave, tripod]
-      controller.params.enabled: [true, false]
-      distance:                              # a named axis: each value sets several fields
-        - {name: 1m, set: {goal.position: [1, 0], obstacle_field.length_m: 0.75}}
-        - {name: 2m, set: {goal.position: [2, 0], obstacle_field.length_m: 1.75}}
-    seeds: [0, 1, 2]                         # or {count: 3, start: 0}
-    set: {duration_s: 200}                   # fixed overrides for every run
+Every run is checked against the scenario schema before the first one starts; runs whose logs
+are complete are skipped on a re-run, while interrupted, failed and truncated ones run again.
 """
 
-import concurrent.futures
 import csv
 import dataclasses
 import itertools
 import json
 import pathlib
 
+from legbot.config import unknown_key_message
 from legbot.errors import UserError
 from legbot.yamlio import load_yaml
+
+# key, what it holds, its default, what it means: the sweep file reference (docs/sweep.md)
+SWEEP_KEYS = (
+    ("base", "string", "required", "the base scenario file, relative to the sweep file"),
+    ("grid", "mapping of axis: [value, ...]", "{}",
+     "every combination of these axes is run. An axis is a dotted scenario path (`controller.params.gait: "
+     "[wave, tripod]`, set like `--set`) or a *named axis*: any name whose values are each `{name: label, "
+     "set: {dotted.path: value, ...}}`, so one grid value sets several fields"),
+    ("seeds", "list of integers >= 0, or {count: N, start: S}", "[0]",
+     "each grid point is run once per seed; `{count: 3}` is `[0, 1, 2]`"),
+    ("set", "mapping of dotted.path: value", "{}", "fixed overrides applied to every run, before the grid's"),
+)
+KNOWN_KEYS = tuple(key for key, *_ in SWEEP_KEYS)
+
+
+class SweepInterrupted(Exception):
+    """The sweep was stopped by SIGINT/SIGTERM; ``rows`` is the summary written for what exists."""
+
+    def __init__(self, rows):
+        super().__init__("sweep interrupted")
+        self.rows = rows
 
 
 @dataclasses.dataclass(frozen=True)
@@ -40,6 +54,11 @@ class RunSpec:
         """The overrides as --set strings."""
         return [f"{key}={json.dumps(value)}" for key, value in self.overrides]
 
+    @property
+    def label(self):
+        """The log file name without its extension."""
+        return self.log_path.stem
+
 
 def _expand(axis, value):
     """(grid-point value, overrides) of one axis value: a named axis value sets several fields."""
@@ -50,13 +69,19 @@ def _expand(axis, value):
 
 @dataclasses.dataclass(frozen=True)
 class Sweep:
-    """A loaded sweep file."""
+    """A loaded sweep file; ``lines`` maps ("grid", axis) / ("set", key) to 'file:line'."""
 
     source: pathlib.Path
     base: pathlib.Path
     grid: tuple
     seeds: tuple
     fixed: tuple
+    lines: dict = dataclasses.field(default_factory=dict, compare=False)
+
+    @property
+    def fixed_args(self):
+        """The fixed overrides as --set strings."""
+        return [f"{key}={json.dumps(value)}" for key, value in self.fixed]
 
 
 def _slug(value):
@@ -73,14 +98,13 @@ def load_sweep(path):
     def fail(key, message):
         raise UserError(f"{sourced.locate((key,)) or path}: {key}: {message}")
 
-    known = ("base", "grid", "seeds", "set")
     for key in data:
-        if key not in known:
-            fail(key, f"unknown key {key!r}; expected one of {', '.join(known)}")
+        if key not in KNOWN_KEYS:
+            fail(key, unknown_key_message(key, list(KNOWN_KEYS)))
     if not isinstance(data.get("base"), str):
         fail("base", "expected the path of the base scenario file")
     base = path.parent / data["base"]
-    if not base.exists():
+    if not base.is_file():
         fail("base", f"file not found: {base}")
     grid = data.get("grid") or {}
     if not isinstance(grid, dict) or not all(isinstance(v, list) and v for v in grid.values()):
@@ -88,19 +112,26 @@ def load_sweep(path):
     for axis, values in grid.items():
         linked = [isinstance(v, dict) for v in values]
         if any(linked) and not all(isinstance(v, dict) and set(v) == {"name", "set"} and isinstance(v["set"], dict)
-                                   for v in values):
+                                   and isinstance(v["name"], (str, int, float)) for v in values):
             fail("grid", f"{axis}: expected every value to be {{name: ..., set: {{dotted.path: value}}}}")
     seeds = data.get("seeds", [0])
     if isinstance(seeds, dict):
-        if not isinstance(seeds.get("count"), int) or seeds["count"] < 1:
-            fail("seeds", "expected {count: N, start: S} with N >= 1")
+        if set(seeds) - {"count", "start"} or not isinstance(seeds.get("count"), int) or seeds["count"] < 1 \
+                or not isinstance(seeds.get("start", 0), int) or seeds.get("start", 0) < 0:
+            fail("seeds", "expected {count: N, start: S} with N >= 1 and S >= 0")
         seeds = list(range(seeds.get("start", 0), seeds.get("start", 0) + seeds["count"]))
-    if not isinstance(seeds, list) or not all(isinstance(s, int) and s >= 0 for s in seeds):
+    if not isinstance(seeds, list) or not seeds or not all(
+            isinstance(s, int) and not isinstance(s, bool) and 0 <= s < 2**63 for s in seeds):
         fail("seeds", "expected a list of non-negative integers or {count: N, start: S}")
+    if len(set(seeds)) != len(seeds):
+        fail("seeds", "a seed is listed twice")
     fixed = data.get("set") or {}
     if not isinstance(fixed, dict):
         fail("set", "expected a mapping of dotted.path: value")
-    return Sweep(path, base, tuple((k, tuple(v)) for k, v in grid.items()), tuple(seeds), tuple(fixed.items()))
+    lines = {(section, key): sourced.locate((section, key)) or str(path)
+             for section in ("grid", "set") for key in (data.get(section) or {})}
+    return Sweep(path, base, tuple((k, tuple(v)) for k, v in grid.items()), tuple(seeds), tuple(fixed.items()),
+                 lines)
 
 
 def plan_runs(sweep, out_dir):
@@ -114,65 +145,152 @@ def plan_runs(sweep, out_dir):
         label = "-".join(f"{key.split('.')[-1]}={_slug(value)}" for key, value in point) or "base"
         for seed in sweep.seeds:
             runs.append(RunSpec(point, overrides, seed, pathlib.Path(out_dir) / f"{label}-seed{seed}.mcap"))
+    names = [run.log_path.name for run in runs]
+    if len(set(names)) != len(names):
+        clash = next(name for name in names if names.count(name) > 1)
+        raise UserError(f"{sweep.source}: grid: two grid points get the same log name {clash!r}; "
+                        f"expected values that differ in letters or digits")
     return runs
 
 
-def log_is_complete(path):
-    """True when ``path`` is a log with a footer and a final run status."""
+def _override_origin(sweep, run, problem):
+    """(sweep 'file:line', section, length of the '--set key: ' prefix) of the override that a
+    problem line is about, or None."""
+    for key, _ in sweep.fixed:
+        if problem.startswith(f"--set {key}:"):
+            return sweep.lines[("set", key)], "set", len(f"--set {key}: ")
+    for (axis, _), (key, _) in itertools.product(sweep.grid, run.overrides):
+        if problem.startswith(f"--set {key}:") and _axis_sets(sweep, axis, key):
+            return sweep.lines[("grid", axis)], "grid", len(f"--set {key}: ")
+    return None
+
+
+def _axis_sets(sweep, axis, key):
+    """True when grid axis ``axis`` sets field ``key``."""
+    values = dict(sweep.grid)[axis]
+    return axis == key or any(isinstance(v, dict) and key in v["set"] for v in values)
+
+
+def check_runs(sweep, runs):
+    """Check every run's scenario (base + fixed + grid overrides) against the schema before
+    anything runs; a UserError with one line per distinct problem, pointing at the sweep file."""
+    from legbot.scenario import load_scenario
+
+    problems = []
+    seen_points = set()
+    for run in runs:
+        point = json.dumps(run.overrides)
+        if point in seen_points:
+            continue  # seeds only change random draws, not what the schema accepts
+        seen_points.add(point)
+        try:
+            load_scenario(sweep.base, sweep.fixed_args + run.set_args, seed=run.seed, generate=False)
+        except UserError as exc:
+            for problem in exc.problems:
+                origin = _override_origin(sweep, run, problem)
+                if origin is None:
+                    line = f"{sweep.source}: run {run.label}: {problem}"
+                else:
+                    where, section, cut = origin
+                    line = f"{where}: {section}: {problem[cut:]}"
+                if line not in problems:
+                    problems.append(line)
+    if problems:
+        raise UserError(problems)
+
+
+def run_is_done(path):
+    """True when ``path`` is a complete log whose run ended on its own (not interrupted, not an
+    error): such a run is skipped when the sweep is run again."""
     from legbot.analysis.analyze import analyze
 
-    if not path.exists():
+    if not path.is_file():
         return False
     try:
         result = analyze(path)
     except UserError:
         return False
-    return result.complete and result.status not in ("incomplete", "running")
+    return result.complete and result.status not in ("incomplete", "running", "interrupted", "error")
 
 
-def _execute(sweep, run):
-    """Run one sweep entry in this process; returns (run, error text or None)."""
+class _Events:
+    """What the backends report, passed on to the progress display and the error table."""
+
+    def __init__(self, progress):
+        self.progress = progress
+        self.errors = {}
+
+    def started(self, run):
+        """A run began."""
+        if self.progress:
+            self.progress.started(run)
+
+    def finished(self, run, error):
+        """A run ended; ``error`` is its failure text or None."""
+        if error:
+            self.errors[run.log_path] = error
+        if self.progress:
+            self.progress.finished(run, error)
+
+    def tick(self):
+        """Called a few times a second while runs go on."""
+        if self.progress:
+            self.progress.tick()
+
+
+def run_sweep(sweep, out_dir, jobs=1, progress=None, backend="processes", address=None):
+    """Run every run of ``sweep`` that is not done yet into ``out_dir``.
+
+    ``backend``: "processes" (``jobs`` local processes) or "ray" (Ray tasks; a local instance
+    of ``jobs`` CPUs, or the cluster at ``address``). ``progress``: None or an object with
+    ``start(total, done)``, ``started(run)``, ``finished(run, error)``, ``tick()`` and
+    ``close()``. Returns the summary rows (see ``summary_rows``); raises SweepInterrupted
+    after writing the summary when SIGINT or SIGTERM stopped it.
+    """
+    from legbot.sweep_backends import StopRequests, run_local
+
+    out_dir = pathlib.Path(out_dir)
+    runs = plan_runs(sweep, out_dir)
+    check_runs(sweep, runs)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    todo = [run for run in runs if not run_is_done(run.log_path)]
+    events = _Events(progress)
+    if progress:
+        progress.start(len(runs), len(runs) - len(todo))
+    with StopRequests() as stop:
+        try:
+            if backend == "ray":
+                from legbot.sweep_ray import run_ray
+
+                run_ray(sweep, todo, jobs, address, stop, events)
+            else:
+                run_local(sweep, todo, jobs, stop, events)
+        finally:
+            if progress:
+                progress.close()
+    rows = summary_rows(runs, events.errors)
+    write_summary(rows, out_dir)
+    if stop.requested:
+        raise SweepInterrupted(rows)
+    return rows
+
+
+def execute(sweep, run, log_path=None):
+    """Run one sweep entry in this process (a worker); returns the error text or None.
+
+    ``log_path`` replaces the run's log path (an absolute one for a Ray worker)."""
     from legbot.scenario import load_scenario
     from legbot.sim.loop import run_scenario
 
     try:
-        fixed = [f"{key}={json.dumps(value)}" for key, value in sweep.fixed]
-        scenario = load_scenario(sweep.base, fixed + run.set_args, seed=run.seed)
+        scenario = load_scenario(sweep.base, sweep.fixed_args + run.set_args, seed=run.seed)
         extra = {"sweep_overrides": json.dumps(dict(run.point)), "sweep_file": str(sweep.source)}
-        run_scenario(scenario, run.log_path, extra_metadata=extra)
-        return run, None
+        run_scenario(scenario, log_path or run.log_path, extra_metadata=extra)
+        return None
     except UserError as exc:
-        return run, "; ".join(exc.problems)
+        return "; ".join(exc.problems)
     except Exception as exc:  # a crashed run is recorded, not fatal to the sweep
-        return run, f"{exc.__class__.__name__}: {exc}"
-
-
-def run_sweep(sweep, out_dir, jobs=1, progress=None):
-    """Run every missing run of ``sweep`` into ``out_dir`` with ``jobs`` processes.
-
-    Runs whose logs are already complete are skipped. ``progress(done, total, run, error)`` is
-    called as runs finish. Returns the list of summary rows (see ``summary_rows``).
-    """
-    out_dir = pathlib.Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    runs = plan_runs(sweep, out_dir)
-    todo = [run for run in runs if not log_is_complete(run.log_path)]
-    errors = {}
-    done = len(runs) - len(todo)
-    if progress:
-        progress(done, len(runs), None, None)
-    with concurrent.futures.ProcessPoolExecutor(max_workers=max(1, jobs)) as pool:
-        futures = [pool.submit(_execute, sweep, run) for run in todo]
-        for future in concurrent.futures.as_completed(futures):
-            run, error = future.result()
-            done += 1
-            if error:
-                errors[run.log_path] = error
-            if progress:
-                progress(done, len(runs), run, error)
-    rows = summary_rows(runs, errors)
-    write_summary(rows, out_dir)
-    return rows
+        return f"{exc.__class__.__name__}: {exc}"
 
 
 def _flatten(prefix, value, into):
@@ -184,14 +302,17 @@ def _flatten(prefix, value, into):
 
 
 def summary_rows(runs, errors):
-    """One row per run: its overrides, seed, log and the flattened `analyze --json` result."""
+    """One row per run that has a log or an error: its grid point, seed, log, error and the
+    flattened `analyze --json` result. Runs that never started (a stopped sweep) have none."""
     from legbot.analysis.analyze import analyze
 
     rows = []
     for run in runs:
+        if run.log_path not in errors and not run.log_path.is_file():
+            continue
         row = {key: value for key, value in run.point}
         row.update(seed=run.seed, log=str(run.log_path), error=errors.get(run.log_path, ""))
-        if run.log_path.exists():
+        if run.log_path.is_file():
             try:
                 _flatten("", analyze(run.log_path).to_json(), row)
             except UserError as exc:
@@ -210,4 +331,3 @@ def write_summary(rows, out_dir):
         writer.writeheader()
         for row in rows:
             writer.writerow({k: (json.dumps(v) if isinstance(v, (list, dict)) else v) for k, v in row.items()})
-
