@@ -1,0 +1,92 @@
+"""Ctrl-C and SIGTERM: a sweep stops (running runs end `interrupted` with complete logs, queued
+runs do not start, the summary is written, exit 130) and a re-run redoes what was stopped;
+`legbot run` exits 130 after writing its complete log."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+import yaml
+
+from legbot.analysis.analyze import analyze
+
+from conftest import SCENARIOS
+
+LIGHT = {"termination.stuck": False, "sensors": [{"name": "pose", "type": "body_pose"}]}
+
+
+def write_sweep(path, duration_s):
+    path.write_text(yaml.safe_dump({
+        "base": str(SCENARIOS / "demo.yaml"),
+        "grid": {"controller.params.step_length_m": [0.05, 0.08]},
+        "seeds": [0, 1],
+        "set": {**LIGHT, "duration_s": duration_s},
+    }))
+    return path
+
+
+def start(*args):
+    """The legbot CLI in its own process group, as a shell starts a foreground job."""
+    return subprocess.Popen([sys.executable, "-m", "legbot.cli", *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+
+
+def wait_for_logs(directory, count, timeout=60.0):
+    """Wait until ``count`` logs in ``directory`` have data (their runs are stepping)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        logs = [p for p in directory.glob("*.mcap") if p.stat().st_size > 50_000]
+        if len(logs) >= count:
+            return logs
+        time.sleep(0.2)
+    raise AssertionError(f"{count} runs did not start within {timeout} s")
+
+
+@pytest.mark.parametrize("how", ["SIGINT to the process", "SIGTERM to the process", "Ctrl-C to the group"])
+def test_a_stopped_sweep_writes_its_summary_and_exits_130(tmp_path, how):
+    sweep, out = write_sweep(tmp_path / "sweep.yaml", 300.0), tmp_path / "out"
+    process = start("sweep", str(sweep), "--jobs", "2", "--out", str(out))
+    running = wait_for_logs(out, 2)
+    if how == "Ctrl-C to the group":
+        os.killpg(process.pid, signal.SIGINT)  # what a terminal sends: the sweep and its runs
+    else:
+        process.send_signal(signal.SIGINT if how.startswith("SIGINT") else signal.SIGTERM)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 130, err
+    assert "Traceback" not in err
+    assert sorted(out.glob("*.mcap")) == sorted(running)  # the queued runs never started
+    for log in running:
+        result = analyze(log)
+        assert (result.status, result.complete) == ("interrupted", True)
+    with open(out / "summary.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [row["status"] for row in rows] == ["interrupted", "interrupted"]
+    assert err.strip().splitlines()[-1].startswith("interrupted (2 runs stopped")
+
+    if how != "SIGINT to the process":
+        return
+    stamps = {log: log.stat().st_mtime_ns for log in running}
+    write_sweep(sweep, 1.0)  # same runs (same log names), shorter, so the re-run is quick
+    done = subprocess.run([sys.executable, "-m", "legbot.cli", "sweep", str(sweep), "--out", str(out)],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert all(log.stat().st_mtime_ns != stamps[log] for log in running)  # interrupted: run again
+    with open(out / "summary.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    assert [row["status"] for row in rows] == ["timeout"] * 4
+
+
+def test_ctrl_c_ends_a_run_with_a_complete_log_and_exit_130(tmp_path):
+    log = tmp_path / "run.mcap"
+    process = start("run", str(SCENARIOS / "demo.yaml"), "--out", str(log), "--set", "duration_s=300")
+    wait_for_logs(tmp_path, 1)
+    os.killpg(process.pid, signal.SIGINT)
+    out, err = process.communicate(timeout=60)
+    assert process.returncode == 130, err
+    assert out.strip() == str(log) and "Traceback" not in err
+    result = analyze(log)
+    assert (result.status, result.complete) == ("interrupted", True)
