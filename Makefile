@@ -47,6 +47,7 @@ reproduce-titan8: $(STAMP)
 
 docs: $(STAMP)
 	$(BIN)/legbot schema > docs/scenario.md
+	$(BIN)/legbot schema sweep > docs/sweep.md
 
 clean:
 	rm -rf $(VENV) logs/*.mcap logs/*.png

@@ -286,13 +286,21 @@ def train_error_model(sweep_dir, out, epochs, seed):
 
 
 @cli.command()
-def schema():
-    """Print the scenario file reference (the text of docs/scenario.md).
+@click.argument("what", type=click.Choice(["scenario", "sweep"]), default="scenario")
+def schema(what):
+    """Print the scenario file reference (docs/scenario.md) or the sweep file reference
+    (docs/sweep.md).
 
     \b
     Example:
       legbot schema > docs/scenario.md
+      legbot schema sweep > docs/sweep.md
     """
+    if what == "sweep":
+        from legbot.sweep_doc import sweep_reference
+
+        click.echo(sweep_reference(), nl=False)
+        return
     from legbot.schema_doc import scenario_reference
 
     click.echo(scenario_reference(), nl=False)
