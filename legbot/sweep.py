@@ -188,8 +188,10 @@ def check_runs(sweep, runs):
         except UserError as exc:
             for problem in exc.problems:
                 origin = _override_origin(sweep, run, problem)
-                if origin is None:
+                if origin is None and problem.startswith("--set"):  # overrides that clash together
                     line = f"{sweep.source}: run {run.label}: {problem}"
+                elif origin is None:  # the base scenario's own problem, the same for every run
+                    line = f"{sweep.source}: base: {problem}"
                 else:
                     where, section, cut = origin
                     line = f"{where}: {section}: {problem[cut:]}"

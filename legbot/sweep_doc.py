@@ -25,7 +25,10 @@ grid:                                    # every combination of these axes
     - {name: 1m, set: {goal.position: [1, 0], obstacle_field.length_m: 0.75}}
     - {name: 2m, set: {goal.position: [2, 0], obstacle_field.length_m: 1.75}}
 seeds: [0, 1, 2]                         # or {count: 3, start: 0}
-set: {duration_s: 200}                   # fixed overrides for every run
+set:                                     # fixed overrides for every run
+  duration_s: 200
+  obstacle_field.density: low
+  obstacle_field.height: small
 ```
 
 This is 2 x 2 x 2 grid points x 3 seeds = 24 runs; a log is named like
