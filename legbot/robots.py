@@ -18,12 +18,12 @@ import pathlib
 import xml.etree.ElementTree as ET
 
 import numpy as np
-import yaml
 
 from legbot import config
 from legbot.config import field
 from legbot.errors import UserError
 from legbot.registry import Registry
+from legbot.yamlio import load_yaml
 
 ROBOTS_DIR = pathlib.Path(__file__).resolve().parents[1] / "robots"
 
@@ -291,10 +291,7 @@ def _check_stance(card, urdf, problems):
 
 def _load_card(path):
     """Load and check the card file at ``path``; UserError listing every problem."""
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise UserError(f"{path}: cannot read the robot card: {exc}".replace("\n", " ")) from None
+    data = load_yaml(path).data  # bounded against hostile YAML like scenario files
     found = config.Problems(locate=lambda _: str(path))
     spec = config.build(CardSpec, data, problems=found)
     if found.lines:

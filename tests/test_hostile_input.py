@@ -139,3 +139,12 @@ def test_a_legitimate_anchor_still_works(write_yaml):
     scenario = load_scenario(write_yaml(text))
     assert scenario.physics.solver_iterations == 60
     assert yaml.safe_load(scenario.resolved_yaml)["physics"] == {"solver_iterations": 60}
+
+
+def test_a_hostile_robot_card_is_refused_like_a_scenario(tmp_path):
+    from legbot.robots import load_robot
+
+    card = tmp_path / "evil.yaml"
+    card.write_text(billion_laughs())
+    with pytest.raises(UserError, match="expands to more than 100000 values"):
+        load_robot(str(card))
