@@ -58,6 +58,8 @@ def run(scenario, out, seed, overrides, quiet):
     from legbot.sim.loop import run_scenario
 
     loaded = load_scenario(scenario, overrides, seed)
+    if out is not None:
+        _check_writable_dir(out.parent, f"--out {out}")
     result = run_scenario(loaded, out, progress=None if quiet else _progress_printer())
     if not quiet:
         if sys.stderr.isatty():
@@ -67,6 +69,17 @@ def run(scenario, out, seed, overrides, quiet):
     click.echo(str(result.log_path))
     if result.status == "interrupted":
         sys.exit(130)  # the log is complete; the exit code says the run did not end on its own
+
+
+def _check_writable_dir(directory, origin):
+    """Create ``directory`` if needed; a UserError naming ``origin`` if that fails or it is
+    not writable (caught before a run, not as a traceback after it)."""
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"{origin}: cannot create the directory {directory} ({exc.strerror})") from None
+    if not os.access(directory, os.W_OK):
+        raise UserError(f"{origin}: the directory {directory} is not writable")
 
 
 def _expand_logs(paths):

@@ -254,7 +254,10 @@ def run_sweep(sweep, out_dir, jobs=1, progress=None, backend="processes", addres
     out_dir = pathlib.Path(out_dir)
     runs = plan_runs(sweep, out_dir)
     check_runs(sweep, runs)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"--out {out_dir}: cannot create the directory ({exc.strerror})") from None
     todo = [run for run in runs if not run_is_done(run.log_path)]
     events = _Events(progress)
     if progress:

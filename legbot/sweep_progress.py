@@ -10,8 +10,8 @@ class SweepProgress:
     """A rich progress display on stderr, refreshed from the sweep's own thread (no refresh
     thread, so forking a run never copies a lock held by one)."""
 
-    def __init__(self):
-        self.console = Console(stderr=True)
+    def __init__(self, console=None):
+        self.console = console or Console(stderr=True)
         self.failed = 0
         self.running = 0
         self._progress = Progress(
