@@ -103,7 +103,7 @@ def test_ctrl_c_leaves_a_complete_log_with_status_interrupted(tmp_path):
     _wait_for_log(log)
     process.send_signal(signal.SIGINT)
     out, err = process.communicate(timeout=60)
-    assert process.returncode == 0, err
+    assert process.returncode == 130, err  # the log is complete, the run did not end on its own
     assert out.strip().endswith(str(log))
     result = analyze(log)
     assert result.complete and result.status == "interrupted"
