@@ -11,6 +11,7 @@ file system every node mounts at the same path.
 import dataclasses
 import logging
 import pathlib
+import socket
 
 from legbot.errors import UserError
 
@@ -24,6 +25,19 @@ def _task(sweep, run, log_path):
     return execute(sweep, run, pathlib.Path(log_path))
 
 
+def _reachable(address, timeout_s=5.0):
+    """A UserError unless ``address`` ("host:port" or "ray://host:port") accepts a TCP
+    connection: Ray itself retries an unreachable head for minutes."""
+    host, _, port = address.removeprefix("ray://").rpartition(":")
+    if not host or not port.isdigit():
+        return  # "auto" or another form Ray resolves itself
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout_s).close()
+    except OSError as exc:
+        raise UserError(f"--address {address}: no Ray head answers there ({exc.strerror or exc}); expected "
+                        f"the address printed by `ray start --head`") from None
+
+
 def _start(ray, jobs, address):
     """Join the cluster at ``address``, or start a local instance of ``jobs`` CPUs; returns the
     number of tasks to keep in flight."""
@@ -31,6 +45,7 @@ def _start(ray, jobs, address):
              "configure_logging": True}
     try:
         if address:
+            _reachable(address)
             ray.init(address=address, **quiet)
             return max(1, int(ray.cluster_resources().get("CPU", 1)))
         ray.init(num_cpus=jobs, object_store_memory=LOCAL_OBJECT_STORE_BYTES, **quiet)

@@ -161,3 +161,11 @@ def test_a_broken_base_scenario_is_reported_once_not_per_run(write_yaml, tmp_pat
         run_sweep(load_sweep(path), tmp_path / "out")
     assert caught.value.problems == [f"{path}: base: {tmp_path / 'base.yaml'}:1: goal: required field missing; "
                                      f"expected mapping"]
+
+
+def test_ray_backend_mistakes_are_one_line(sweep_file, tmp_path, monkeypatch):
+    with pytest.raises(UserError, match=r"--address 127.0.0.1:1: no Ray head answers there"):
+        run_sweep(load_sweep(sweep_file), tmp_path / "a", backend="ray", address="127.0.0.1:1")
+    monkeypatch.setitem(sys.modules, "ray", None)  # as without the cluster extra
+    with pytest.raises(UserError, match=r"Ray is not installed; expected `pip install 'legbot\[cluster\]'`"):
+        run_sweep(load_sweep(sweep_file), tmp_path / "b", backend="ray")
