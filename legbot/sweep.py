@@ -11,6 +11,7 @@ import csv
 import dataclasses
 import itertools
 import json
+import math
 import pathlib
 
 from legbot.config import unknown_key_message
@@ -29,6 +30,7 @@ SWEEP_KEYS = (
     ("set", "mapping of dotted.path: value", "{}", "fixed overrides applied to every run, before the grid's"),
 )
 KNOWN_KEYS = tuple(key for key, *_ in SWEEP_KEYS)
+MAX_RUNS = 100_000  # grid points x seeds; the hexapod reproduction has 288
 
 
 class SweepInterrupted(Exception):
@@ -119,12 +121,17 @@ def load_sweep(path):
         if set(seeds) - {"count", "start"} or not isinstance(seeds.get("count"), int) or seeds["count"] < 1 \
                 or not isinstance(seeds.get("start", 0), int) or seeds.get("start", 0) < 0:
             fail("seeds", "expected {count: N, start: S} with N >= 1 and S >= 0")
+        if seeds["count"] > MAX_RUNS:
+            fail("seeds", f"expected a count of at most {MAX_RUNS}, found {seeds['count']}")
         seeds = list(range(seeds.get("start", 0), seeds.get("start", 0) + seeds["count"]))
     if not isinstance(seeds, list) or not seeds or not all(
             isinstance(s, int) and not isinstance(s, bool) and 0 <= s < 2**63 for s in seeds):
         fail("seeds", "expected a list of non-negative integers or {count: N, start: S}")
     if len(set(seeds)) != len(seeds):
         fail("seeds", "a seed is listed twice")
+    n_runs = len(seeds) * math.prod(len(values) for values in grid.values())
+    if n_runs > MAX_RUNS:
+        fail("grid", f"{n_runs} runs (grid points x seeds); expected at most {MAX_RUNS}")
     fixed = data.get("set") or {}
     if not isinstance(fixed, dict):
         fail("set", "expected a mapping of dotted.path: value")

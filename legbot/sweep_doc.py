@@ -72,6 +72,7 @@ limits; a file past one is refused (one line, exit 2) before anything is built:
 | file size | {yamlio.MAX_FILE_BYTES // (1024 * 1024)} MiB |
 | nesting depth of mappings and lists | {yamlio.MAX_DEPTH} |
 | values after expanding every YAML alias (`*name` of an `&name` anchor) | {yamlio.MAX_NODES:,} |
+| runs of one sweep (grid points x seeds) | {sweep.MAX_RUNS:,} |
 
 Files must be UTF-8 text; numbers must be finite (`.nan` and `.inf` are refused) and integers
 must fit in 64 bits.

@@ -107,6 +107,9 @@ def test_a_fixed_override_typo_points_at_the_set_line(write_yaml):
     ("base: x.yaml\nseeds: [0, 0]\n", "seeds: a seed is listed twice"),
     ("base: x.yaml\nseeds: {count: 2, strat: 1}\n", "seeds: expected {count: N, start: S}"),
     ("base: x.yaml\ngrid: {a: [{name: [1], set: {}}]}\n", "grid: a: expected every value to be"),
+    ("base: x.yaml\nseeds: {count: 1000000000000}\n", "seeds: expected a count of at most 100000"),
+    ("base: x.yaml\ngrid: {" + ", ".join(f"a{i}: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]" for i in range(12)) + "}\n",
+     "grid: 1000000000000 runs (grid points x seeds); expected at most 100000"),
 ])
 def test_bad_sweep_file_is_a_one_line_error(write_yaml, text, expected):
     write_yaml(f"extends: {SCENARIOS / 'demo.yaml'}\n", "x.yaml")
