@@ -280,8 +280,8 @@ def run_sweep(sweep, out_dir, jobs=1, progress=None, backend="processes", addres
         finally:
             if progress:
                 progress.close()
-    rows = summary_rows(runs, events.errors)
-    write_summary(rows, out_dir)
+        rows = summary_rows(runs, events.errors)  # a Ctrl-C now is counted, not lost mid-write
+        write_summary(rows, out_dir)
     if stop.requested:
         raise SweepInterrupted(rows)
     return rows
