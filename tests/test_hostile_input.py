@@ -13,7 +13,6 @@ from legbot.errors import UserError
 from legbot.scenario import load_scenario
 from legbot.sweep import load_sweep
 
-from conftest import SCENARIOS
 
 MINIMAL = ("name: t\nrobot: {name: hexapod}\ngoal: {position: [1.0, 0.0]}\n"
            "controller: {name: walk}\nsensors: [{name: pose, type: body_pose}]\n")
