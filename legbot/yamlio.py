@@ -55,8 +55,8 @@ def check_bounds(text, where, numbered=True):
     costs O(1) however large the tree it stands for.
     """
     sizes = {}  # anchor -> expanded node count
-    stack = []  # [anchor, count] of each open collection
-    total = 0
+    stack = []  # [anchor, expanded node count] of each open collection
+    total = 0  # every node once, an alias as the size of what it stands for
     try:
         for event in yaml.parse(text, Loader=_LOADER):
             if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
@@ -64,23 +64,26 @@ def check_bounds(text, where, numbered=True):
                 if len(stack) > MAX_DEPTH:
                     raise UserError(f"{_at(where, event.start_mark, numbered)}: nested deeper than {MAX_DEPTH} "
                                     f"levels; expected a scenario-shaped file")
-                continue
-            if isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                added = 1
+            elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
                 anchor, size = stack.pop()
                 if anchor is not None:
                     sizes[anchor] = size
+                if stack:
+                    stack[-1][1] += size
+                continue
             elif isinstance(event, yaml.AliasEvent):
-                size = sizes.get(event.anchor, 1)  # an undefined alias is the composer's error
+                added = sizes.get(event.anchor, 1)  # an undefined alias is the composer's error
             elif isinstance(event, yaml.ScalarEvent):
-                size = 1
+                added = 1
                 if event.anchor is not None:
                     sizes[event.anchor] = 1
             else:
                 continue
-            if stack:
-                stack[-1][1] += size
-            total += size
-            if total > MAX_NODES or (stack and stack[-1][1] > MAX_NODES):
+            if stack and not isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                stack[-1][1] += added
+            total += added
+            if total > MAX_NODES:
                 raise UserError(f"{_at(where, event.start_mark, numbered)}: expands to more than {MAX_NODES} "
                                 f"values (anchors and aliases included); refusing to expand it")
     except yaml.YAMLError as exc:

@@ -147,3 +147,11 @@ def test_a_hostile_robot_card_is_refused_like_a_scenario(tmp_path):
     card.write_text(billion_laughs())
     with pytest.raises(UserError, match="expands to more than 100000 values"):
         load_robot(str(card))
+
+
+def test_the_expansion_limit_counts_each_value_once():
+    values = ", ".join(["1"] * 40_000)
+    yamlio.check_bounds(f"a: [{values}]\nb: [{values}]\n", "f")  # 80,004 values: under the limit
+    yamlio.check_bounds(f"a: &x [{values}]\nb: *x\n", "f")  # the same through an alias
+    with pytest.raises(UserError, match="f:3: expands to more than 100000 values"):
+        yamlio.check_bounds(f"a: &x [{values}]\nb: *x\nc: *x\n", "f")
