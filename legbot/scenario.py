@@ -7,6 +7,7 @@ World frame: x forward along the start heading of a zero-yaw start, y left, z up
 import dataclasses
 import math
 import pathlib
+import re
 
 import yaml
 
@@ -17,6 +18,8 @@ from legbot.terrain.obstacle_field import ObstacleField, generate as generate_ob
 from legbot.yamlio import Sourced, deep_merge, load_yaml, parse_value, set_path
 
 OBSTACLE_TYPES = ("box", "ellipsoid", "cylinder")
+# The name goes into the default log file name: no '/' (a path out of logs/), no '..', short.
+NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]{0,99}")
 TERRAIN_TYPES = ("flat",)
 
 
@@ -129,7 +132,7 @@ class Recording:
 
 @dataclasses.dataclass(frozen=True)
 class Scenario:
-    name: str = field(doc="scenario name, used in the log file name")
+    name: str = field(doc="scenario name, used in the log file name: letters, digits, ., _, + or -, at most 100")
     robot: Robot = field(doc="which robot and where it starts")
     goal: Goal = field(doc="where the robot should end")
     controller: ControllerSpec | None = field(None, doc="which method drives the robot (required)")
@@ -292,6 +295,9 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None, genera
     else:
         controller = _build_controller(controller_raw, problems)
     if scenario is not None:
+        if scenario.name is not None and not NAME_PATTERN.fullmatch(scenario.name):
+            problems.add(("name",), f"expected letters, digits, '.', '_', '+' or '-' (at most 100; the log file "
+                                    f"is named after it), found {scenario.name[:60]!r}")
         _check_robot(scenario.robot, problems, pathlib.Path(base_dir or "."))
         dt = scenario.physics.timestep_s if scenario.physics else None
         if controller is not None:

@@ -1,6 +1,7 @@
 """Hostile and broken scenario / sweep input: refused with one line naming the file, never a
 hang, a crash or a traceback (a fuzz-style list of inputs, each checked the same way)."""
 
+import json
 import os
 import subprocess
 import sys
@@ -155,3 +156,10 @@ def test_the_expansion_limit_counts_each_value_once():
     yamlio.check_bounds(f"a: &x [{values}]\nb: *x\n", "f")  # the same through an alias
     with pytest.raises(UserError, match="f:3: expands to more than 100000 values"):
         yamlio.check_bounds(f"a: &x [{values}]\nb: *x\nc: *x\n", "f")
+
+
+@pytest.mark.parametrize("name", ["../../etc/evil", "a/b", "a" * 101, "..", "", "x\\y", "-rf"])
+def test_a_scenario_name_cannot_steer_the_log_path(write_yaml, name):
+    with pytest.raises(UserError) as caught:
+        load_scenario(write_yaml(MINIMAL), [f"name={json.dumps(name)}"])
+    assert len(caught.value.problems) == 1 and "name: expected letters, digits" in caught.value.problems[0]
