@@ -20,6 +20,7 @@ from legbot.yamlio import Sourced, deep_merge, load_yaml, parse_value, set_path
 OBSTACLE_TYPES = ("box", "ellipsoid", "cylinder")
 # The name goes into the default log file name: no '/' (a path out of logs/), no '..', short.
 NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]{0,99}")
+MAX_EXTENDS = 32  # files in one extends chain
 TERRAIN_TYPES = ("flat",)
 
 
@@ -163,6 +164,8 @@ def _resolve_extends(path, seen=()):
     path = pathlib.Path(path)
     if path.resolve() in seen:
         raise UserError(f"{path}: extends: the chain of files extends itself")
+    if len(seen) >= MAX_EXTENDS:
+        raise UserError(f"{path}: extends: a chain of more than {MAX_EXTENDS} files")
     sourced = load_yaml(path)
     data = dict(sourced.data)
     base_name = data.pop("extends", None)

@@ -163,3 +163,12 @@ def test_a_scenario_name_cannot_steer_the_log_path(write_yaml, name):
     with pytest.raises(UserError) as caught:
         load_scenario(write_yaml(MINIMAL), [f"name={json.dumps(name)}"])
     assert len(caught.value.problems) == 1 and "name: expected letters, digits" in caught.value.problems[0]
+
+
+def test_a_very_long_extends_chain_is_refused(tmp_path):
+    (tmp_path / "s0.yaml").write_text(MINIMAL)
+    for i in range(1, 40):
+        (tmp_path / f"s{i}.yaml").write_text(f"extends: s{i - 1}.yaml\n")
+    load_scenario(tmp_path / "s20.yaml")  # 21 files: fine
+    with pytest.raises(UserError, match="extends: a chain of more than 32 files"):
+        load_scenario(tmp_path / "s39.yaml")
