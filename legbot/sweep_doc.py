@@ -1,7 +1,7 @@
 """The sweep file reference page (docs/sweep.md), generated from legbot.sweep.SWEEP_KEYS and the
 YAML limits in legbot.yamlio, as docs/scenario.md is from the scenario classes."""
 
-from legbot import sweep, yamlio
+from legbot import scenario, sweep, yamlio
 
 INTRO = """# Sweep file reference
 
@@ -72,10 +72,12 @@ limits; a file past one is refused (one line, exit 2) before anything is built:
 | file size | {yamlio.MAX_FILE_BYTES // (1024 * 1024)} MiB |
 | nesting depth of mappings and lists | {yamlio.MAX_DEPTH} |
 | values after expanding every YAML alias (`*name` of an `&name` anchor) | {yamlio.MAX_NODES:,} |
+| files in one `extends` chain | {scenario.MAX_EXTENDS} |
 | runs of one sweep (grid points x seeds) | {sweep.MAX_RUNS:,} |
 
 Files must be UTF-8 text; numbers must be finite (`.nan` and `.inf` are refused) and integers
-must fit in 64 bits.
+must fit in 64 bits. A scenario `name` is letters, digits, `.`, `_`, `+` or `-` (it names the
+log file).
 """
 
 
