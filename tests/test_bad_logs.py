@@ -27,12 +27,25 @@ def other_tool_log(path):
         writer.finish()
 
 
+def impostor_log(path):
+    """Another tool's log with legbot's metadata name and topics but other message content."""
+    with open(path, "wb") as handle:
+        writer = Writer(handle)
+        writer.start()
+        writer.add_metadata("legbot", {"scenario_name": "x", "seed": "0"})
+        schema = writer.register_schema("Pose", "jsonschema", b"{}")
+        pose = writer.register_channel("/robot/pose", "json", schema)
+        writer.add_message(pose, 1, b'{"x": 1}', 1)
+        writer.finish()
+
+
 BAD = [
     ("empty", lambda p: p.write_bytes(b""), "the file is empty"),
     ("text", lambda p: p.write_text("hello, not a log\n"), "not an MCAP file"),
     ("png", lambda p: p.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(500)), "not an MCAP file"),
     ("magic only", lambda p: p.write_bytes(b"\x89MCAP0\r\n"), "not an MCAP file"),
     ("other tool", other_tool_log, "not a legbot log"),
+    ("same topics, other content", impostor_log, "a message does not have the content legbot writes"),
     ("cut in the header", lambda p: (write_run(p), p.write_bytes(p.read_bytes()[:40])), "breaks off before"),
 ]
 

@@ -127,7 +127,16 @@ def _why_no_poses(log_path, log):
 
 
 def analyze(log_path):
-    """Analyse the run recorded at ``log_path``; UserError if it has no /robot/pose."""
+    """Analyse the run recorded at ``log_path``; UserError if it has no /robot/pose or its
+    messages are not what legbot writes (a log of another tool that uses the same topics)."""
+    try:
+        return _analyze(log_path)
+    except (AttributeError, TypeError, KeyError, IndexError) as exc:
+        raise UserError(f"{log_path}: a message does not have the content legbot writes "
+                        f"({type(exc).__name__}: {exc}); expected a log written by `legbot run`") from None
+
+
+def _analyze(log_path):
     log = open_log(log_path)
     times, positions, quaternions = [], [], []
     obstacles, goal, final = [], None, None
