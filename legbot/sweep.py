@@ -7,6 +7,7 @@ Every run is checked against the scenario schema before the first one starts; ru
 are complete are skipped on a re-run, while interrupted, failed and truncated ones run again.
 """
 
+import collections
 import csv
 import dataclasses
 import itertools
@@ -31,6 +32,7 @@ SWEEP_KEYS = (
 )
 KNOWN_KEYS = tuple(key for key, *_ in SWEEP_KEYS)
 MAX_RUNS = 100_000  # grid points x seeds; the hexapod reproduction has 288
+MAX_NAME_BYTES = 255  # a log file name, the limit of common file systems
 
 
 class SweepInterrupted(Exception):
@@ -152,11 +154,15 @@ def plan_runs(sweep, out_dir):
         label = "-".join(f"{key.split('.')[-1]}={_slug(value)}" for key, value in point) or "base"
         for seed in sweep.seeds:
             runs.append(RunSpec(point, overrides, seed, pathlib.Path(out_dir) / f"{label}-seed{seed}.mcap"))
-    names = [run.log_path.name for run in runs]
-    if len(set(names)) != len(names):
-        clash = next(name for name in names if names.count(name) > 1)
+    counts = collections.Counter(run.log_path.name for run in runs)
+    clash = next((name for name, n in counts.items() if n > 1), None)
+    if clash:
         raise UserError(f"{sweep.source}: grid: two grid points get the same log name {clash!r}; "
                         f"expected values that differ in letters or digits")
+    longest = max(counts, key=len, default="")
+    if len(longest.encode()) > MAX_NAME_BYTES:
+        raise UserError(f"{sweep.source}: grid: the log name {longest[:60]}... is longer than {MAX_NAME_BYTES} "
+                        f"bytes; expected shorter values or named axes with short names")
     return runs
 
 

@@ -119,9 +119,12 @@ def test_bad_sweep_file_is_a_one_line_error(write_yaml, text, expected):
     assert len(err.strip().splitlines()) == 1 and expected in err, err
 
 
-def test_grid_values_that_give_the_same_log_name_are_refused(write_yaml, tmp_path):
+def test_grid_values_that_give_the_same_or_too_long_log_names_are_refused(write_yaml, tmp_path):
     path = write_yaml({"base": str(SCENARIOS / "demo.yaml"), "grid": {"description": ["a b", "a_b"]}}, "s.yaml")
     with pytest.raises(UserError, match="same log name 'description=a_b-seed0.mcap'"):
+        plan_runs(load_sweep(path), tmp_path)
+    path = write_yaml({"base": str(SCENARIOS / "demo.yaml"), "grid": {"description": ["x" * 300]}}, "s.yaml")
+    with pytest.raises(UserError, match="is longer than 255 bytes"):
         plan_runs(load_sweep(path), tmp_path)
 
 
