@@ -184,10 +184,11 @@ def _resolve_extends(path, seen=()):
 
 def parse_override(text):
     """Split a ``dotted.path=value`` override; the value is read as YAML (numbers, lists, ...)."""
+    shown = text if len(text) <= 80 else f"{text[:77]}..."  # a hostile value stays one short line
     if "=" not in text:
-        raise UserError(f"--set {text}: expected dotted.path=value")
+        raise UserError(f"--set {shown}: expected dotted.path=value")
     key, raw = text.split("=", 1)
-    return key.strip(), parse_value(raw, f"--set {text}")
+    return key.strip(), parse_value(raw, f"--set {shown}")
 
 
 def _rate_check(problems, path, rate_hz, timestep_s):

@@ -110,7 +110,7 @@ def test_wrong_shape_set_value_is_one_clear_error(write_yaml, override, expected
         load_scenario(write_yaml(MINIMAL), [override])
     problems = caught.value.problems
     assert len(problems) == 1 and expected in problems[0], problems
-    assert "--set" in problems[0]
+    assert "--set" in problems[0] and len(problems[0]) < 400
 
 
 def test_a_fifo_is_refused_instead_of_blocking(tmp_path):
