@@ -275,14 +275,15 @@ def run_sweep(sweep, out_dir, jobs=1, progress=None, backend="processes", addres
     events = _Events(progress)
     if progress:
         progress.start(len(runs), len(runs) - len(todo))
+    shipped = dataclasses.replace(sweep, base=sweep.base.resolve())  # the same for every worker, anywhere
     with StopRequests() as stop:
         try:
             if backend == "ray":
                 from legbot.sweep_ray import run_ray
 
-                run_ray(sweep, todo, jobs, address, stop, events)
+                run_ray(shipped, todo, jobs, address, stop, events)
             else:
-                run_local(sweep, todo, jobs, stop, events)
+                run_local(shipped, todo, jobs, stop, events)
         finally:
             if progress:
                 progress.close()
@@ -293,17 +294,16 @@ def run_sweep(sweep, out_dir, jobs=1, progress=None, backend="processes", addres
     return rows
 
 
-def execute(sweep, run, log_path=None):
-    """Run one sweep entry in this process (a worker); returns the error text or None.
-
-    ``log_path`` replaces the run's log path (an absolute one for a Ray worker)."""
+def execute(sweep, run, log_path):
+    """Run one sweep entry in this process (a worker) into ``log_path`` (the run's log path
+    made absolute, so that every backend records the same); returns the error text or None."""
     from legbot.scenario import load_scenario
     from legbot.sim.loop import run_scenario
 
     try:
         scenario = load_scenario(sweep.base, sweep.fixed_args + run.set_args, seed=run.seed)
         extra = {"sweep_overrides": json.dumps(dict(run.point)), "sweep_file": str(sweep.source)}
-        run_scenario(scenario, log_path or run.log_path, extra_metadata=extra)
+        run_scenario(scenario, log_path, extra_metadata=extra)
         return None
     except UserError as exc:
         return "; ".join(exc.problems)

@@ -51,7 +51,7 @@ def _child(sweep, run, conn):
     for signum in STOP_SIGNALS:
         signal.signal(signum, signal.default_int_handler)
     try:
-        conn.send(execute(sweep, run))
+        conn.send(execute(sweep, run, run.log_path.resolve()))
     except KeyboardInterrupt:
         conn.send(None)  # stopped before it started stepping; its log (if any) is not done
     finally:

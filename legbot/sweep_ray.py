@@ -3,12 +3,11 @@
 Each run is one task of one CPU, never retried (a failure is recorded like a failed local
 process). At most as many tasks are in flight as the instance has CPUs, so after a stop request
 no queued run starts; running ones are cancelled, which raises KeyboardInterrupt in the task,
-caught by the step loop's handler: the run ends ``interrupted`` with a complete log. Paths are
-made absolute before they are sent: on a cluster the scenario files and ``--out`` must be on a
-file system every node mounts at the same path.
+caught by the step loop's handler: the run ends ``interrupted`` with a complete log. Paths
+arrive absolute (see legbot.sweep.run_sweep): on a cluster the scenario files and ``--out``
+must be on a file system every node mounts at the same path.
 """
 
-import dataclasses
 import logging
 import pathlib
 import socket
@@ -67,14 +66,13 @@ def run_ray(sweep, todo, jobs, address, stop, events):
     capacity = _start(ray, jobs, address) if started_here else jobs
     try:
         remote = ray.remote(num_cpus=1, max_retries=0)(_task)
-        shipped = dataclasses.replace(sweep, base=sweep.base.resolve())
         queue = list(reversed(todo))
         running = {}  # ObjectRef -> RunSpec
         signalled = 0
         while (queue and not stop.requested) or running:
             while queue and not stop.requested and len(running) < capacity:
                 run = queue.pop()
-                running[remote.remote(shipped, run, str(run.log_path.resolve()))] = run
+                running[remote.remote(sweep, run, str(run.log_path.resolve()))] = run
                 events.started(run)
             if stop.count > signalled:
                 signalled = stop.count

@@ -133,7 +133,7 @@ def test_a_worker_that_dies_is_a_failed_run_and_the_sweep_goes_on(sweep_file, tm
 
     real = legbot.sweep.execute
 
-    def dies_on_seed_1(sweep, run, log_path=None):
+    def dies_on_seed_1(sweep, run, log_path):
         if run.seed == 1 and dict(run.point)["controller.params.step_length_m"] == 0.05:
             os.kill(os.getpid(), signal.SIGKILL)  # as the kernel's out-of-memory killer does
         return real(sweep, run, log_path)

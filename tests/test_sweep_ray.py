@@ -28,7 +28,8 @@ def cluster():
     ray.shutdown()
 
 
-def test_ray_backend_gives_the_same_summary_as_processes(tmp_path, cluster):
+def test_ray_backend_gives_the_same_summary_as_processes(tmp_path, cluster, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # a relative --out, as a user types it; Ray workers have another cwd
     sweep_file = tmp_path / "sweep.yaml"
     sweep_file.write_text(yaml.safe_dump({
         "base": str(SCENARIOS / "demo.yaml"),
@@ -37,7 +38,7 @@ def test_ray_backend_gives_the_same_summary_as_processes(tmp_path, cluster):
         "set": {"duration_s": 1.5, "termination.stuck": False, "sensors": [{"name": "pose", "type": "body_pose"}]},
     }))
     sweep = load_sweep(sweep_file)
-    out = tmp_path / "out"
+    out = pathlib.Path("out")
     blocked = out / "gait=tripod-seed0.mcap"
     blocked.mkdir(parents=True)  # this run fails at run time under both backends
     run_sweep(sweep, out, jobs=2, backend="processes")
