@@ -61,7 +61,10 @@ def _child(sweep, run, conn):
 def died(exitcode):
     """The error text of a worker that ended without reporting."""
     if exitcode is not None and exitcode < 0:
-        name = signal.Signals(-exitcode).name
+        try:
+            name = signal.Signals(-exitcode).name
+        except ValueError:  # a real-time signal has no name
+            name = f"signal {-exitcode}"
         hint = "; out of memory?" if name == "SIGKILL" else ""
         return f"worker process died (killed by {name}{hint})"
     return f"worker process died (exit code {exitcode})"
@@ -91,7 +94,7 @@ def run_local(sweep, todo, jobs, stop, events):
         while queue and not stop.requested and len(running) < max(1, jobs):
             run = queue.pop()
             receive, send = context.Pipe(duplex=False)
-            process = context.Process(target=_child, args=(sweep, run, send), daemon=True)
+            process = context.Process(target=_child, args=(sweep, run, send))  # not daemonic: a run may fork
             process.start()
             send.close()
             running[process.sentinel] = (process, receive, run)

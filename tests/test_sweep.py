@@ -175,3 +175,15 @@ def test_ray_backend_mistakes_are_one_line(sweep_file, tmp_path, monkeypatch):
     monkeypatch.setitem(sys.modules, "ray", None)  # as without the cluster extra
     with pytest.raises(UserError, match=r"Ray is not installed; expected `pip install 'legbot\[cluster\]'`"):
         run_sweep(load_sweep(sweep_file), tmp_path / "b", backend="ray")
+
+
+@pytest.mark.parametrize("exitcode,expected", [
+    (-9, "worker process died (killed by SIGKILL; out of memory?)"),
+    (-11, "worker process died (killed by SIGSEGV)"),
+    (-40, "worker process died (killed by signal 40)"),
+    (3, "worker process died (exit code 3)"),
+])
+def test_how_a_dead_worker_is_described(exitcode, expected):
+    from legbot.sweep_backends import died
+
+    assert died(exitcode) == expected
