@@ -209,7 +209,8 @@ def list_(what):
                    "cluster a path every node sees")
 @click.option("--backend", type=click.Choice(["processes", "ray"]), default="processes", show_default=True,
               help="run each run as a local process or as a Ray task (needs legbot[cluster])")
-@click.option("--address", help="Ray cluster to join, e.g. ray://head:10001 or auto (default: start a local "
+@click.option("--address", help="Ray cluster to join: HEAD_IP:6379 (as `ray start --head` printed) or auto on a "
+                                "node of the cluster (default: start a local "
                                 "Ray instance with --jobs CPUs)")
 def sweep(sweep_file, jobs, out, backend, address):
     """Run a grid of overrides x seeds over a base scenario; skips runs already logged.
