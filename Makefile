@@ -9,7 +9,7 @@ STAMP := $(VENV)/.installed
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet -e '.[test,learn,live]'
+	$(BIN)/pip install --quiet -e '.[test,learn,cluster,live]'
 	touch $@
 
 # check_urdf (liburdfdom-tools) validates every robot URDF in the tests.
@@ -47,6 +47,7 @@ reproduce-titan8: $(STAMP)
 
 docs: $(STAMP)
 	$(BIN)/legbot schema > docs/scenario.md
+	$(BIN)/legbot schema sweep > docs/sweep.md
 
 clean:
 	rm -rf $(VENV) logs/*.mcap logs/*.png

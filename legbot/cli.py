@@ -60,6 +60,8 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
     With --live, open Foxglove's "Open connection" on ws://127.0.0.1:PORT to watch the run;
     the log is written as without it.
 
+    Ctrl-C or SIGTERM ends the run with status "interrupted", a complete log and exit code 130.
+
     \b
     Example:
       legbot run scenarios/demo.yaml --set controller.params.gait=tripod --seed 3
@@ -69,6 +71,8 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
     from legbot.sim.loop import run_scenario
 
     loaded = load_scenario(scenario, overrides, seed)
+    if out is not None:
+        _check_writable_dir(out.parent, f"--out {out}")
     if not quiet:
         _echo_cost(loaded)
     mirror = None
@@ -86,6 +90,19 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
         click.echo(f"status {result.status}: {result.reason}; {result.sim_time_s:.1f} s simulated in "
                    f"{result.wall_time_s:.1f} s ({result.real_time_factor:.1f}x real time)", err=True)
     click.echo(str(result.log_path))
+    if result.status == "interrupted":
+        sys.exit(130)  # the log is complete; the exit code says the run did not end on its own
+
+
+def _check_writable_dir(directory, origin):
+    """Create ``directory`` if needed; a UserError naming ``origin`` if that fails or it is
+    not writable (caught before a run, not as a traceback after it)."""
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"{origin}: cannot create the directory {directory} ({exc.strerror})") from None
+    if not os.access(directory, os.W_OK):
+        raise UserError(f"{origin}: the directory {directory} is not writable")
 
 
 def _expand_logs(paths):
@@ -111,7 +128,9 @@ def analyze(logs, as_json, plot):
     """Compute the metrics of a run from its MCAP log alone.
 
     Several logs, or a sweep directory, are grouped by their swept parameters with the mean,
-    std, min and max of each metric (--json: {"runs": [...], "groups": [...]}).
+    std, min and max of each metric (--json: {"runs": [...], "groups": [...]}). A log that
+    cannot be read is listed with its error (status "unreadable") and the others are still
+    analysed; the exit code is then 2.
 
     \b
     Example:
@@ -126,18 +145,33 @@ def analyze(logs, as_json, plot):
     paths = _expand_logs(logs)
     if plot and len(paths) > 1:
         raise UserError("--plot: expected a single log, found several")
-    results = []
-    for path in paths:
-        result = analyze_log(path)
+    if len(paths) == 1:
+        result = analyze_log(paths[0])
         for warning in result.warnings:
-            click.echo(f"warning: {path}: {warning}", err=True)
-        results.append(result)
-    if len(results) == 1:
-        click.echo(json.dumps(results[0].to_json()) if as_json else format_table(results[0]))
+            click.echo(f"warning: {paths[0]}: {warning}", err=True)
+        click.echo(json.dumps(result.to_json()) if as_json else format_table(result))
     else:
-        reports = [r.to_json() for r in results]
-        groups = group_runs(reports)
-        click.echo(json.dumps({"runs": reports, "groups": groups}) if as_json else format_groups(groups))
+        reports, problems = [], []
+        for path in paths:  # a bad log is reported in its row; the others are still analysed
+            try:
+                result = analyze_log(path)
+            except UserError as exc:
+                problems.extend(exc.problems)
+                reports.append({"log": str(path), "status": "unreadable", "error": "; ".join(exc.problems)})
+                continue
+            for warning in result.warnings:
+                click.echo(f"warning: {path}: {warning}", err=True)
+            reports.append(result.to_json())
+        groups = group_runs([r for r in reports if "error" not in r])
+        if as_json:
+            click.echo(json.dumps({"runs": reports, "groups": groups}))
+        else:
+            click.echo(format_groups(groups))
+            for report in reports:
+                if "error" in report:
+                    click.echo(f"unreadable: {report['error']}")
+        if problems:
+            raise UserError(problems)
     if plot:
         plot_run(paths[0], plot)
         click.echo(f"plot written to {plot}", err=True)
@@ -194,39 +228,52 @@ def list_(what):
 
 @cli.command()
 @click.argument("sweep_file", type=click.Path(dir_okay=False, path_type=pathlib.Path))
-@click.option("--jobs", "-j", type=int, default=2, show_default=True, help="parallel processes")
+@click.option("--jobs", "-j", type=click.IntRange(min=1), default=2, show_default=True,
+              help="parallel runs (processes, or the CPUs of a local Ray instance)")
 @click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
-              help="directory for the logs and summary (default sweeps/<sweep file name>)")
-def sweep(sweep_file, jobs, out):
+              help="directory for the logs and summary (default sweeps/<sweep file name>); on a Ray "
+                   "cluster a path every node sees")
+@click.option("--backend", type=click.Choice(["processes", "ray"]), default="processes", show_default=True,
+              help="run each run as a local process or as a Ray task (needs legbot[cluster])")
+@click.option("--address", help="Ray cluster to join: HEAD_IP:6379 (as `ray start --head` printed) or auto on a "
+                                "node of the cluster (default: start a local "
+                                "Ray instance with --jobs CPUs)")
+def sweep(sweep_file, jobs, out, backend, address):
     """Run a grid of overrides x seeds over a base scenario; skips runs already logged.
 
-    Writes one log per run plus summary.csv and summary.json into the output directory.
+    Writes one log per run plus summary.csv and summary.json into the output directory. Every
+    run is checked before the first starts (a mistake: one line, exit 2). Ctrl-C or SIGTERM
+    stops the sweep: running runs end "interrupted" with complete logs, queued runs do not
+    start, the summary is written, exit code 130; run it again to redo those. Exit code 1 when
+    runs failed. File format: docs/sweep.md.
 
     \b
     Example:
       legbot sweep scenarios/hexapod/sweep.yaml --jobs 2 --out sweeps/hexapod
+      legbot sweep scenarios/hexapod/sweep.yaml --backend ray --address auto --out /shared/hexapod
     """
-    from legbot.sweep import load_sweep, run_sweep
+    from legbot.sweep import SweepInterrupted, load_sweep, run_sweep
+    from legbot.sweep_progress import FailurePrinter, SweepProgress
 
+    if address and backend != "ray":
+        raise UserError("--address: only with --backend ray")
     loaded = load_sweep(sweep_file)
     out = out or pathlib.Path("sweeps") / sweep_file.stem
-    on_terminal = sys.stderr.isatty()
-
-    def show(done, total, run, error):
-        if error:
-            click.echo(f"\n{run.log_path.name}: failed: {error}" if on_terminal else
-                       f"{run.log_path.name}: failed: {error}", err=True)
-        if on_terminal:
-            click.echo(f"\r{done}/{total} runs", err=True, nl=False)
-        elif run is not None:
-            click.echo(f"{done}/{total} {run.log_path.name}", err=True)
-
-    rows = run_sweep(loaded, out, jobs=jobs, progress=show)
-    if on_terminal:
-        click.echo("", err=True)
+    progress = SweepProgress() if sys.stderr.isatty() else FailurePrinter(lambda line: click.echo(line, err=True))
+    interrupted = False
+    try:
+        rows = run_sweep(loaded, out, jobs=jobs, progress=progress, backend=backend, address=address)
+    except SweepInterrupted as stopped:
+        rows, interrupted = stopped.rows, True
     failed = sum(1 for row in rows if row.get("error"))
-    click.echo(f"{len(rows)} runs ({failed} failed); summary in {out / 'summary.csv'}", err=True)
+    stopped_runs = sum(1 for row in rows if row.get("status") == "interrupted")
+    ending = f"interrupted ({stopped_runs} runs stopped, run it again to finish); " if interrupted else ""
+    click.echo(f"{ending}{len(rows)} runs ({failed} failed); summary in {out / 'summary.csv'}", err=True)
     click.echo(str(out))
+    if interrupted:
+        sys.exit(130)
+    if failed:
+        sys.exit(1)
 
 
 @cli.command()
@@ -279,13 +326,21 @@ def train_error_model(sweep_dir, out, epochs, seed):
 
 
 @cli.command()
-def schema():
-    """Print the scenario file reference (the text of docs/scenario.md).
+@click.argument("what", type=click.Choice(["scenario", "sweep"]), default="scenario")
+def schema(what):
+    """Print the scenario file reference (docs/scenario.md) or the sweep file reference
+    (docs/sweep.md).
 
     \b
     Example:
       legbot schema > docs/scenario.md
+      legbot schema sweep > docs/sweep.md
     """
+    if what == "sweep":
+        from legbot.sweep_doc import sweep_reference
+
+        click.echo(sweep_reference(), nl=False)
+        return
     from legbot.schema_doc import scenario_reference
 
     click.echo(scenario_reference(), nl=False)

@@ -13,7 +13,6 @@ import dataclasses
 import functools
 import pathlib
 
-import yaml
 
 from legbot import config
 from legbot.config import field
@@ -21,6 +20,7 @@ from legbot.errors import UserError
 from legbot.legs import LEG_KINDS, UnreachableError
 from legbot.legs.common import Urdf
 from legbot.registry import Registry
+from legbot.yamlio import load_yaml
 
 __all__ = ["ROBOTS", "ROBOTS_DIR", "RobotCard", "UnreachableError", "load_robot"]
 
@@ -148,10 +148,7 @@ def _check_stance(card, urdf, problems):
 
 def _load_card(path):
     """Load and check the card file at ``path``; UserError listing every problem."""
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise UserError(f"{path}: cannot read the robot card: {exc}".replace("\n", " ")) from None
+    data = load_yaml(path).data  # bounded against hostile YAML like scenario files
     found = config.Problems(locate=lambda _: str(path))
     spec = config.build(CardSpec, data, problems=found)
     if found.lines:

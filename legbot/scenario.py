@@ -7,6 +7,7 @@ World frame: x forward along the start heading of a zero-yaw start, y left, z up
 import dataclasses
 import math
 import pathlib
+import re
 
 import yaml
 
@@ -14,9 +15,12 @@ from legbot import config
 from legbot.config import field
 from legbot.errors import UserError
 from legbot.terrain.obstacle_field import ObstacleField, generate as generate_obstacle_field
-from legbot.yamlio import Sourced, deep_merge, load_yaml, set_path
+from legbot.yamlio import Sourced, deep_merge, load_yaml, parse_value, set_path
 
 OBSTACLE_TYPES = ("box", "ellipsoid", "cylinder")
+# The name goes into the default log file name: no '/' (a path out of logs/), no '..', short.
+NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]{0,99}")
+MAX_EXTENDS = 32  # files in one extends chain
 TERRAIN_TYPES = ("flat",)
 
 
@@ -131,7 +135,7 @@ class Recording:
 
 @dataclasses.dataclass(frozen=True)
 class Scenario:
-    name: str = field(doc="scenario name, used in the log file name")
+    name: str = field(doc="scenario name, used in the log file name: letters, digits, ., _, + or -, at most 100")
     robot: Robot = field(doc="which robot and where it starts")
     goal: Goal = field(doc="where the robot should end")
     controller: ControllerSpec | None = field(None, doc="which method drives the robot", required=True)
@@ -163,6 +167,8 @@ def _resolve_extends(path, seen=()):
     path = pathlib.Path(path)
     if path.resolve() in seen:
         raise UserError(f"{path}: extends: the chain of files extends itself")
+    if len(seen) >= MAX_EXTENDS:
+        raise UserError(f"{path}: extends: a chain of more than {MAX_EXTENDS} files")
     sourced = load_yaml(path)
     data = dict(sourced.data)
     base_name = data.pop("extends", None)
@@ -181,14 +187,11 @@ def _resolve_extends(path, seen=()):
 
 def parse_override(text):
     """Split a ``dotted.path=value`` override; the value is read as YAML (numbers, lists, ...)."""
+    shown = text if len(text) <= 80 else f"{text[:77]}..."  # a hostile value stays one short line
     if "=" not in text:
-        raise UserError(f"--set {text}: expected dotted.path=value")
+        raise UserError(f"--set {shown}: expected dotted.path=value")
     key, raw = text.split("=", 1)
-    try:
-        value = yaml.safe_load(raw)
-    except yaml.YAMLError:
-        raise UserError(f"--set {text}: the value is not valid YAML") from None
-    return key.strip(), value
+    return key.strip(), parse_value(raw, f"--set {shown}")
 
 
 def _rate_check(problems, path, rate_hz, timestep_s):
@@ -290,8 +293,10 @@ def robot_names():
     return ROBOTS.names()
 
 
-def build_scenario(data, source="<scenario>", locate=None, base_dir=None):
-    """A validated Scenario from plain data; a UserError listing every problem, one per line."""
+def build_scenario(data, source="<scenario>", locate=None, base_dir=None, generate=True):
+    """A validated Scenario from plain data; a UserError listing every problem, one per line.
+
+    ``generate=False`` leaves the obstacle field undrawn (a check of the fields alone)."""
     problems = config.Problems(locate)
     raw = dict(data)
     sensors_raw = raw.pop("sensors", None)
@@ -306,6 +311,9 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None):
     else:
         controller = _build_controller(controller_raw, problems)
     if scenario is not None:
+        if scenario.name is not None and not NAME_PATTERN.fullmatch(scenario.name):
+            problems.add(("name",), f"expected letters, digits, '.', '_', '+' or '-' (at most 100; the log file "
+                                    f"is named after it), found {scenario.name[:60]!r}")
         _check_robot(scenario.robot, problems, pathlib.Path(base_dir or "."))
         dt = scenario.physics.timestep_s if scenario.physics else None
         if controller is not None:
@@ -314,7 +322,7 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None):
             _rate_check(problems, ("sensors", i, "rate_hz"), spec.rate_hz, dt)
     if problems.lines:
         raise UserError(problems.lines)
-    if scenario.obstacle_field is not None:
+    if scenario.obstacle_field is not None and generate:
         scenario = _with_generated_obstacles(scenario, problems)
         if problems.lines:
             raise UserError(problems.lines)
@@ -327,10 +335,12 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None):
     return scenario
 
 
-def load_scenario(path, overrides=(), seed=None):
+def load_scenario(path, overrides=(), seed=None, generate=True):
     """Load, merge (``extends``), override (``--set`` strings) and validate a scenario file.
 
-    ``seed`` replaces the file's seed when given. Raises UserError with one line per problem.
+    ``seed`` replaces the file's seed when given. ``generate=False`` skips drawing the obstacle
+    field (a sweep checks its runs that way before the first). Raises UserError with one line
+    per problem.
     """
     path = pathlib.Path(path)
     sourced = _resolve_extends(path)
@@ -341,7 +351,7 @@ def load_scenario(path, overrides=(), seed=None):
         sourced.lines[tuple(int(k) if k.isdigit() else k for k in key.split("."))] = f"--set {key}"
     if seed is not None:
         data["seed"] = seed
-    return build_scenario(data, source=str(path), locate=sourced.locate, base_dir=path.parent)
+    return build_scenario(data, source=str(path), locate=sourced.locate, base_dir=path.parent, generate=generate)
 
 
 def goal_distance(scenario):

@@ -36,12 +36,12 @@ def _urdf():
     return "".join(parts) + "</robot>\n"
 
 
-def _card(tmp_path, leg_fields=""):
+def _card(tmp_path):
     (tmp_path / "sag.urdf").write_text(_urdf())
     legs = []
     for name, x, side in (("LF", 0.37, 1), ("RH", -0.37, -1)):
         legs.append(f"  - {{name: {name}, kind: sagittal, haa: {name}_haa, hfe: {name}_hfe, kfe: {name}_kfe, "
-                    f"foot_link: {name}_foot, neutral_foot_xyz: [{x}, {side * 0.28}, -0.58]{leg_fields}}}\n")
+                    f"foot_link: {name}_foot, neutral_foot_xyz: [{x}, {side * 0.28}, -0.58]}}\n")
     path = tmp_path / "sag.yaml"
     path.write_text("name: sag\nurdf: sag.urdf\nstanding_height_m: 0.60\nlegs:\n" + "".join(legs))
     return path
@@ -113,12 +113,13 @@ def test_fk_matches_pybullet(card):
         p.disconnect(client)
 
 
-@pytest.mark.parametrize("extra, field, expected", [
-    (", coxa: LF_haa", "legs.0.coxa", "not a joint of a sagittal leg"),
-    (", kind: wheelbarrow", "legs.0.kind", "expected one of"),
+@pytest.mark.parametrize("old, new, field, expected", [
+    ("kfe: LF_kfe,", "kfe: LF_kfe, coxa: LF_haa,", "legs.0.coxa", "not a joint of a sagittal leg"),
+    ("kind: sagittal", "kind: wheelbarrow", "legs.0.kind", "expected one of"),
 ])
-def test_wrong_joint_fields_name_the_field(tmp_path, extra, field, expected):
-    path = _card(tmp_path, extra)
+def test_wrong_joint_fields_name_the_field(tmp_path, old, new, field, expected):
+    path = _card(tmp_path)
+    path.write_text(path.read_text().replace(old, new, 1))
     with pytest.raises(UserError) as info:
         load_robot(path)
     assert str(path) in str(info.value) and field in str(info.value) and expected in str(info.value)
