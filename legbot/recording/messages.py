@@ -46,13 +46,20 @@ def yaw_quaternion(yaw):
 def frame_transforms(ns, transforms):
     """FrameTransforms from (parent, child, xyz m, quaternion xyzw) tuples at time ``ns``."""
     message = FrameTransforms()
-    for parent, child, xyz, quat in transforms:
-        tf = message.transforms.add()
-        _stamp(tf, ns)
-        tf.parent_frame_id = parent
-        tf.child_frame_id = child
-        tf.translation.x, tf.translation.y, tf.translation.z = (float(v) for v in xyz)
-        tf.rotation.x, tf.rotation.y, tf.rotation.z, tf.rotation.w = (float(v) for v in quat)
+    seconds, nanos = divmod(ns, 1_000_000_000)
+    add = message.transforms.add
+    for parent, child, (x, y, z), (qx, qy, qz, qw) in transforms:  # field by field: ~2x faster
+        tf = add(parent_frame_id=parent, child_frame_id=child)     # than generators or kwargs
+        stamp, translation, rotation = tf.timestamp, tf.translation, tf.rotation
+        stamp.seconds = seconds
+        stamp.nanos = nanos
+        translation.x = float(x)
+        translation.y = float(y)
+        translation.z = float(z)
+        rotation.x = float(qx)
+        rotation.y = float(qy)
+        rotation.z = float(qz)
+        rotation.w = float(qw)
     return message
 
 

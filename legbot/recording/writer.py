@@ -6,9 +6,9 @@ a log whose writer is killed describes its run.
 """
 
 import json
-import math
 
 import numpy as np
+import orjson
 from mcap.writer import CompressionType, Writer
 from mcap_protobuf.schema import build_file_descriptor_set
 
@@ -23,7 +23,8 @@ def _ns(t):
 
 
 def _plain(value):
-    """json.dumps fallback for numpy scalars and arrays."""
+    """orjson fallback for numpy scalars and arrays: the Python float/int/bool/list they hold
+    (so a float32 keeps its exact double value, as json.dumps of .item() wrote it before)."""
     if isinstance(value, np.generic):
         return value.item()
     if isinstance(value, np.ndarray):
@@ -31,22 +32,10 @@ def _plain(value):
     raise TypeError(f"{type(value).__name__} is not JSON serializable")
 
 
-def _finite(value):
-    """``value`` with NaN and infinities replaced by None (JSON has no such numbers)."""
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, dict):
-        return {k: _finite(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_finite(v) for v in value]
-    return value
-
-
 def _dumps(payload):
-    text = json.dumps(payload, separators=(",", ":"), default=_plain)
-    if "NaN" in text or "Infinity" in text:
-        text = json.dumps(_finite(json.loads(text)), separators=(",", ":"))
-    return text.encode()
+    """Compact UTF-8 JSON of ``payload``; NaN and infinities become null (JSON has no such
+    numbers), non-string keys become strings as with json.dumps."""
+    return orjson.dumps(payload, default=_plain, option=orjson.OPT_NON_STR_KEYS)
 
 
 class Recorder:
@@ -79,6 +68,7 @@ class Recorder:
         self._file.flush()
         self._schemas = {}
         self._channels = {}
+        self._sensor_topics = {}
         self._jpeg_quality = jpeg_quality
         self._closed = False
 
@@ -114,21 +104,23 @@ class Recorder:
         of image, depth and points is the sensor name."""
         ns = _ns(reading.t)
         name = reading.sensor
+        topics = self._sensor_topics.get(name)
+        if topics is None:
+            topics = self._sensor_topics[name] = tuple(
+                channel.topic_for(name) for channel in (channels.SENSOR_VALUES, channels.SENSOR_IMAGE,
+                                                        channels.SENSOR_DEPTH, channels.SENSOR_POINTS))
+        values_topic, image_topic, depth_topic, points_topic = topics
         if reading.values:
-            topic = channels.SENSOR_VALUES.topic_for(name)
-            schema = None if topic in self._channels else channels.sensor_schema(reading.kind,
-                                                                                 reading.values)
-            self._write_json(topic, ns, reading.values, schema)
+            schema = None if values_topic in self._channels else channels.sensor_schema(reading.kind,
+                                                                                        reading.values)
+            self._write_json(values_topic, ns, reading.values, schema)
         if reading.image is not None:
-            self._write_proto(channels.SENSOR_IMAGE.topic_for(name), ns,
-                              messages.compressed_image(ns, name, reading.image,
-                                                         self._jpeg_quality))
+            self._write_proto(image_topic, ns,
+                              messages.compressed_image(ns, name, reading.image, self._jpeg_quality))
         if reading.depth is not None:
-            self._write_proto(channels.SENSOR_DEPTH.topic_for(name), ns,
-                              messages.depth_image(ns, name, reading.depth))
+            self._write_proto(depth_topic, ns, messages.depth_image(ns, name, reading.depth))
         if reading.points is not None:
-            self._write_proto(channels.SENSOR_POINTS.topic_for(name), ns,
-                              messages.point_cloud(ns, name, reading.points))
+            self._write_proto(points_topic, ns, messages.point_cloud(ns, name, reading.points))
 
     def pose(self, t, position, quaternion_xyzw):
         """Record the body pose in the world frame (m; quaternion x, y, z, w) on /robot/pose."""

@@ -30,13 +30,18 @@ def resolve_links(world, links, suffix, where):
     return found
 
 
-def normal_forces(world, links):
-    """Per link name: normal forces (N) of its contact points with anything but the robot."""
-    index_to_link = {world.links[name]: name for name in links}
+def normal_forces(world, links, index_to_link=None):
+    """Per link name: normal forces (N) of its contact points with anything but the robot.
+
+    ``index_to_link``: PyBullet link index -> name of ``links``, when the caller keeps one.
+    """
+    if index_to_link is None:
+        index_to_link = {world.links[name]: name for name in links}
     forces = {name: [] for name in links}
-    for point in p.getContactPoints(bodyA=world.robot_id, physicsClientId=world.client):
+    robot = world.robot_id
+    for point in p.getContactPoints(bodyA=robot, physicsClientId=world.client):
         name = index_to_link.get(point[3])
-        if name is not None and point[2] != world.robot_id:
+        if name is not None and point[2] != robot:
             forces[name].append(point[9])
     return forces
 
@@ -47,6 +52,10 @@ class _LinkContactSensor(Sensor):
     def __init__(self, name, params, mount, world, rng):
         super().__init__(name, params, mount, world, rng)
         self.links = resolve_links(world, params.links, params.suffix, f"sensors.{name}")
+        self._index_to_link = {world.links[link]: link for link in self.links}
+
+    def _forces(self):
+        return normal_forces(self.world, self.links, self._index_to_link)
 
 
 @register("tactile")
@@ -68,7 +77,7 @@ class Tactile(_LinkContactSensor):
 
     def read(self, t):
         """Which plates are touched at time ``t`` (s)."""
-        forces = normal_forces(self.world, self.links)
+        forces = self._forces()
         touched = {link: any(f > self.params.min_force_n for f in forces[link])
                    for link in self.links}
         return Reading(self.name, self.kind, t, {"touched": touched, "any": any(touched.values())})
@@ -95,7 +104,7 @@ class FootContact(_LinkContactSensor):
 
     def read(self, t):
         """Foot normal forces (N) at time ``t`` (s)."""
-        forces = normal_forces(self.world, self.links)
+        forces = self._forces()
         noise = self.rng.normal(0.0, self.params.force_noise_std_n, len(self.links))
         force = {link: float(max(0.0, sum(forces[link]) + n)) for link, n in zip(self.links, noise)}
         in_contact = {link: f > self.params.contact_threshold_n for link, f in force.items()}

@@ -72,7 +72,8 @@ class MountFrame:
         link's world angular velocity (rad/s), both (3,) arrays.
 
         PyBullet reports the velocity of the link's centre of mass; the point's velocity is
-        v_com + w x (position - com) (rigid body).
+        v_com + w x (position - com) (rigid body), in scalar maths (np.cross of two 3-vectors
+        costs ~10x more and gives the same bits).
         """
         world = self.world
         index = world.links[self.link]
@@ -83,5 +84,9 @@ class MountFrame:
             state = p.getLinkState(world.robot_id, index, computeLinkVelocity=1,
                                    computeForwardKinematics=True, physicsClientId=world.client)
             com, linear, angular = state[0], state[6], state[7]
-        angular = np.array(angular)
-        return np.array(linear) + np.cross(angular, np.asarray(position) - np.array(com)), angular
+        wx, wy, wz = angular
+        px, py, pz = map(float, position)
+        rx, ry, rz = px - com[0], py - com[1], pz - com[2]
+        point = (linear[0] + (wy * rz - wz * ry), linear[1] + (wz * rx - wx * rz),
+                 linear[2] + (wx * ry - wy * rx))
+        return np.array(point), np.array(angular)

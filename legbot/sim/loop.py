@@ -98,17 +98,17 @@ class _Actuators:
         infos = [p.getJointInfo(world.robot_id, i, physicsClientId=world.client) for i in self.indices]
         self.forces = [info[10] for info in infos]
         self.targets = [p.getJointState(world.robot_id, i, physicsClientId=world.client)[0] for i in self.indices]
+        self.position_gains = [world.card.position_gain] * len(self.indices)
+        self.velocity_gains = [world.card.velocity_gain] * len(self.indices)
 
     def apply(self, joint_positions):
         """Set new targets for the named joints; the others keep their previous target."""
         for k, name in enumerate(self.names):
             if name in joint_positions:
                 self.targets[k] = float(joint_positions[name])
-        card = self.world.card
         p.setJointMotorControlArray(self.world.robot_id, self.indices, p.POSITION_CONTROL,
                                     targetPositions=self.targets, forces=self.forces,
-                                    positionGains=[card.position_gain] * len(self.indices),
-                                    velocityGains=[card.velocity_gain] * len(self.indices),
+                                    positionGains=self.position_gains, velocityGains=self.velocity_gains,
                                     physicsClientId=self.world.client)
 
 
@@ -135,13 +135,27 @@ class _ContactTracker:
         return events
 
 
-def _link_transforms(world):
-    """(parent, child, xyz, quat) of every robot link frame in the world frame."""
-    result = []
-    for name in world.links:
-        position, orientation = world.link_pose(name)
-        result.append(("world", name, tuple(position), tuple(orientation)))
-    return result
+class _LinkFrames:
+    """The world frame of every robot link, as /tf transforms, from one p.getLinkStates call
+    (the base link, which PyBullet reports by its centre of mass, through World.link_pose)."""
+
+    def __init__(self, world):
+        self.world = world
+        self.names = list(world.links)
+        self.indices = sorted({index for index in world.links.values() if index != -1})
+        self.base = next((name for name, index in world.links.items() if index == -1), None)
+
+    def transforms(self):
+        """(parent, child, xyz, quat) of every robot link frame in the world frame."""
+        world = self.world
+        states = p.getLinkStates(world.robot_id, self.indices, computeForwardKinematics=True,
+                                 physicsClientId=world.client)
+        poses = {index: (state[4], state[5]) for index, state in zip(self.indices, states)}
+        if self.base is not None:
+            poses[-1] = world.link_pose(self.base)
+        links = world.links
+        return [("world", name, tuple(poses[links[name]][0]), tuple(poses[links[name]][1]))
+                for name in self.names]
 
 
 def default_log_path(scenario, logs_dir="logs"):
@@ -210,6 +224,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
     n_steps = int(round(scenario.duration_s / dt))
     actuators = _Actuators(world)
     contacts = _ContactTracker(world)
+    link_frames = _LinkFrames(world)
     stuck = ends.StuckDetector(scenario.termination.stuck_window_s, scenario.termination.stuck_min_progress_m)
     term = scenario.termination
     standing = world.card.standing_height_m
@@ -231,12 +246,14 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                         reading = sensor.read(t)
                         latest[sensor.name] = reading
                         recorder.reading(reading)
-                position, orientation, (roll, pitch, _) = base_state(world)
+                control = step % control_every == 0
+                if control or step % pose_every == 0:  # the base pose only where it is used
+                    position, orientation, (roll, pitch, _) = base_state(world)
                 if step % pose_every == 0:
                     recorder.pose(t, tuple(position), tuple(orientation))
                 if step % tf_every == 0:
-                    recorder.transforms(t, _link_transforms(world))
-                if step % control_every == 0:
+                    recorder.transforms(t, link_frames.transforms())
+                if control:
                     command = controller.step(t, latest)
                     actuators.apply(command.joint_positions)
                     recorder.json(channels.COMMANDS.topic, t, {"joints": command.joint_positions})
