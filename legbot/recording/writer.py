@@ -9,11 +9,11 @@ import json
 
 import numpy as np
 import orjson
-from mcap.writer import CompressionType, Writer
 from mcap_protobuf.schema import build_file_descriptor_set
 
 import legbot
 from legbot.recording import channels, messages
+from legbot.recording.chunks import ChunkWriter
 
 REQUIRED_METADATA = ("scenario_name", "seed", "scenario_yaml", "legbot_version", "git_commit")
 
@@ -58,8 +58,7 @@ class Recorder:
                 raise TypeError(f"recording metadata {key!r} must be a string, "
                                 f"got {type(value).__name__}")
         self._file = open(path, "wb")
-        self._writer = Writer(self._file, chunk_size=chunk_size,
-                              compression=CompressionType.ZSTD)
+        self._writer = ChunkWriter(self._file, chunk_size=chunk_size)
         self._writer.start(library=f"legbot {legbot.__version__}")
         self._writer.add_metadata(channels.METADATA_NAME, dict(metadata))
         for name, data, media_type in attachments:
