@@ -134,3 +134,32 @@ class _FailingStream(io.BytesIO):
 def test_an_error_of_the_chunk_thread_reaches_the_caller():
     with pytest.raises(OSError, match="No space left"):
         _write(_FailingStream(limit=3000), n_messages=2000)
+
+
+def test_json_payloads_keep_their_values_as_json_dumps_wrote_them(tmp_path):
+    """orjson replaced json.dumps: every value must read back as json.dumps (with numpy scalars
+    and arrays as .item()/.tolist(), NaN and infinities as null) wrote it before."""
+    import json
+    import math
+
+    import numpy as np
+
+    from legbot.recording import channels
+    from legbot.recording.reader import open_log
+    from legbot.recording.writer import Recorder
+
+    payload = {"joints": {"hip": np.float64(0.1) + np.float64(0.2), "knee": np.float32(0.1), "tiny": 1e-05,
+                          "big": 1e16, "neg": -0.0, "int": np.int64(7)},
+               "flags": [np.bool_(True), False, None], "array": np.arange(3, dtype=np.float32) / 3,
+               "nested": {"bad": [math.nan, -math.inf, np.array([1.0, np.inf])]}, "text": "Schrittlänge",
+               3: "int key"}
+    expected = {"joints": {"hip": 0.30000000000000004, "knee": 0.10000000149011612, "tiny": 1e-05,
+                           "big": 1e16, "neg": -0.0, "int": 7},
+                "flags": [True, False, None], "array": [0.0, 0.3333333432674408, 0.6666666865348816],
+                "nested": {"bad": [None, None, [1.0, None]]}, "text": "Schrittlänge", "3": "int key"}
+    with Recorder(tmp_path / "run.mcap", {"scenario_name": "x", "seed": "0", "scenario_yaml": "",
+                                          "legbot_version": "0", "git_commit": "0"}) as rec:
+        rec.json(channels.STATE.topic, 0.0, payload)
+    [(_, _, values)] = open_log(tmp_path / "run.mcap").messages()
+    assert values == expected
+    assert json.dumps(values) == json.dumps(expected)  # same key order, same float bits

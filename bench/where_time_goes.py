@@ -1,0 +1,109 @@
+"""Where one run's time goes: CPU milliseconds per simulated second spent in the physics step,
+each sensor type's read, the controller (with the robot's IK inside it shown apart), each
+Recorder method and the rest of the loop, measured by wrapping those calls with a CPU-time
+counter (about half a microsecond per call added).
+
+Usage: python bench/where_time_goes.py [SCENARIO] [--set k=v ...]
+(default: the blind tactile condition, scenarios/hexapod/wave-low-small-1m.yaml with
+controller.params.enabled=false)
+"""
+
+import argparse
+import collections
+import functools
+import pathlib
+import tempfile
+import time
+
+import pybullet as p
+
+from legbot.methods.base import CONTROLLERS
+from legbot.recording.writer import Recorder
+from legbot import robots
+from legbot.scenario import load_scenario
+from legbot.sensors.base import SENSORS
+from legbot.sim import loop
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+RECORDER_METHODS = ("reading", "pose", "transforms", "json", "close")
+
+
+class Accounts:
+    """CPU seconds per account, with time inside a nested account taken out of the outer one."""
+
+    def __init__(self):
+        self.seconds = collections.Counter()
+        self.calls = collections.Counter()
+        self._stack = []
+
+    def wrap(self, name, fn):
+        """``fn`` with its CPU time charged to ``name``."""
+        @functools.wraps(fn)
+        def timed(*args, **kwargs):
+            started = time.process_time()
+            self._stack.append(0.0)
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                inner = self._stack.pop()
+                spent = time.process_time() - started
+                self.seconds[name] += spent - inner
+                self.calls[name] += 1
+                if self._stack:
+                    self._stack[-1] += spent
+        return timed
+
+
+def instrument(accounts, scenario):
+    """Wrap the physics step, the scenario's sensor and controller classes, IK and the Recorder."""
+    loop.p = _PybulletWithTimedStep(accounts)
+    for kind in {s.type for s in scenario.sensors}:
+        cls = SENSORS.get(kind)
+        cls.read = accounts.wrap(f"sensor {kind}", cls.read)
+    controller = CONTROLLERS.get(scenario.controller.name)
+    controller.step = accounts.wrap(f"controller {scenario.controller.name} (without IK)", controller.step)
+    leg_card = getattr(robots, "LegCard", None)  # where the IK lives today; else it stays in the controller
+    if leg_card is not None and hasattr(leg_card, "ik"):
+        leg_card.ik = accounts.wrap("IK (legbot/robots.py)", leg_card.ik)
+    for name in RECORDER_METHODS:
+        setattr(Recorder, name, accounts.wrap(f"recorder.{name}", getattr(Recorder, name)))
+
+
+class _PybulletWithTimedStep:
+    """The pybullet module as loop.py sees it, with stepSimulation charged to "physics"."""
+
+    def __init__(self, accounts):
+        self._step = accounts.wrap("physics (stepSimulation)", p.stepSimulation)
+
+    def __getattr__(self, name):
+        return self._step if name == "stepSimulation" else getattr(p, name)
+
+
+def main():
+    """Run once instrumented and print one line per account, largest first."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("scenario", nargs="?",
+                        default=str(ROOT / "scenarios" / "hexapod" / "wave-low-small-1m.yaml"))
+    parser.add_argument("--set", dest="overrides", action="append", default=None)
+    args = parser.parse_args()
+    overrides = args.overrides if args.overrides is not None else (
+        ["controller.params.enabled=false"] if args.scenario.endswith("wave-low-small-1m.yaml") else [])
+    scenario = load_scenario(args.scenario, overrides)
+    accounts = Accounts()
+    instrument(accounts, scenario)
+    with tempfile.TemporaryDirectory() as tmp:
+        started = time.process_time()
+        result = loop.run_scenario(scenario, pathlib.Path(tmp) / "run.mcap")
+        total = time.process_time() - started
+    accounts.seconds["rest of the loop (and world building)"] = total - sum(accounts.seconds.values())
+    per_s = 1000.0 / result.sim_time_s
+    print(f"{scenario.name} {' '.join(overrides)}: {result.status}, {result.sim_time_s:.1f} s simulated, "
+          f"{total:.2f} CPU s ({result.sim_time_s / total:.1f}x real time)")
+    for name, seconds in accounts.seconds.most_common():
+        calls = accounts.calls.get(name)
+        each = f", {1e6 * seconds / calls:.1f} us per call" if calls else ""
+        print(f"  {100 * seconds / total:5.1f}%  {seconds * per_s:7.1f} ms per sim s  {name}{each}")
+
+
+if __name__ == "__main__":
+    main()
