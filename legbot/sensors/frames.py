@@ -59,21 +59,38 @@ class MountFrame:
         self.link = mount.link
         self.offset_xyz = tuple(float(v) for v in mount.xyz)
         self.offset_quaternion = p.getQuaternionFromEuler([float(v) for v in mount.rpy])
+        self._on_base = world.links[mount.link] == -1
+        if self._on_base:  # centre of mass -> base link frame, constant: as World.link_pose
+            inertial = p.getDynamicsInfo(world.robot_id, -1, physicsClientId=world.client)[3:5]
+            self._com_to_base = p.invertTransform(*inertial)
 
-    def pose(self):
-        """The sensor frame's current world Pose."""
-        link_pos, link_quat = self.world.link_pose(self.link)
+    def _pose_from_link(self, link_pos, link_quat):
         pos, quat = p.multiplyTransforms(link_pos, link_quat, self.offset_xyz,
                                          self.offset_quaternion)
         return Pose(np.array(pos), tuple(quat), rotation_matrix(quat))
+
+    def pose(self):
+        """The sensor frame's current world Pose."""
+        return self._pose_from_link(*self.world.link_pose(self.link))
+
+    def pose_and_velocity(self):
+        """(pose(), *velocity(pose().position)) with the base queried once when the mount is
+        on the base link (same numbers, a third fewer PyBullet calls)."""
+        if not self._on_base:
+            pose = self.pose()
+            return (pose, *self.velocity(pose.position))
+        world = self.world
+        com, com_quat = p.getBasePositionAndOrientation(world.robot_id, physicsClientId=world.client)
+        pose = self._pose_from_link(*p.multiplyTransforms(com, com_quat, *self._com_to_base))
+        linear, angular = p.getBaseVelocity(world.robot_id, physicsClientId=world.client)
+        return (pose, *_point_velocity(linear, angular, com, pose.position))
 
     def velocity(self, position):
         """World linear velocity (m/s) of the mount point at world ``position`` (m), and the
         link's world angular velocity (rad/s), both (3,) arrays.
 
         PyBullet reports the velocity of the link's centre of mass; the point's velocity is
-        v_com + w x (position - com) (rigid body), in scalar maths (np.cross of two 3-vectors
-        costs ~10x more and gives the same bits).
+        v_com + w x (position - com) (rigid body).
         """
         world = self.world
         index = world.links[self.link]
@@ -84,9 +101,15 @@ class MountFrame:
             state = p.getLinkState(world.robot_id, index, computeLinkVelocity=1,
                                    computeForwardKinematics=True, physicsClientId=world.client)
             com, linear, angular = state[0], state[6], state[7]
-        wx, wy, wz = angular
-        px, py, pz = map(float, position)
-        rx, ry, rz = px - com[0], py - com[1], pz - com[2]
-        point = (linear[0] + (wy * rz - wz * ry), linear[1] + (wz * rx - wx * rz),
-                 linear[2] + (wx * ry - wy * rx))
-        return np.array(point), np.array(angular)
+        return _point_velocity(linear, angular, com, position)
+
+
+def _point_velocity(linear, angular, com, position):
+    """v_com + w x (position - com) and w as (3,) arrays, in scalar maths (np.cross of two
+    3-vectors costs ~10x more and gives the same bits)."""
+    wx, wy, wz = angular
+    px, py, pz = map(float, position)
+    rx, ry, rz = px - com[0], py - com[1], pz - com[2]
+    point = (linear[0] + (wy * rz - wz * ry), linear[1] + (wz * rx - wx * rz),
+             linear[2] + (wx * ry - wy * rx))
+    return np.array(point), np.array(angular)

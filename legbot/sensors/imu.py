@@ -40,8 +40,7 @@ class Imu(Sensor):
 
     def read(self, t):
         """Sample the IMU at time ``t`` (s)."""
-        pose = self.frame.pose()
-        velocity, angular = self.frame.velocity(pose.position)
+        pose, velocity, angular = self.frame.pose_and_velocity()
         acceleration = np.zeros(3)
         if self.previous is not None and t > self.previous[0]:
             acceleration = (velocity - self.previous[1]) / (t - self.previous[0])

@@ -28,8 +28,7 @@ class BodyPose(Sensor):
 
     def read(self, t):
         """The body pose at time ``t`` (s)."""
-        pose = self.frame.pose()
-        linear, angular = self.frame.velocity(pose.position)
+        pose, linear, angular = self.frame.pose_and_velocity()
         roll, pitch, yaw = p.getEulerFromQuaternion(pose.quaternion)
         values = {**pose.as_values(), "roll": roll, "pitch": pitch, "yaw": yaw,
                   "linear_velocity": linear.tolist(), "angular_velocity": angular.tolist()}
