@@ -1,7 +1,8 @@
 """Where one run's time goes: CPU milliseconds per simulated second spent in the physics step,
 each sensor type's read, the controller (with the robot's IK inside it shown apart), each
 Recorder method and the rest of the loop, measured by wrapping those calls with a CPU-time
-counter (about half a microsecond per call added).
+counter. A read of that clock costs ~1.7 us on this machine, so the counter's own cost,
+measured first on an empty call, is taken out of every account (it is printed).
 
 Usage: python bench/where_time_goes.py [SCENARIO] [--set k=v ...]
 (default: the blind tactile condition, scenarios/hexapod/wave-low-small-1m.yaml with
@@ -54,6 +55,16 @@ class Accounts:
         return timed
 
 
+def timer_cost(n=20000):
+    """(inside, whole): seconds a wrapped empty call adds to its own account, and in all."""
+    probe = Accounts()
+    empty = probe.wrap("empty", lambda: None)
+    started = time.process_time()
+    for _ in range(n):
+        empty()
+    return probe.seconds["empty"] / n, (time.process_time() - started) / n
+
+
 def instrument(accounts, scenario):
     """Wrap the physics step, the scenario's sensor and controller classes, IK and the Recorder."""
     loop.p = _PybulletWithTimedStep(accounts)
@@ -89,16 +100,23 @@ def main():
     overrides = args.overrides if args.overrides is not None else (
         ["controller.params.enabled=false"] if args.scenario.endswith("wave-low-small-1m.yaml") else [])
     scenario = load_scenario(args.scenario, overrides)
+    inside, whole = timer_cost()
     accounts = Accounts()
     instrument(accounts, scenario)
     with tempfile.TemporaryDirectory() as tmp:
         started = time.process_time()
         result = loop.run_scenario(scenario, pathlib.Path(tmp) / "run.mcap")
         total = time.process_time() - started
-    accounts.seconds["rest of the loop (and world building)"] = total - sum(accounts.seconds.values())
+    calls = sum(accounts.calls.values())
+    rest = total - sum(accounts.seconds.values()) - calls * (whole - inside)
+    for name, n in accounts.calls.items():
+        accounts.seconds[name] -= n * inside
+    total -= calls * whole
+    accounts.seconds["rest of the loop (and world building)"] = rest
     per_s = 1000.0 / result.sim_time_s
     print(f"{scenario.name} {' '.join(overrides)}: {result.status}, {result.sim_time_s:.1f} s simulated, "
-          f"{total:.2f} CPU s ({result.sim_time_s / total:.1f}x real time)")
+          f"{total:.2f} CPU s ({result.sim_time_s / total:.1f}x real time) after taking out "
+          f"{calls:,} x {1e6 * whole:.1f} us of timer cost")
     for name, seconds in accounts.seconds.most_common():
         calls = accounts.calls.get(name)
         each = f", {1e6 * seconds / calls:.1f} us per call" if calls else ""

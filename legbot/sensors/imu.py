@@ -37,6 +37,7 @@ class Imu(Sensor):
         self.gravity = np.array([engine["gravityAccelerationX"], engine["gravityAccelerationY"],
                                  engine["gravityAccelerationZ"]])
         self.previous = None
+        self._noise_std = np.repeat([params.gyro_noise_std, params.accel_noise_std], 3)
 
     def read(self, t):
         """Sample the IMU at time ``t`` (s)."""
@@ -45,9 +46,10 @@ class Imu(Sensor):
         if self.previous is not None and t > self.previous[0]:
             acceleration = (velocity - self.previous[1]) / (t - self.previous[0])
         self.previous = (t, velocity)
-        gyro = pose.to_frame(angular) + self.rng.normal(0.0, self.params.gyro_noise_std, 3)
-        accel = (pose.to_frame(acceleration - self.gravity)
-                 + self.rng.normal(0.0, self.params.accel_noise_std, 3))
+        # one draw for both: the same numbers as rng.normal(0, std, 3) twice (loc + scale * z)
+        noise = 0.0 + self._noise_std * self.rng.standard_normal(6)
+        gyro = pose.to_frame(angular) + noise[:3]
+        accel = pose.to_frame(acceleration - self.gravity) + noise[3:]
         values = {"orientation": [float(v) for v in pose.quaternion],
                   "angular_velocity": gyro.tolist(), "linear_acceleration": accel.tolist()}
         return Reading(self.name, self.kind, t, values)

@@ -123,6 +123,8 @@ class _ContactTracker:
 
     def events(self, t):
         """The contact events since the last call, as dicts for /contacts."""
+        if not self.obstacle_index:  # no obstacles, no events: skip the contact query
+            return []
         now = set()
         for point in p.getContactPoints(bodyA=self.world.robot_id, physicsClientId=self.world.client):
             if point[2] in self.obstacle_index:
