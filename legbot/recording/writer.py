@@ -2,7 +2,9 @@
 
 Every method takes simulation time ``t`` in seconds; it becomes the log and publish time in
 integer nanoseconds. Metadata and attachments go first and are flushed to disk at once, so even
-a log whose writer is killed describes its run.
+a log whose writer is killed describes its run. JSON payloads are encoded with orjson; chunks
+are compressed and written by legbot.recording.chunks on a background thread (a killed writer
+loses the open chunk and the few waiting for that thread).
 """
 
 import json
