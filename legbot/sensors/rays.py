@@ -56,11 +56,12 @@ def cast(world, origin, directions, max_range):
 def _ray_batches(client, froms, tos):
     """Hit body ids (-1: none) and hit fractions of rays froms -> tos, in batches <= MAX_BATCH."""
     bodies, fractions = [], []
-    for i in range(0, len(froms), MAX_BATCH):
-        results = p.rayTestBatch(froms[i:i + MAX_BATCH].tolist(), tos[i:i + MAX_BATCH].tolist(),
-                                 physicsClientId=client)
-        bodies.append(np.fromiter((r[0] for r in results), np.int64, len(results)))
-        fractions.append(np.fromiter((r[2] for r in results), np.float64, len(results)))
+    for i in range(0, len(froms), MAX_BATCH):  # arrays go in as they are: .tolist() costs more
+        results = p.rayTestBatch(froms[i:i + MAX_BATCH], tos[i:i + MAX_BATCH], physicsClientId=client)
+        if results:
+            body, _, fraction, _, _ = zip(*results)  # one pass in C, not one generator per field
+            bodies.append(np.array(body, np.int64))
+            fractions.append(np.array(fraction, np.float64))
     if not bodies:
         return np.zeros(0, np.int64), np.zeros(0)
     return np.concatenate(bodies), np.concatenate(fractions)
