@@ -34,22 +34,25 @@ class Imu(Sensor):
         super().__init__(name, params, mount, world, rng)
         self.frame = MountFrame(world, mount, f"sensors.{name}")
         engine = p.getPhysicsEngineParameters(physicsClientId=world.client)
-        self.gravity = np.array([engine["gravityAccelerationX"], engine["gravityAccelerationY"],
-                                 engine["gravityAccelerationZ"]])
+        self.gravity = (engine["gravityAccelerationX"], engine["gravityAccelerationY"],
+                        engine["gravityAccelerationZ"])
         self.previous = None
         self._noise_std = np.repeat([params.gyro_noise_std, params.accel_noise_std], 3)
 
     def read(self, t):
         """Sample the IMU at time ``t`` (s)."""
         pose, velocity, angular = self.frame.pose_and_velocity()
-        acceleration = np.zeros(3)
+        velocity = velocity.tolist()
+        acceleration = (0.0, 0.0, 0.0)
         if self.previous is not None and t > self.previous[0]:
-            acceleration = (velocity - self.previous[1]) / (t - self.previous[0])
+            dt = t - self.previous[0]
+            acceleration = [(v - v0) / dt for v, v0 in zip(velocity, self.previous[1])]
         self.previous = (t, velocity)
+        specific_force = np.array([a - g for a, g in zip(acceleration, self.gravity)])
         # one draw for both: the same numbers as rng.normal(0, std, 3) twice (loc + scale * z)
         noise = 0.0 + self._noise_std * self.rng.standard_normal(6)
         gyro = pose.to_frame(angular) + noise[:3]
-        accel = pose.to_frame(acceleration - self.gravity) + noise[3:]
+        accel = pose.to_frame(specific_force) + noise[3:]
         values = {"orientation": [float(v) for v in pose.quaternion],
                   "angular_velocity": gyro.tolist(), "linear_acceleration": accel.tolist()}
         return Reading(self.name, self.kind, t, values)
