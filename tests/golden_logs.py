@@ -8,7 +8,10 @@ or a key order), protobuf and binary payloads byte for byte. Metadata (git commi
 versions) is left out: it names the checkout, not the run.
 
 Regenerate tests/data/golden_logs.json (only when a change is MEANT to alter the runs, e.g. new
-physics or a new robot card): PYTHONPATH=. python tests/golden_logs.py --write
+physics, a new robot card or IK): PYTHONPATH=. python tests/golden_logs.py --write
+The digests hold for this kind of machine: PyBullet and numpy's OpenBLAS kernels (picked per
+CPU) may round differently on another CPU, so a new kind of machine needs them made anew there
+with a checkout whose runs are known good.
 """
 
 import argparse
