@@ -88,17 +88,17 @@ class _Actuators:
         infos = [p.getJointInfo(world.robot_id, i, physicsClientId=world.client) for i in self.indices]
         self.forces = [info[10] for info in infos]
         self.targets = [p.getJointState(world.robot_id, i, physicsClientId=world.client)[0] for i in self.indices]
+        self.position_gains = [world.card.position_gain] * len(self.indices)
+        self.velocity_gains = [world.card.velocity_gain] * len(self.indices)
 
     def apply(self, joint_positions):
         """Set new targets for the named joints; the others keep their previous target."""
         for k, name in enumerate(self.names):
             if name in joint_positions:
                 self.targets[k] = float(joint_positions[name])
-        card = self.world.card
         p.setJointMotorControlArray(self.world.robot_id, self.indices, p.POSITION_CONTROL,
                                     targetPositions=self.targets, forces=self.forces,
-                                    positionGains=[card.position_gain] * len(self.indices),
-                                    velocityGains=[card.velocity_gain] * len(self.indices),
+                                    positionGains=self.position_gains, velocityGains=self.velocity_gains,
                                     physicsClientId=self.world.client)
 
 
@@ -113,6 +113,8 @@ class _ContactTracker:
 
     def events(self, t):
         """The contact events since the last call, as dicts for /contacts."""
+        if not self.obstacle_index:  # no obstacles, no events: skip the contact query
+            return []
         now = set()
         for point in p.getContactPoints(bodyA=self.world.robot_id, physicsClientId=self.world.client):
             if point[2] in self.obstacle_index:
@@ -218,12 +220,14 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                         reading = sensor.read(t)
                         latest[sensor.name] = reading
                         recorder.reading(reading)
-                position, orientation, (roll, pitch, _) = base_state(world)
+                control = step % control_every == 0
+                if control or step % pose_every == 0:  # the base pose only where it is used
+                    position, orientation, (roll, pitch, _) = base_state(world)
                 if step % pose_every == 0:
                     recorder.pose(t, tuple(position), tuple(orientation))
                 if step % tf_every == 0:
                     recorder.transforms(t, frames.moving())
-                if step % control_every == 0:
+                if control:
                     command = controller.step(t, latest)
                     actuators.apply(command.joint_positions)
                     recorder.json(channels.COMMANDS.topic, t, {"joints": command.joint_positions})
