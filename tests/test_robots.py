@@ -84,7 +84,11 @@ def test_fk_ik_round_trip_over_joint_space(name):
     for leg in card.legs:
         for _ in range(200):
             q = np.array([rng.uniform(lim.lower, lim.upper) for lim in leg.limits])
-            q[2] = rng.uniform(0.05, min(leg.limits[2].upper, 2.0))  # knee-up branch, as the IK returns
+            knee = leg.limits[2]
+            low, high = max(knee.lower, 0.05), min(knee.upper, 2.0)  # knee-up branch, as the IK returns
+            if low >= high:  # a knee that only bends the other way (a sagittal front leg)
+                low, high = max(knee.lower, -2.0), min(knee.upper, -0.05)
+            q[2] = rng.uniform(low, high)
             target = leg.fk(q)
             try:
                 solved = leg.ik(target)
