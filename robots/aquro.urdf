@@ -92,16 +92,16 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.01"/>
-      <inertia ixx="1.08333e-06" ixy="0" ixz="0" iyy="4.53333e-07" iyz="0" izz="8.7e-07"/>
+      <inertia ixx="1.08333e-06" ixy="0" ixz="0" iyy="8.13333e-07" iyz="0" izz="1.23e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.02"/></geometry>
+      <geometry><box size="0.024 0.03 0.02"/></geometry>
       <material name="red"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.02"/></geometry>
+      <geometry><box size="0.024 0.03 0.02"/></geometry>
     </collision>
   </link>
   <joint name="LF_haa" type="revolute">
@@ -136,7 +136,7 @@
   <joint name="LF_tactile_fixed" type="fixed">
     <parent link="LF_shin"/>
     <child link="LF_tactile"/>
-    <origin xyz="0.023 0 -0.16" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.142" rpy="0 0 0"/>
   </joint>
   <link name="RF_hip">
     <inertial>
@@ -207,16 +207,16 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.01"/>
-      <inertia ixx="1.08333e-06" ixy="0" ixz="0" iyy="4.53333e-07" iyz="0" izz="8.7e-07"/>
+      <inertia ixx="1.08333e-06" ixy="0" ixz="0" iyy="8.13333e-07" iyz="0" izz="1.23e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.02"/></geometry>
+      <geometry><box size="0.024 0.03 0.02"/></geometry>
       <material name="red"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.02"/></geometry>
+      <geometry><box size="0.024 0.03 0.02"/></geometry>
     </collision>
   </link>
   <joint name="RF_haa" type="revolute">
@@ -251,7 +251,7 @@
   <joint name="RF_tactile_fixed" type="fixed">
     <parent link="RF_shin"/>
     <child link="RF_tactile"/>
-    <origin xyz="0.023 0 -0.16" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.142" rpy="0 0 0"/>
   </joint>
   <link name="LH_hip">
     <inertial>
@@ -322,16 +322,16 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.01"/>
-      <inertia ixx="1.08333e-06" ixy="0" ixz="0" iyy="4.53333e-07" iyz="0" izz="8.7e-07"/>
+      <inertia ixx="1.08333e-06" ixy="0" ixz="0" iyy="8.13333e-07" iyz="0" izz="1.23e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.02"/></geometry>
+      <geometry><box size="0.024 0.03 0.02"/></geometry>
       <material name="red"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.02"/></geometry>
+      <geometry><box size="0.024 0.03 0.02"/></geometry>
     </collision>
   </link>
   <joint name="LH_haa" type="revolute">
@@ -366,7 +366,7 @@
   <joint name="LH_tactile_fixed" type="fixed">
     <parent link="LH_shin"/>
     <child link="LH_tactile"/>
-    <origin xyz="0.023 0 -0.16" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.142" rpy="0 0 0"/>
   </joint>
   <link name="RH_hip">
     <inertial>
@@ -437,16 +437,16 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.01"/>
-      <inertia ixx="1.08333e-06" ixy="0" ixz="0" iyy="4.53333e-07" iyz="0" izz="8.7e-07"/>
+      <inertia ixx="1.08333e-06" ixy="0" ixz="0" iyy="8.13333e-07" iyz="0" izz="1.23e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.02"/></geometry>
+      <geometry><box size="0.024 0.03 0.02"/></geometry>
       <material name="red"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.03 0.02"/></geometry>
+      <geometry><box size="0.024 0.03 0.02"/></geometry>
     </collision>
   </link>
   <joint name="RH_haa" type="revolute">
@@ -481,7 +481,7 @@
   <joint name="RH_tactile_fixed" type="fixed">
     <parent link="RH_shin"/>
     <child link="RH_tactile"/>
-    <origin xyz="0.023 0 -0.16" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.142" rpy="0 0 0"/>
   </joint>
   <link name="head">
     <inertial>

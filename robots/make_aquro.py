@@ -10,7 +10,8 @@ Where the numbers come from (aquro-cat-cpg-ddgng.txt; /work/shared/ROBOT-FACTS.m
   a4 = 172 mm the tibia to the paw centre (the 175 mm tibia less the rounded paw's 3 mm).
 - End Effector: hook-shaped paw with a force-sensitive resistor between its upper and lower part
   (here the foot sphere, read by the ``foot_contact`` sensor) and a switch inside the hook
-  cavity (here a small ``<leg>_tactile`` hook link in front of the paw, read by ``tactile``).
+  cavity (here a small ``<leg>_tactile`` hook link around the tibia just above the paw, read by
+  ``tactile``: it touches a rung or an obstacle edge, not flat ground).
 - Quad-composite ToF head (Table 3, ROBOT-FACTS): four pico flexx class sensors; in the authors'
   viewer the inner pair is yawed +-20 deg at 0.035 m from the head centre and the outer pair
   +-60 deg at 0.045 m (about 165 deg combined). The neck's one sagittal actuator is a fixed
@@ -56,10 +57,9 @@ LEGS = {"LF": (HIP_X, 1), "RF": (HIP_X, -1), "LH": (-HIP_X, 1), "RH": (-HIP_X, -
 # Neutral paw: under the hfe axis, 0.205 m below it (knee bent about 85 deg, a crouched cat).
 NEUTRAL_DEPTH = 0.205  # m below the hfe axis
 # --- paw hook switch (the tactile link) ---
-HOOK_SIZE = (0.012, 0.03, 0.02)  # m
+HOOK_SIZE = (0.024, 0.03, 0.02)  # m: wraps the tibia just above the paw
 HOOK_MASS = 0.01  # kg
-HOOK_AHEAD = PAW_RADIUS + 0.008  # m in front of the paw centre (the hook's cavity faces forward)
-HOOK_UP = 0.012  # m above the paw centre, so standing on flat ground does not press it
+HOOK_UP = 0.03  # m along the tibia above the paw centre: clear of flat ground in any stance tilt
 # --- head with the quad ToF (ROBOT-FACTS) ---
 HEAD_SIZE = (0.08, 0.10, 0.08)  # m
 HEAD_MASS = 0.60  # kg (assumption, with the four sensors and the PC battery)
@@ -108,7 +108,7 @@ def leg(name):
                   limits=KNEE_LIMITS[name[1]])
     text += joint(f"{name}_foot_fixed", "fixed", f"{name}_shin", f"{name}_foot", (0, 0, -SHIN))
     text += joint(f"{name}_tactile_fixed", "fixed", f"{name}_shin", f"{name}_tactile",
-                  (HOOK_AHEAD, 0, -SHIN + HOOK_UP))
+                  (0, 0, -SHIN + HOOK_UP))
     return text
 
 

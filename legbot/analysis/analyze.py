@@ -14,6 +14,7 @@ import math
 import numpy as np
 
 from legbot.analysis import metrics
+from legbot.analysis.gaits import analyze_gaits
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -39,6 +40,7 @@ class Analysis:
     ``final_error``: metrics.GoalError (Fig. 15 signs) or None without a goal. ``falls``:
     tilt episodes past 60 deg, at least one when the run ended with status "fall".
     ``overrides``: the swept --set values of a `legbot sweep` run (empty otherwise).
+    ``gaits``: footfall gait segments and cycles (legbot.analysis.gaits), None without foot contacts.
     """
 
     log: str
@@ -61,6 +63,7 @@ class Analysis:
     trajectory: Trajectory
     warnings: list
     overrides: dict = dataclasses.field(default_factory=dict)
+    gaits: dict | None = None
 
     def to_json(self):
         """A JSON-ready dict with the keys of `legbot analyze --json`."""
@@ -86,6 +89,7 @@ class Analysis:
             "goal": self.goal,
             "warnings": self.warnings,
             "overrides": self.overrides,
+            "gaits": self.gaits,
         }
 
 
@@ -169,7 +173,7 @@ def analyze(log_path):
         start={"x_m": float(start_xy[0]), "y_m": float(start_xy[1]),
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
-        overrides=json.loads(info.get("sweep_overrides", "{}")))
+        overrides=json.loads(info.get("sweep_overrides", "{}")), gaits=analyze_gaits(log))
 
 
 def _number(value, fmt, unit=""):

@@ -8,6 +8,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from legbot.analysis.analyze import analyze
+from legbot.analysis.gait_plot import draw_gait_diagram
 
 matplotlib.use("Agg")
 
@@ -26,10 +27,17 @@ def _footprint(obstacle):
 
 def plot_analysis(analysis, png_path):
     """Write a PNG of ``analysis`` to ``png_path``: left the xy path in the world frame (m)
-    with start, goal tolerance circle and obstacle footprints; right yaw (deg) over time (s)."""
+    with start, goal tolerance circle and obstacle footprints; right yaw (deg) over time (s);
+    below them the gait diagram when the log has foot contacts."""
     traj = analysis.trajectory
-    fig, (ax_xy, ax_yaw) = plt.subplots(1, 2, figsize=(12, 5),
-                                        gridspec_kw={"width_ratios": [3, 2]})
+    if analysis.gaits:
+        fig, axes = plt.subplot_mosaic([["xy", "yaw"], ["gait", "gait"]], figsize=(12, 8),
+                                       gridspec_kw={"width_ratios": [3, 2], "height_ratios": [5, 3]})
+        ax_xy, ax_yaw = axes["xy"], axes["yaw"]
+        draw_gait_diagram(axes["gait"], analysis.gaits)
+    else:
+        fig, (ax_xy, ax_yaw) = plt.subplots(1, 2, figsize=(12, 5),
+                                            gridspec_kw={"width_ratios": [3, 2]})
     for obstacle in analysis.obstacles:
         ax_xy.add_patch(_footprint(obstacle))
     ax_xy.plot(traj.xy[:, 0], traj.xy[:, 1], color="tab:blue", label="path")

@@ -1,0 +1,209 @@
+"""Gaits from foot contacts alone: footfalls, per-cycle duty factors and phase lags, gait labels.
+
+Input: each leg's contact state over time (from every ``foot_contact`` sensor the scenario in
+the log's metadata lists). Contact and no-contact spells shorter than ``MIN_SPELL_S`` are
+removed (a paw chattering at touchdown is one footfall). A cycle runs from one footfall of the
+reference leg (LH when present, as Hildebrand measures gaits, else the first leg) to the next.
+Per cycle and leg: duty factor = fraction of the cycle in contact; phase lag = time from the
+cycle's start to the leg's first footfall in it, as a fraction of the cycle (0..1).
+
+Labelling rules (quadrupeds with LF, RF, LH, RH; lags relative to LH, "in phase" = within
+``IN_PHASE`` of a cycle, circularly; "half" = within ``HALF`` of 0.5):
+- a leg without a footfall in the cycle (or in contact throughout): ``irregular``
+- fore pair and hind pair each in phase: ``pronk`` if the pairs are also in phase, else ``bound``
+- diagonals in phase (RF with LH, LF with RH) and the hind pair half a cycle apart: ``trot``
+- ipsilateral pairs in phase (LF with LH, RF with RH), hind pair half apart: ``pace``
+- hind pair half apart, fore pair half apart (four-beat symmetrical gaits): by the lag of LF
+  after LH, Hildebrand's lateral sequence below 0.5 and diagonal sequence above; with mean duty
+  factor >= 0.5 ``walk`` (lateral sequence) or ``diagonal walk``, below 0.5 ``amble``
+- anything else (hind pair neither in phase nor half apart): ``gallop``
+Hexapods (LF LM LH RF RM RH): ``tripod`` when LF, RM, LH are in phase, RF, LM, RH are in phase
+and the two triples half apart; ``wave`` when no two legs are in phase and the mean duty factor
+is >= 0.75; else ``irregular``. Other leg sets: ``irregular``.
+Consecutive cycles with the same label form a segment.
+"""
+
+import dataclasses
+
+import numpy as np
+import yaml
+
+from legbot.recording import channels
+
+MIN_SPELL_S = 0.04  # s: shorter contact or swing spells are sensor chatter
+IN_PHASE = 0.1  # cycles
+HALF = 0.15  # cycles
+
+
+@dataclasses.dataclass(frozen=True)
+class Cycle:
+    """One gait cycle: ``start``/``end`` s, per leg ``duty`` (0..1) and ``lag`` (0..1 or None)."""
+
+    start: float
+    end: float
+    duty: dict
+    lag: dict
+    gait: str
+
+
+def clean_contacts(t, contact, min_spell_s=MIN_SPELL_S):
+    """``contact`` (bool array over times ``t``) with spells shorter than ``min_spell_s`` flipped."""
+    contact = np.asarray(contact, dtype=bool).copy()
+    for _ in range(2):  # short swings first, then short contacts
+        edges = np.flatnonzero(np.diff(contact.astype(int))) + 1
+        bounds = np.concatenate(([0], edges, [len(contact)]))
+        for a, b in zip(bounds[:-1], bounds[1:]):
+            if 0 < a and b < len(contact) and t[b - 1] - t[a] < min_spell_s:
+                contact[a:b] = not contact[a]
+    return contact
+
+
+def footfalls(t, contact):
+    """Times (s) at which a foot touches down (no-contact -> contact) after a lift-off; the
+    first contact of a robot dropped at the start is not a footfall."""
+    contact = np.asarray(contact, dtype=bool)
+    down = contact[1:] & ~contact[:-1]
+    lifted = np.cumsum(~contact[1:] & contact[:-1]) > 0
+    return np.asarray(t)[1:][down & lifted]
+
+
+def _circular(a, b):
+    """Circular distance between two phases (cycles)."""
+    d = abs(a - b) % 1.0
+    return min(d, 1.0 - d)
+
+
+def label_quadruped(lag, duty):
+    """Gait name from phase lags relative to LH and mean duty factor (rules in the module doc)."""
+    if any(v is None for v in lag.values()):
+        return "irregular"
+
+    def inph(a, b):
+        return _circular(lag[a], lag[b]) <= IN_PHASE
+
+    def half(a, b):
+        return abs(_circular(lag[a], lag[b]) - 0.5) <= HALF
+
+    if inph("LF", "RF") and inph("LH", "RH"):
+        return "pronk" if inph("LF", "LH") else "bound"
+    if not half("LH", "RH"):
+        return "gallop"
+    if inph("RF", "LH") and inph("LF", "RH"):
+        return "trot"
+    if inph("LF", "LH") and inph("RF", "RH"):
+        return "pace"
+    if half("LF", "RF"):
+        if duty < 0.5:
+            return "amble"
+        return "walk" if lag["LF"] < 0.5 else "diagonal walk"
+    return "irregular"
+
+
+def label_hexapod(lag, duty):
+    """Gait name of a six-legged cycle (rules in the module doc)."""
+    if any(v is None for v in lag.values()):
+        return "irregular"
+    names = list(lag)
+    inph = {(a, b): _circular(lag[a], lag[b]) <= IN_PHASE for a in names for b in names}
+    triples = (("LF", "RM", "LH"), ("RF", "LM", "RH"))
+    if all(inph[(t[0], t[1])] and inph[(t[0], t[2])] for t in triples) and \
+            abs(_circular(lag["LF"], lag["RF"]) - 0.5) <= HALF:
+        return "tripod"
+    if duty >= 0.75 and not any(inph[(a, b)] for a in names for b in names if a < b):
+        return "wave"
+    return "irregular"
+
+
+def _labeller(legs):
+    if set(legs) == {"LF", "RF", "LH", "RH"}:
+        return label_quadruped
+    if set(legs) == {"LF", "LM", "LH", "RF", "RM", "RH"}:
+        return label_hexapod
+    return lambda lag, duty: "irregular"
+
+
+def stance_spells(t, contact):
+    """[(touchdown s, lift-off s)] of a cleaned contact array over times ``t``."""
+    contact = np.asarray(contact, dtype=bool)
+    edges = np.flatnonzero(np.diff(contact.astype(int))) + 1
+    bounds = np.concatenate(([0], edges, [len(contact)]))
+    return [(float(t[a]), float(t[b - 1])) for a, b in zip(bounds[:-1], bounds[1:]) if contact[a]]
+
+
+def cycles(t, contacts):
+    """Cycles of a run from ``contacts``: leg -> bool array over times ``t`` (cleaned here)."""
+    t = np.asarray(t, dtype=float)
+    clean = {leg: clean_contacts(t, c) for leg, c in contacts.items()}
+    falls = {leg: footfalls(t, c) for leg, c in clean.items()}
+    reference = "LH" if "LH" in clean else next(iter(clean))
+    label = _labeller(list(clean))
+    out = []
+    starts = falls[reference]
+    for t0, t1 in zip(starts[:-1], starts[1:]):
+        inside = (t >= t0) & (t < t1)
+        duty = {leg: float(c[inside].mean()) for leg, c in clean.items()}
+        lag = {}
+        for leg, times in falls.items():
+            first = times[(times >= t0) & (times < t1)]
+            lag[leg] = float((first[0] - t0) / (t1 - t0)) if len(first) else None
+        out.append(Cycle(float(t0), float(t1), duty, lag, label(lag, float(np.mean(list(duty.values()))))))
+    return reference, out
+
+
+def _mean_lag(values):
+    """Circular mean of phases (cycles) in 0..1, or None."""
+    values = [v for v in values if v is not None]
+    if not values:
+        return None
+    angle = np.angle(np.mean(np.exp(2j * np.pi * np.array(values))))
+    return float((angle / (2 * np.pi)) % 1.0)
+
+
+def segments(run_cycles):
+    """Consecutive cycles with one gait merged: dicts {gait, start, end, n_cycles, duty_factor,
+    duty_factors {leg}, phase_lags {leg}}."""
+    out, group = [], []
+    for cycle in list(run_cycles) + [None]:
+        if group and (cycle is None or cycle.gait != group[-1].gait):
+            legs = list(group[0].duty)
+            duties = {leg: float(np.mean([c.duty[leg] for c in group])) for leg in legs}
+            out.append({"gait": group[0].gait, "start": group[0].start, "end": group[-1].end,
+                        "n_cycles": len(group), "duty_factor": float(np.mean(list(duties.values()))),
+                        "duty_factors": duties,
+                        "phase_lags": {leg: _mean_lag([c.lag[leg] for c in group]) for leg in legs}})
+            group = []
+        if cycle is not None:
+            group.append(cycle)
+    return out
+
+
+def contact_series(log):
+    """(t, leg -> bool array) from the foot_contact sensors of the log's scenario; None without."""
+    info = log.metadata.get(channels.METADATA_NAME, {})
+    scenario = yaml.safe_load(info.get("scenario_yaml", "") or "{}") or {}
+    names = [s.get("name") for s in scenario.get("sensors", []) if s.get("type") == "foot_contact"]
+    if not names:
+        return None
+    topic = channels.SENSOR_VALUES.topic_for(names[0])
+    times, states = [], []
+    for _, t, payload in log.messages([topic]):
+        times.append(t)
+        states.append(payload["in_contact"])
+    if len(times) < 2:
+        return None
+    links = list(states[0])
+    legs = {link: link[:-len("_foot")] if link.endswith("_foot") else link for link in links}
+    return np.array(times), {legs[link]: np.array([s[link] for s in states]) for link in links}
+
+
+def analyze_gaits(log):
+    """The ``gaits`` key of `legbot analyze --json`: {reference_leg, rules, segments, cycles,
+    stance (leg -> [[touchdown, lift-off] s])}, or None when the log has no foot contacts."""
+    series = contact_series(log)
+    if series is None:
+        return None
+    t, contacts = series
+    reference, run_cycles = cycles(t, contacts)
+    return {"reference_leg": reference, "rules": "legbot.analysis.gaits (module docstring)",
+            "segments": segments(run_cycles), "cycles": [dataclasses.asdict(c) for c in run_cycles],
+            "stance": {leg: stance_spells(t, clean_contacts(t, c)) for leg, c in contacts.items()}}

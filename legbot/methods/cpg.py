@@ -1,0 +1,203 @@
+"""The ``cpg`` controller: AQuRo's Matsuoka CPG (paper eqs 1-7, Table 6) drives every leg.
+
+Each control step the controller reads the foot forces, advances the CPG network
+(legbot.locomotion.cpg_network) by as many of its own 0.01 s steps as the control period
+holds, and turns each leg's PF spike into a swing: the foot leaves its current point, lifts
+and lands ``step_length_m / 2`` ahead of its neutral point. Between spikes the leg is in
+stance and its foot moves back at the speed that spreads one stride over the leg's last
+measured cycle, which pushes the body forward. Feedback to the RG neurons is the measured normal
+force of each foot (as a fraction of the robot's weight) and its swing state (foot off the
+ground), gated by G_STIM,A and the nociceptor gain G_STIM,B as in eqs 3-5.
+
+Not modelled: the PF neurons' muscle activation and the muscle-to-torque conversion (eqs 8-10).
+The spike triggers a foot trajectory followed by position control through the leg's IK; the
+lift profile is the bell-shaped PF activation of eq 8 over the swing's phase.
+
+``injured``: from the CPG step ``at_step`` the leg's nociceptor fires (N = 1) and the CPG sends
+it nothing more: its joints hold their last targets (torque stays on, as in the paper).
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from legbot.config import field
+from legbot.errors import UserError
+from legbot.locomotion.cpg_network import LEG_ORDER, CpgConstants, CpgNetwork, gain_a, gain_b
+from legbot.methods.base import CONTROLLERS, Command, Controller
+from legbot.readings import first_of_kind
+from legbot.robots import UnreachableError
+
+GRAVITY = 9.81
+
+
+@dataclasses.dataclass(frozen=True)
+class StimulusParams:
+    """S_STIM over time: ``start`` plus ``per_step`` per CPG step, capped at ``max``."""
+
+    start: float = field(1.5, doc="S_STIM at CPG step 0", min=0)
+    per_step: float = field(0.0, doc="S_STIM added per CPG step (the paper's ramp: 1/1200 = 0.000833)", min=0)
+    max: float = field(4.0, doc="largest S_STIM of a ramp", gt=0)
+
+
+@dataclasses.dataclass(frozen=True)
+class InjuryParams:
+    """One leg injured from a CPG step on."""
+
+    leg: str = field(doc="leg name of the robot card (the paper: RF at step 1380, LH at 1400)")
+    at_step: int = field(doc="CPG step (0.01 s each) at which the leg is injured", min=0)
+
+
+@dataclasses.dataclass(frozen=True)
+class CpgParams:
+    """Parameters of the cpg controller."""
+
+    stimulus: StimulusParams = field(factory=StimulusParams, doc="speed stimulus S_STIM, constant or a ramp")
+    injured: tuple[InjuryParams, ...] = field((), doc="legs injured during the run: [{leg, at_step}]")
+    step_length_m: float = field(0.08, doc="stride: the foot lands this far ahead of where stance ends",
+                                 unit="m", gt=0, max=0.2)
+    step_height_m: float = field(0.04, doc="swing lift of the foot", unit="m", gt=0, max=0.1)
+    swing_s: float = field(0.35, doc="longest swing duration", unit="s", gt=0)
+    swing_fraction: float = field(0.4, doc="a swing takes at most this fraction of the leg's last cycle",
+                                  gt=0, max=0.9)
+    contact_sensor: str = field("", doc="name of the foot_contact sensor; empty: the first one")
+
+
+def stimulus(params, cpg_step):
+    """S_STIM at CPG step ``cpg_step``."""
+    return min(params.max, params.start + params.per_step * cpg_step) if params.per_step else params.start
+
+
+def pf_lift(phase):
+    """Lift profile over a swing's phase 0..1: eq 8's bell-shaped PF activation, 0 at both ends."""
+    bell = math.exp(-abs(phase - 0.5) / 0.5 / 0.35)  # eq 8 with mu = 0.5, c1 = -1, delta_w = 0.35
+    end = math.exp(-1.0 / 0.35)
+    return max(0.0, (bell - end) / (1.0 - end))
+
+
+@dataclasses.dataclass
+class _Leg:
+    """One leg's swing/stance state; offsets (m) from its neutral foot point."""
+
+    dx: float = 0.0
+    dz: float = 0.0
+    swinging: bool = False
+    swing_start_t: float = 0.0
+    swing_duration: float = 0.0
+    swing_from_dx: float = 0.0
+    last_spike_t: float | None = None
+    cycle_s: float | None = None
+    injured: bool = False
+
+
+@CONTROLLERS.register("cpg")
+class Cpg(Controller):
+    """AQuRo's CPG locomotion on any four-legged card with legs LF, RF, LH, RH."""
+
+    Params = CpgParams
+    required_sensors = ("foot_contact",)
+
+    def __init__(self, params, robot, context):
+        super().__init__(params, robot, context)
+        missing = [n for n in LEG_ORDER if n not in robot.leg_names]
+        if missing or len(robot.legs) != 4:
+            raise UserError(f"controller.params: the cpg controller needs a robot with legs "
+                            f"{', '.join(LEG_ORDER)}; robot {robot.name!r} has {', '.join(robot.leg_names)}")
+        for i, injury in enumerate(params.injured):
+            if injury.leg not in LEG_ORDER:
+                raise UserError(f"controller.params.injured.{i}.leg: expected one of {', '.join(LEG_ORDER)}, "
+                                f"found {injury.leg!r}")
+        self.legs = [robot.leg(n) for n in LEG_ORDER]
+        self._check_reach()
+        self.constants = CpgConstants()
+        self.network = CpgNetwork(self.constants, seed=context.seed)
+        self.state = {n: _Leg() for n in LEG_ORDER}
+        self.cpg_step = 0
+        self.targets = {}
+        self.weight_n = robot.mass_kg * GRAVITY
+
+    def _check_reach(self):
+        half, lift = self.params.step_length_m / 2, self.params.step_height_m
+        for leg in self.legs:
+            for dx, dz in ((half, 0), (-half, 0), (0, lift), (half, lift), (-half, lift)):
+                try:
+                    leg.ik(np.array(leg.neutral_foot_xyz) + [dx, 0, dz])
+                except UnreachableError as exc:
+                    raise UserError(f"controller.params: step_length_m {self.params.step_length_m} m with "
+                                    f"step_height_m {lift} m is beyond the reach of robot "
+                                    f"{self.robot.name!r}: {exc}") from None
+
+    def _feedback(self, readings):
+        """(force fraction of body weight, swing 0/1) per leg in LEG_ORDER from the foot sensor."""
+        name = self.params.contact_sensor
+        reading = readings.get(name) if name else first_of_kind(readings, "foot_contact")
+        if reading is None:
+            return np.zeros(4), np.zeros(4)
+        force = np.array([reading.values["force"].get(leg.foot_link, 0.0) for leg in self.legs]) / self.weight_n
+        swing = np.array([0.0 if reading.values["in_contact"].get(leg.foot_link, False) else 1.0
+                          for leg in self.legs])
+        return force, swing
+
+    def _injuries(self, decisions, t):
+        for injury in self.params.injured:
+            leg = self.state[injury.leg]
+            if not leg.injured and self.cpg_step >= injury.at_step:
+                leg.injured = True
+                decisions.append({"kind": "leg_injured", "leg": injury.leg, "cpg_step": self.cpg_step,
+                                  "s_stim": stimulus(self.params.stimulus, self.cpg_step)})
+
+    def _start_swing(self, name, t, s_stim, decisions):
+        leg = self.state[name]
+        if leg.last_spike_t is not None:
+            leg.cycle_s = t - leg.last_spike_t
+        leg.last_spike_t = t
+        limit = self.params.swing_fraction * leg.cycle_s if leg.cycle_s else self.params.swing_s
+        leg.swinging, leg.swing_start_t = True, t
+        leg.swing_duration = min(self.params.swing_s, limit)
+        leg.swing_from_dx = leg.dx
+        decisions.append({"kind": "swing_start", "leg": name, "cpg_step": self.cpg_step, "s_stim": s_stim})
+
+    def _move(self, name, t, dt):
+        """Advance one leg's foot offset to time ``t``; ``dt`` (s) since the last control step."""
+        leg, half = self.state[name], self.params.step_length_m / 2
+        if leg.swinging:
+            phase = min(1.0, (t - leg.swing_start_t) / leg.swing_duration)
+            leg.dx = leg.swing_from_dx + (half - leg.swing_from_dx) * (1 - math.cos(math.pi * phase)) / 2
+            leg.dz = self.params.step_height_m * pf_lift(phase)
+            if phase >= 1.0:
+                leg.swinging, leg.dz = False, 0.0
+        elif leg.cycle_s:
+            stance_s = max(leg.cycle_s - leg.swing_duration, dt)
+            leg.dx = max(-half, leg.dx - self.params.step_length_m * dt / stance_s)
+
+    def step(self, t, readings):
+        """Joint targets from the CPG; see the module docstring."""
+        decisions = []
+        if not self.targets:
+            decisions.append({"kind": "cpg_start", "stimulus": dataclasses.asdict(self.params.stimulus),
+                              "step_length_m": self.params.step_length_m, "dt": self.constants.dt})
+        force, swing = self._feedback(readings)
+        # the CPG runs at its own dt: as many steps as have elapsed by time t
+        while self.cpg_step * self.constants.dt <= t:
+            self._injuries(decisions, t)
+            injured = np.array([1.0 if self.state[n].injured else 0.0 for n in LEG_ORDER])
+            s_stim = stimulus(self.params.stimulus, self.cpg_step)
+            spikes = self.network.step(s_stim, force, swing * (1 - injured), injured)
+            for i, name in enumerate(LEG_ORDER):
+                if spikes[i] and not self.state[name].injured and not self.state[name].swinging:
+                    self._start_swing(name, self.cpg_step * self.constants.dt, s_stim, decisions)
+            self.cpg_step += 1
+        for leg in self.legs:
+            state = self.state[leg.name]
+            if state.injured and self.targets:
+                continue  # no CPG signal: the joints hold their last targets
+            self._move(leg.name, t, self.context.control_dt)
+            target = np.array(leg.neutral_foot_xyz) + [state.dx, 0.0, state.dz]
+            self.targets.update(zip(leg.joints, leg.ik(target)))
+        s_now = stimulus(self.params.stimulus, self.cpg_step)
+        cpg_state = {"s_stim": s_now, "g_a": gain_a(s_now), "g_b": gain_b(s_now),
+                     "y": {n: float(v) for n, v in zip(LEG_ORDER, self.network.y)},
+                     "swing": {n: self.state[n].swinging for n in LEG_ORDER},
+                     "force": {n: float(f) for n, f in zip(LEG_ORDER, force)}}
+        return Command(joint_positions=dict(self.targets), decisions=decisions, state=cpg_state)

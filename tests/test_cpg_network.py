@@ -1,0 +1,67 @@
+"""The AQuRo CPG network (paper eqs 1-7, Table 6) without physics: gains, rhythm, spikes."""
+
+import math
+
+import numpy as np
+import pytest
+
+from legbot.locomotion.cpg_network import LEG_ORDER, W_RG, CpgNetwork, gain_a, gain_b
+
+
+def test_feedback_gains_follow_eqs_4_and_5():
+    assert gain_a(15 / 8) == pytest.approx(1.5)  # sigmoid midpoint at S = 1.875
+    assert gain_a(0.0) == pytest.approx(3 / (1 + math.exp(15)))
+    assert gain_b(2.0) == pytest.approx(2.0)  # peak at S = 2
+    assert gain_b(1.5) == pytest.approx(1.0)  # half at |2 S - 4| = 1
+
+
+def test_w_rg_row_4_is_read_as_1_32():
+    assert W_RG[3, 1] == pytest.approx(1.32)
+    assert sorted(W_RG[3]) == sorted(W_RG[0])
+
+
+def _idealised(s_stim, steps=6000, swing_s=0.3, injured_leg=None):
+    """Swing onsets per leg with feedback from an ideal body: a spiking leg swings swing_s and
+    the stance legs share the weight."""
+    net, left = CpgNetwork(seed=0), np.zeros(4)
+    onsets = [[] for _ in range(4)]
+    injured = np.zeros(4)
+    if injured_leg is not None:
+        injured[LEG_ORDER.index(injured_leg)] = 1
+    for k in range(steps):
+        swing = (left > 0).astype(float)
+        stance = 1 - swing
+        spikes = net.step(s_stim, stance / max(1, stance.sum()), swing, injured)
+        for i in np.flatnonzero(spikes & (left <= 0) & (injured == 0)):
+            onsets[i].append(k * 0.01)
+        left = np.where(spikes & (left <= 0), swing_s, left - 0.01)
+    return [np.array(o) for o in onsets]
+
+
+def _lags(onsets, after=30.0):
+    ref = onsets[0][onsets[0] > after]
+    period = np.diff(ref).mean()
+    return period, [float(((o[o >= ref[0]][0] - ref[0]) / period) % 1) for o in onsets]
+
+
+@pytest.mark.parametrize("s_stim", [1.0, 2.0, 3.0])
+def test_table_6_network_walks_in_a_four_beat_sequence(s_stim):
+    period, lags = _lags(_idealised(s_stim))
+    # LF, RF, LH, RH a quarter cycle apart: LF -> RF -> RH -> LH
+    assert lags == pytest.approx([0.0, 0.25, 0.75, 0.5], abs=0.06)
+
+
+def test_the_rhythm_speeds_up_with_the_stimulus():
+    periods = [_lags(_idealised(s))[0] for s in (1.0, 2.0, 3.0)]
+    assert periods[0] > periods[1] > periods[2]
+    assert periods[0] / periods[2] == pytest.approx(3.0, rel=0.15)  # eqs 1-2 scale time by tau_f S_STIM
+
+
+def test_no_stimulus_no_rhythm():
+    assert all(len(o) <= 1 for o in _idealised(0.0, steps=2000))
+
+
+def test_an_injured_leg_gets_no_swing_and_the_others_keep_stepping():
+    onsets = _idealised(2.0, injured_leg="RF")
+    assert len(onsets[1]) == 0
+    assert all(len(onsets[i]) >= 8 for i in (0, 2, 3))
