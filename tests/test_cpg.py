@@ -29,7 +29,7 @@ def test_it_walks_forward_on_its_cpg_without_falling(tmp_path):
     assert all(swings.count(leg) >= 3 for leg in ("LF", "RF", "LH", "RH"))
 
 
-@pytest.mark.parametrize("leg, at_step", [("RF", 900), ("LH", 1150)])
+@pytest.mark.parametrize("leg, at_step", [("LH", 900), ("LH", 1150), ("RH", 1000)])
 def test_an_injured_leg_stops_stepping_and_the_robot_keeps_walking(tmp_path, leg, at_step):
     result, decisions, poses = _run(tmp_path, "base", ["duration_s=20", f"controller.params.injured=[{{leg: {leg}, at_step: {at_step}}}]"])
     assert result.status == "timeout"
@@ -42,6 +42,6 @@ def test_an_injured_leg_stops_stepping_and_the_robot_keeps_walking(tmp_path, leg
 
 
 def test_an_unknown_injured_leg_is_a_one_line_error():
-    with pytest.raises(UserError, match=r"controller.params.injured.0.leg: expected one of LF, RF, LH, RH, found 'XX'"):
+    with pytest.raises(UserError, match=r"controller.params.injured.0.leg: expected one of LF, RH, LH, RF, found 'XX'"):
         scenario = load_scenario(SCENARIOS / "aquro" / "base.yaml", ["controller.params.injured=[{leg: XX, at_step: 3}]"])
         run_scenario(scenario, "/dev/null")

@@ -47,8 +47,8 @@ def _lags(onsets, after=30.0):
 @pytest.mark.parametrize("s_stim", [1.0, 2.0, 3.0])
 def test_table_6_network_walks_in_a_four_beat_sequence(s_stim):
     period, lags = _lags(_idealised(s_stim))
-    # LF, RF, LH, RH a quarter cycle apart: LF -> RF -> RH -> LH
-    assert lags == pytest.approx([0.0, 0.25, 0.75, 0.5], abs=0.06)
+    # legs 1-4 = LF, RH, LH, RF a quarter cycle apart, LF -> RH -> RF -> LH: a lateral-sequence walk
+    assert dict(zip(LEG_ORDER, lags)) == pytest.approx({"LF": 0.0, "RH": 0.25, "LH": 0.75, "RF": 0.5}, abs=0.06)
 
 
 def test_the_rhythm_speeds_up_with_the_stimulus():
@@ -61,7 +61,9 @@ def test_no_stimulus_no_rhythm():
     assert all(len(o) <= 1 for o in _idealised(0.0, steps=2000))
 
 
-def test_an_injured_leg_gets_no_swing_and_the_others_keep_stepping():
-    onsets = _idealised(2.0, injured_leg="RF")
-    assert len(onsets[1]) == 0
-    assert all(len(onsets[i]) >= 8 for i in (0, 2, 3))
+@pytest.mark.parametrize("leg", ["RH", "LH"])
+def test_an_injured_leg_gets_no_swing_and_the_others_keep_stepping(leg):
+    onsets = _idealised(2.0, injured_leg=leg)
+    hurt = LEG_ORDER.index(leg)
+    assert len(onsets[hurt]) == 0
+    assert all(len(onsets[i]) >= 8 for i in range(4) if i != hurt)

@@ -93,7 +93,7 @@ def test_analyze_json_has_gaits_and_the_plot_draws_the_diagram(tmp_path):
     from legbot.sim.loop import run_scenario
     from conftest import SCENARIOS
     log = tmp_path / "walk.mcap"
-    run_scenario(load_scenario(SCENARIOS / "aquro" / "base.yaml", ["duration_s=10"]), log)
+    run_scenario(load_scenario(SCENARIOS / "aquro" / "base.yaml", ["duration_s=14"]), log)
     result = analyze(log)
     out = result.to_json()["gaits"]
     assert out["reference_leg"] == "LH" and set(out["stance"]) == {"LF", "RF", "LH", "RH"}

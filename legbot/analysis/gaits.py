@@ -1,8 +1,9 @@
 """Gaits from foot contacts alone: footfalls, per-cycle duty factors and phase lags, gait labels.
 
-Input: each leg's contact state over time (from every ``foot_contact`` sensor the scenario in
-the log's metadata lists). Contact and no-contact spells shorter than ``MIN_SPELL_S`` are
-removed (a paw chattering at touchdown is one footfall). A cycle runs from one footfall of the
+Input: each leg's normal force over time from the first ``foot_contact`` sensor the scenario in
+the log's metadata lists, turned into contact by a Schmitt trigger (on above ``ON_FRACTION``,
+off below ``OFF_FRACTION`` of the foot's 90th-percentile force). Contact and no-contact spells
+shorter than ``MIN_SPELL_S`` are removed (a paw chattering at touchdown is one footfall). A cycle runs from one footfall of the
 reference leg (LH when present, as Hildebrand measures gaits, else the first leg) to the next.
 Per cycle and leg: duty factor = fraction of the cycle in contact; phase lag = time from the
 cycle's start to the leg's first footfall in it, as a fraction of the cycle (0..1).
@@ -31,6 +32,7 @@ import yaml
 from legbot.recording import channels
 
 MIN_SPELL_S = 0.04  # s: shorter contact or swing spells are sensor chatter
+ON_FRACTION, OFF_FRACTION = 0.2, 0.05  # of a foot's 90th-percentile force: contact on / off
 IN_PHASE = 0.1  # cycles
 HALF = 0.15  # cycles
 
@@ -49,12 +51,12 @@ class Cycle:
 def clean_contacts(t, contact, min_spell_s=MIN_SPELL_S):
     """``contact`` (bool array over times ``t``) with spells shorter than ``min_spell_s`` flipped."""
     contact = np.asarray(contact, dtype=bool).copy()
-    for _ in range(2):  # short swings first, then short contacts
+    for kind in (False, True):  # short no-contact spells first, then short contacts
         edges = np.flatnonzero(np.diff(contact.astype(int))) + 1
         bounds = np.concatenate(([0], edges, [len(contact)]))
         for a, b in zip(bounds[:-1], bounds[1:]):
-            if 0 < a and b < len(contact) and t[b - 1] - t[a] < min_spell_s:
-                contact[a:b] = not contact[a]
+            if contact[a] == kind and 0 < a and b < len(contact) and t[b - 1] - t[a] < min_spell_s:
+                contact[a:b] = not kind
     return contact
 
 
@@ -177,23 +179,39 @@ def segments(run_cycles):
     return out
 
 
+def hysteresis_contact(force, on_fraction=ON_FRACTION, off_fraction=OFF_FRACTION):
+    """Contact from a foot's normal force (N) with a Schmitt trigger: on above ``on_fraction``
+    of its 90th-percentile force, off below ``off_fraction`` of it (a lightly loaded foot whose
+    force hovers at the sensor's own threshold does not flicker)."""
+    force = np.asarray(force, dtype=float)
+    loaded = float(np.percentile(force, 90)) if len(force) else 0.0
+    on, off = on_fraction * loaded, off_fraction * loaded
+    contact = np.zeros(len(force), dtype=bool)
+    state = False
+    for i, f in enumerate(force):
+        state = f > on if not state else f > off
+        contact[i] = state
+    return contact
+
+
 def contact_series(log):
-    """(t, leg -> bool array) from the foot_contact sensors of the log's scenario; None without."""
+    """(t, leg -> bool array) from the first foot_contact sensor of the log's scenario (its
+    forces through hysteresis_contact); None without one."""
     info = log.metadata.get(channels.METADATA_NAME, {})
     scenario = yaml.safe_load(info.get("scenario_yaml", "") or "{}") or {}
     names = [s.get("name") for s in scenario.get("sensors", []) if s.get("type") == "foot_contact"]
     if not names:
         return None
     topic = channels.SENSOR_VALUES.topic_for(names[0])
-    times, states = [], []
+    times, forces = [], []
     for _, t, payload in log.messages([topic]):
         times.append(t)
-        states.append(payload["in_contact"])
+        forces.append(payload["force"])
     if len(times) < 2:
         return None
-    links = list(states[0])
+    links = list(forces[0])
     legs = {link: link[:-len("_foot")] if link.endswith("_foot") else link for link in links}
-    return np.array(times), {legs[link]: np.array([s[link] for s in states]) for link in links}
+    return np.array(times), {legs[link]: hysteresis_contact([f[link] for f in forces]) for link in links}
 
 
 def analyze_gaits(log):

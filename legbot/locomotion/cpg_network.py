@@ -3,16 +3,21 @@ nociceptor feedback (paper eqs 1-5) and the PF spike that starts each leg's swin
 
 Pure numpy, no physics: ``CpgNetwork.step(s_stim, force, swing, injured)`` advances the network
 by its own time step (Table 6: 0.01 s) and returns which legs spiked. Legs 1-4 of the paper's
-matrices are taken as LF, RF, LH, RH (the paper does not name its order; with it the nociceptor
-weights couple the fore pair and the hind pair, the paper's "one CPG for the forelimbs, one for
-the hindlimbs").
+matrices are taken as LF, RH, LH, RF. The paper does not name its order; this is the order in
+which the printed weights produce the gait it reports at low speed, a lateral-sequence walk
+(LH, LF, RH, RF a quarter cycle apart): the network alone steps its legs in the order 1, 2, 4, 3.
+(Read as LF, RF, LH, RH the same network would step LH, LF, RF, RH, which is no symmetrical
+gait.) With this order the nociceptor weights couple the diagonal pairs.
 
 Readings of the OCR'd text (aquro-cat-cpg-ddgng.txt), where it is ambiguous:
 - Eq 1 prints "(v_i - x_i - sum w y_j + alpha_i - b v_i)". The leading v_i is read as an OCR
   duplicate: this is Matsuoka's oscillator, tau dx/dt = -x - sum w y + alpha - b v, whose
   oscillation conditions 1 + tau/T < w < 1 + b hold for Table 6's w = 2.431, b = 1.5, tau/T = 1/12.
 - Eq 3: the afferents of a healthy leg j reach RG i as w_FR,ij F_j (1 - N_j) and
-  G_A w_SR,ij S_j (1 - N_j); an injured leg (nociceptor N_j = 1) sends G_B w_NS,ij instead.
+  G_A w_SR,ij S_j (1 - N_j); an injured leg (nociceptor N_j = 1) sends + G_B w_NS,ij instead.
+  The sign is the printed nesting "- sum(G_A w_SR N_j - sum(G_B w_NS N_j))", i.e. the
+  nociceptor term enters alpha_i with a plus. (With a minus, injuring leg 1 or 4 stops the whole
+  network for 1.5 <= S_STIM <= 2.5; with the plus the network keeps the leg's receiver stepping.)
   The printed "w_FR,ij F_i N_j" is read as F_j gated by leg j's (healthy) state, because the
   text says the nociceptor "modif[ies] the effects of that same leg's other sensory signals".
   F_j is leg j's measured normal force as a fraction of the robot's weight; S_j is 1 while
@@ -28,7 +33,7 @@ import math
 
 import numpy as np
 
-LEG_ORDER = ("LF", "RF", "LH", "RH")  # the paper's legs 1-4 (assumed order, see above)
+LEG_ORDER = ("LF", "RH", "LH", "RF")  # the paper's legs 1-4 (our reading, see above)
 
 # Table 6 weight matrices, row i = receiving RG neuron, column j = sending leg.
 W_RG = np.array([[0.00, 2.431, 1.32, 2.431],
@@ -98,7 +103,7 @@ class CpgNetwork:
         """Sensory input alpha_i of each RG neuron (eq 3, read as in the module docstring)."""
         healthy = 1.0 - injured
         return (self.c.alpha0 + W_FR @ (force * healthy) - gain_a(s_stim) * (W_SR @ (swing * healthy))
-                - gain_b(s_stim) * (W_NS @ injured))
+                + gain_b(s_stim) * (W_NS @ injured))
 
     def step(self, s_stim, force, swing, injured):
         """Advance one CPG time step; returns a bool array: legs whose PF spike starts now.

@@ -58,9 +58,14 @@ class CpgParams:
     step_length_m: float = field(0.08, doc="stride: the foot lands this far ahead of where stance ends",
                                  unit="m", gt=0, max=0.2)
     step_height_m: float = field(0.04, doc="swing lift of the foot", unit="m", gt=0, max=0.1)
-    swing_s: float = field(0.35, doc="longest swing duration", unit="s", gt=0)
+    swing_s: float = field(1.2, doc="longest swing duration, sways included", unit="s", gt=0)
     swing_fraction: float = field(0.4, doc="a swing takes at most this fraction of the leg's last cycle",
                                   gt=0, max=0.9)
+    sway_m: float = field(0.03, doc="static balance: before a foot lifts, every foot shifts this far towards its "
+                                    "corner, so the body moves into the support triangle of the other three",
+                          unit="m", min=0, max=0.08)
+    sway_fraction: float = field(0.4, doc="part of a swing at its start spent swaying before the foot lifts "
+                                          "(and at its end swaying back after it lands)", min=0, max=0.45)
     contact_sensor: str = field("", doc="name of the foot_contact sensor; empty: the first one")
 
 
@@ -158,18 +163,36 @@ class Cpg(Controller):
         leg.swing_from_dx = leg.dx
         decisions.append({"kind": "swing_start", "leg": name, "cpg_step": self.cpg_step, "s_stim": s_stim})
 
+    def _swing_phases(self, leg, t):
+        """(sway 0..1, lift phase 0..1 or None) of a swinging leg at time ``t``."""
+        phase = min(1.0, (t - leg.swing_start_t) / leg.swing_duration)
+        lead = self.params.sway_fraction
+        sway = min(1.0, phase / lead, (1.0 - phase) / lead) if lead > 0 else 0.0
+        lift = min(1.0, max(0.0, (phase - lead) / (1.0 - 2 * lead)))
+        return max(0.0, sway), lift, phase
+
     def _move(self, name, t, dt):
         """Advance one leg's foot offset to time ``t``; ``dt`` (s) since the last control step."""
         leg, half = self.state[name], self.params.step_length_m / 2
         if leg.swinging:
-            phase = min(1.0, (t - leg.swing_start_t) / leg.swing_duration)
-            leg.dx = leg.swing_from_dx + (half - leg.swing_from_dx) * (1 - math.cos(math.pi * phase)) / 2
-            leg.dz = self.params.step_height_m * pf_lift(phase)
+            _, lift, phase = self._swing_phases(leg, t)
+            leg.dx = leg.swing_from_dx + (half - leg.swing_from_dx) * (1 - math.cos(math.pi * lift)) / 2
+            leg.dz = self.params.step_height_m * pf_lift(lift)
             if phase >= 1.0:
                 leg.swinging, leg.dz = False, 0.0
         elif leg.cycle_s:
             stance_s = max(leg.cycle_s - leg.swing_duration, dt)
             leg.dx = max(-half, leg.dx - self.params.step_length_m * dt / stance_s)
+
+    def _sway(self, t):
+        """Shift (m, base x and y) of every foot towards the corners of the legs now swinging."""
+        shift = np.zeros(2)
+        for leg in self.legs:
+            state = self.state[leg.name]
+            if state.swinging:
+                corner = np.array(leg.neutral_foot_xyz[:2])
+                shift += self.params.sway_m * self._swing_phases(state, t)[0] * corner / np.linalg.norm(corner)
+        return shift
 
     def step(self, t, readings):
         """Joint targets from the CPG; see the module docstring."""
@@ -189,11 +212,14 @@ class Cpg(Controller):
                     self._start_swing(name, self.cpg_step * self.constants.dt, s_stim, decisions)
             self.cpg_step += 1
         for leg in self.legs:
+            if not self.state[leg.name].injured or not self.targets:
+                self._move(leg.name, t, self.context.control_dt)
+        sway = self._sway(t)
+        for leg in self.legs:
             state = self.state[leg.name]
             if state.injured and self.targets:
                 continue  # no CPG signal: the joints hold their last targets
-            self._move(leg.name, t, self.context.control_dt)
-            target = np.array(leg.neutral_foot_xyz) + [state.dx, 0.0, state.dz]
+            target = np.array(leg.neutral_foot_xyz) + [state.dx + sway[0], sway[1], state.dz]
             self.targets.update(zip(leg.joints, leg.ik(target)))
         s_now = stimulus(self.params.stimulus, self.cpg_step)
         cpg_state = {"s_stim": s_now, "g_a": gain_a(s_now), "g_b": gain_b(s_now),
