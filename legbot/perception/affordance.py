@@ -1,0 +1,81 @@
+"""Step-on affordances from a DD-GNG topological map (AQuRo paper, Affordance Detection for
+Locomotion): triangular facets of the node graph, their normals (eq 1) and slopes (eq 2), and
+per-node safe / unsafe labels.
+
+Frames: world z up, so the paper's vertical reference N_ver = [0 1 0] (y up) is [0 0 1] here.
+A facet is any 3-clique of the edge graph. A node is ``safe`` to step on when it has at least
+one facet and every facet it belongs to slopes less than ``max_slope_deg``; ``unsafe`` when one
+of them slopes more; ``unknown`` without facets.
+"""
+
+import math
+
+import numpy as np
+
+UP = np.array([0.0, 0.0, 1.0])
+SAFE, UNSAFE, UNKNOWN = "safe", "unsafe", "unknown"
+
+
+def triangles(n_nodes, edges):
+    """(T, 3) node indices of every 3-clique of the undirected ``edges`` (E, 2), i < j < k."""
+    edges = np.sort(np.asarray(edges, dtype=int).reshape(-1, 2), axis=1)
+    if len(edges) == 0:
+        return np.zeros((0, 3), dtype=int)
+    adjacency = np.zeros((n_nodes, n_nodes), dtype=bool)
+    adjacency[edges[:, 0], edges[:, 1]] = adjacency[edges[:, 1], edges[:, 0]] = True
+    common = adjacency[edges[:, 0]] & adjacency[edges[:, 1]]
+    e, k = np.nonzero(common)
+    keep = k > edges[e, 1]
+    return np.column_stack([edges[e[keep], 0], edges[e[keep], 1], k[keep]])
+
+
+def facet_normals(nodes, tris):
+    """Unit normals (T, 3) of triangles ``tris`` over ``nodes`` (eq 1), oriented upwards."""
+    n0, n1, n2 = (nodes[tris[:, i]] for i in range(3))
+    cross = np.cross(n0 - n1, n0 - n2)  # eq 1
+    norm = np.linalg.norm(cross, axis=1, keepdims=True)
+    normal = cross / np.where(norm > 0, norm, 1.0)
+    return normal * np.where(normal @ UP < 0, -1.0, 1.0)[:, None]
+
+
+def facet_slopes(normals):
+    """Slope (rad) of each facet: the angle between its normal and the vertical (eq 2)."""
+    return np.arccos(np.clip(normals @ UP, -1.0, 1.0))  # eq 2 with |N_ver| = |N| = 1
+
+
+def node_labels(n_nodes, tris, slopes, max_slope_deg=20.0):
+    """Per node: (label safe/unsafe/unknown, largest slope (rad) of its facets or nan)."""
+    worst = np.full(n_nodes, -np.inf)
+    for i in range(3):
+        np.maximum.at(worst, tris[:, i], slopes)
+    labels = np.full(n_nodes, UNKNOWN, dtype=object)
+    has = np.isfinite(worst)
+    labels[has & (worst <= math.radians(max_slope_deg))] = SAFE
+    labels[has & (worst > math.radians(max_slope_deg))] = UNSAFE
+    return labels, np.where(has, worst, np.nan)
+
+
+def affordances(nodes, edges, max_slope_deg=20.0):
+    """Facets, normals, slopes and node labels of a topological map: a dict of arrays."""
+    nodes = np.asarray(nodes, dtype=float)
+    tris = triangles(len(nodes), edges)
+    normals = facet_normals(nodes, tris) if len(tris) else np.zeros((0, 3))
+    slopes = facet_slopes(normals)
+    labels, worst = node_labels(len(nodes), tris, slopes, max_slope_deg)
+    return {"triangles": tris, "normals": normals, "slopes": slopes, "labels": labels, "node_slope": worst}
+
+
+def safe_foothold(nodes, labels, target_xy, clearance_m=0.04):
+    """The safe node nearest ``target_xy`` (world x, y) that is at least ``clearance_m`` (in x-y)
+    from every unsafe node; None when there is none."""
+    nodes = np.asarray(nodes, dtype=float)
+    safe, unsafe = labels == SAFE, labels == UNSAFE
+    if not safe.any():
+        return None
+    candidates = nodes[safe]
+    if unsafe.any():
+        gap = np.linalg.norm(candidates[:, None, :2] - nodes[unsafe][None, :, :2], axis=2).min(axis=1)
+        candidates = candidates[gap >= clearance_m]
+    if len(candidates) == 0:
+        return None
+    return candidates[np.argmin(np.linalg.norm(candidates[:, :2] - np.asarray(target_xy), axis=1))]
