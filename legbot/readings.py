@@ -12,7 +12,8 @@ class Reading:
     ``values`` holds JSON-friendly fields (numbers, lists, strings, bools) in SI units.
     ``image`` is an (H, W, 3) uint8 RGB array, ``depth`` an (H, W) float32 array of metres
     along the optical axis, ``points`` an (N, 3) float32 array in the sensor frame (x forward,
-    y left, z up); each is None when the sensor has none.
+    y left, z up); each is None when the sensor has none. ``markers``: a topological map to
+    draw, {"nodes": (N, 3) world m, "edges": (E, 2) node indices, "colors": (N, 4) rgba}.
     """
 
     sensor: str
@@ -22,6 +23,7 @@ class Reading:
     image: np.ndarray | None = None
     depth: np.ndarray | None = None
     points: np.ndarray | None = None
+    markers: dict | None = None
 
 
 def first_of_kind(readings, kind):

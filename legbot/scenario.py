@@ -59,6 +59,9 @@ class Obstacle:
     mass_kg: float = field(0.0, doc="mass; 0 makes the obstacle fixed", unit="kg", min=0)
     friction: float = field(0.8, doc="lateral friction coefficient", min=0)
     color: tuple[float, float, float, float] = field((0.8, 0.3, 0.2, 1.0), doc="RGBA, each 0..1", min=0, max=1)
+    appear_at_s: float | None = field(None, doc="a sudden obstacle: absent until this simulated time, then in "
+                                             "place (and in /scene from then on); null: there from the start",
+                                      unit="s", min=0)
 
     def __post_init__(self):
         if self.type == "cylinder" and self.size and self.size[0] != self.size[1]:

@@ -502,7 +502,7 @@
   <joint name="neck_fixed" type="fixed">
     <parent link="base"/>
     <child link="head"/>
-    <origin xyz="0.28 0 0.05" rpy="0 0.523598776 0"/>
+    <origin xyz="0.33 0 0.05" rpy="0 1.22173048 0"/>
   </joint>
   <link name="tof_outer_left">
     <inertial>

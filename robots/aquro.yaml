@@ -7,7 +7,7 @@ standing_height_m: 0.2750
 position_gain: 0.3
 velocity_gain: 1.0
 legs:
-  - {name: LF, kind: sagittal, haa: LF_haa, hfe: LF_hfe, kfe: LF_kfe, foot_link: LF_foot, tactile_link: LF_tactile, neutral_foot_xyz: [0.1900, 0.1250, -0.2600]}
-  - {name: RF, kind: sagittal, haa: RF_haa, hfe: RF_hfe, kfe: RF_kfe, foot_link: RF_foot, tactile_link: RF_tactile, neutral_foot_xyz: [0.1900, -0.1250, -0.2600]}
+  - {name: LF, kind: sagittal, haa: LF_haa, hfe: LF_hfe, kfe: LF_kfe, foot_link: LF_foot, tactile_link: LF_tactile, neutral_foot_xyz: [0.2300, 0.1250, -0.2600]}
+  - {name: RF, kind: sagittal, haa: RF_haa, hfe: RF_hfe, kfe: RF_kfe, foot_link: RF_foot, tactile_link: RF_tactile, neutral_foot_xyz: [0.2300, -0.1250, -0.2600]}
   - {name: LH, kind: sagittal, haa: LH_haa, hfe: LH_hfe, kfe: LH_kfe, foot_link: LH_foot, tactile_link: LH_tactile, neutral_foot_xyz: [-0.1900, 0.1250, -0.2600]}
   - {name: RH, kind: sagittal, haa: RH_haa, hfe: RH_hfe, kfe: RH_kfe, foot_link: RH_foot, tactile_link: RH_tactile, neutral_foot_xyz: [-0.1900, -0.1250, -0.2600]}

@@ -15,7 +15,9 @@ Where the numbers come from (aquro-cat-cpg-ddgng.txt; /work/shared/ROBOT-FACTS.m
 - Quad-composite ToF head (Table 3, ROBOT-FACTS): four pico flexx class sensors; in the authors'
   viewer the inner pair is yawed +-20 deg at 0.035 m from the head centre and the outer pair
   +-60 deg at 0.045 m (about 165 deg combined). The neck's one sagittal actuator is a fixed
-  head pitch here (HEAD_PITCH_DEG, an assumption: the sensors look down at the ground ahead).
+  head pitch here (HEAD_PITCH_DEG, an assumption: 70 deg down, so that the inner pair sees the
+  ground from just in front of the fore paws' landing points, where the paper's sudden obstacle
+  is dropped, to about 0.8 m ahead).
 
 Leg layout (why the ``sagittal`` leg kind): each real leg has five DoF (shoulder ball joint with
 three actuators plus the elbow on the forelegs; hip and ankle on the hindlegs; one gripper
@@ -54,6 +56,10 @@ DAMPING = 0.05  # N m s/rad
 LIMITS = {"haa": (-0.5, 0.5), "hfe": (-2.0, 2.0)}  # rad
 KNEE_LIMITS = {"F": (-2.5, -0.2), "H": (0.2, 2.5)}  # rad: front elbows back, hind knees forward
 LEGS = {"LF": (HIP_X, 1), "RF": (HIP_X, -1), "LH": (-HIP_X, 1), "RH": (-HIP_X, -1)}
+# Neutral fore paws 4 cm ahead of the shoulder (a cat's forelimb reaches forward): the feet's
+# centroid then sits under the centre of mass (the head puts it 2.5 cm ahead of the body centre)
+# and the fore paws land where the head's ToF sensors see the ground (assumption).
+FORE_REACH = 0.04  # m
 # Neutral paw: under the hfe axis, 0.205 m below it (knee bent about 85 deg, a crouched cat).
 NEUTRAL_DEPTH = 0.205  # m below the hfe axis
 # --- paw hook switch (the tactile link) ---
@@ -63,8 +69,8 @@ HOOK_UP = 0.03  # m along the tibia above the paw centre: clear of flat ground i
 # --- head with the quad ToF (ROBOT-FACTS) ---
 HEAD_SIZE = (0.08, 0.10, 0.08)  # m
 HEAD_MASS = 0.60  # kg (assumption, with the four sensors and the PC battery)
-HEAD_XYZ = (BODY_SIZE[0] / 2 + 0.05, 0.0, 0.05)  # m: head centre on the neck, ahead of the body
-HEAD_PITCH_DEG = 30.0  # deg down (assumption)
+HEAD_XYZ = (BODY_SIZE[0] / 2 + 0.10, 0.0, 0.05)  # m: head centre on the neck; 0.60 m nose to tail
+HEAD_PITCH_DEG = 70.0  # deg down (assumption): the inner pair sees the ground from the fore paws' landing points on
 TOF = {"tof_outer_left": (60.0, 0.045), "tof_inner_left": (20.0, 0.035),
        "tof_inner_right": (-20.0, 0.035), "tof_outer_right": (-60.0, 0.045)}  # yaw deg, offset m
 TOF_SIZE = (0.01, 0.06, 0.02)  # m: pico flexx class board
@@ -79,7 +85,8 @@ def joint(*args, **kwargs):
 def neutral_foot(name):
     """Neutral paw point (m, base frame) of leg ``name``."""
     x, side = LEGS[name]
-    return (x, side * (HIP_Y + HFE_SIDE), HIP_Z - HFE_DROP - NEUTRAL_DEPTH)
+    reach = FORE_REACH if name[1] == "F" else 0.0
+    return (x + reach, side * (HIP_Y + HFE_SIDE), HIP_Z - HFE_DROP - NEUTRAL_DEPTH)
 
 
 def standing_height():

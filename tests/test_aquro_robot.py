@@ -58,9 +58,10 @@ def test_quad_tof_head_faces_forward_at_plus_minus_20_and_60_deg(card):
             position, orientation = world.link_pose(link)
             forward = np.array(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)[:, 0]
             yaws[link] = math.degrees(math.atan2(forward[1], forward[0]))
-            assert forward[2] < -0.2 and position[0] > 0.25, link  # pitched down at the head
-        # yawed +-60 / +-20 deg on the head pitched 30 deg down: the ground-plane heading is atan(tan(yaw) / cos 30)
-        expected = [math.degrees(math.atan(math.tan(math.radians(y)) / math.cos(math.radians(30)))) for y in (60, 20, -20, -60)]
+            assert forward[2] < -0.2 and position[0] > 0.3, link  # pitched down at the head
+        # yawed +-60 / +-20 deg on the head pitched down: the ground-plane heading is atan(tan(yaw) / cos pitch)
+        pitch = math.radians(runpy.run_path(str(ROOT / "robots" / "make_aquro.py"))["HEAD_PITCH_DEG"])
+        expected = [math.degrees(math.atan(math.tan(math.radians(y)) / math.cos(pitch))) for y in (60, 20, -20, -60)]
         assert list(yaws.values()) == pytest.approx(expected, abs=0.5)
     finally:
         p.disconnect(world.client)

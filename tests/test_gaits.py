@@ -17,7 +17,7 @@ def synthetic(lags, duty, period=1.0, cycles=6, chatter=False):
     for leg, lag in lags.items():
         phase = (t / period - lag) % 1.0
         contact = phase >= (1.0 - duty)
-        if chatter:  # 10 ms blips of lost contact mid-stance are sensor chatter, not steps
+        if chatter:  # 10 ms blips of lost contact mid-stance are chatter, not steps
             contact = contact & ~((phase > 0.7) & (phase < 0.71))
         contacts[leg] = contact
     return t, contacts
@@ -57,10 +57,13 @@ def test_a_gait_change_splits_segments_at_the_right_time():
     assert segs[-1]["start"] == pytest.approx(4.0 + 0.5, abs=0.02)  # first trot footfall of LH
 
 
-def test_a_leg_that_never_steps_is_irregular():
+def test_a_leg_that_never_steps_makes_a_three_legged_gait_and_loses_the_reference():
     t, contacts = synthetic({"LH": 0.0, "LF": 0.25, "RH": 0.5, "RF": 0.75}, 0.75)
     contacts["RF"][:] = True  # an injured leg held on the ground
-    assert {c.gait for c in gaits.cycles(t, contacts)[1]} == {"irregular"}
+    assert {c.gait for c in gaits.cycles(t, contacts)[1]} == {"three-legged"}
+    contacts["LH"][:] = True
+    reference, run_cycles = gaits.cycles(t, contacts)
+    assert reference != "LH" and {c.gait for c in run_cycles} == {"irregular"}
 
 
 def test_hexapod_tripod_and_wave():
@@ -74,10 +77,10 @@ def test_hexapod_tripod_and_wave():
 
 def test_footfalls_and_chatter_cleaning():
     t = np.arange(0, 1, 0.01)
-    contact = ~((t > 0.1) & (t < 0.2)) & (t < 0.8)
+    contact = ~((t > 0.1) & (t < 0.3)) & (t < 0.8)
     contact[50] = False  # a 10 ms blip
     clean = gaits.clean_contacts(t, contact)
-    assert gaits.footfalls(t, clean) == pytest.approx([0.2])
+    assert gaits.footfalls(t, clean) == pytest.approx([0.3])
 
 
 def test_the_first_touchdown_of_a_dropped_robot_is_not_a_footfall():

@@ -37,8 +37,10 @@ def camera_reading(t):
     image[:, :32] = (255, 0, 0)
     depth = rng.uniform(0.2, 4.0, (48, 64)).astype(np.float32)
     points = rng.normal(size=(100, 3)).astype(np.float32)
+    markers = {"nodes": points[:3].astype(float), "edges": np.array([[0, 1], [1, 2]]),
+               "colors": np.array([[0.1, 0.8, 0.2, 1.0]] * 3)}
     return Reading("front", "camera", t, {"fov_deg": 60.0, "ok": True}, image=image,
-                   depth=depth, points=points)
+                   depth=depth, points=points, markers=markers)
 
 
 def write_every_channel(path):
@@ -241,3 +243,13 @@ def test_independent_reader_sees_foxglove_schemas(tmp_path, mcap_core_report):
         expected = "jsonschema" if channel["message_encoding"] == "json" else "protobuf"
         assert channel["schema_encoding"] == expected
     assert report["indexed_messages"] == sum(c["messages"] for c in report["channels"])
+
+
+def test_a_topological_map_is_a_scene_update_of_nodes_and_edges(tmp_path):
+    path = tmp_path / "run.mcap"
+    write_every_channel(path)
+    (_, scene), = [(t, m) for topic, t, m in open_log(path).messages() if topic == "/sensors/front/scene"]
+    entity, = scene.entities
+    assert entity.frame_id == "world" and len(entity.spheres) == 3
+    assert entity.spheres[0].color.g == pytest.approx(0.8)
+    assert len(entity.lines[0].points) == 4  # two edges, two points each

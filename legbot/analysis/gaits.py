@@ -3,14 +3,18 @@
 Input: each leg's normal force over time from the first ``foot_contact`` sensor the scenario in
 the log's metadata lists, turned into contact by a Schmitt trigger (on above ``ON_FRACTION``,
 off below ``OFF_FRACTION`` of the foot's 90th-percentile force). Contact and no-contact spells
-shorter than ``MIN_SPELL_S`` are removed (a paw chattering at touchdown is one footfall). A cycle runs from one footfall of the
+shorter than ``MIN_SPELL_S`` are removed (a paw chattering at touchdown, or a stance paw
+unloaded for a moment while the body sways, is no step). A cycle runs from one footfall of the
 reference leg (LH when present, as Hildebrand measures gaits, else the first leg) to the next.
 Per cycle and leg: duty factor = fraction of the cycle in contact; phase lag = time from the
-cycle's start to the leg's first footfall in it, as a fraction of the cycle (0..1).
+cycle's start to the leg's first footfall in it, as a fraction of the cycle (0..1). The
+reference leg is LH unless it steps less than half as often as the leg stepping most (an
+injured LH), which then takes its place.
 
 Labelling rules (quadrupeds with LF, RF, LH, RH; lags relative to LH, "in phase" = within
 ``IN_PHASE`` of a cycle, circularly; "half" = within ``HALF`` of 0.5):
-- a leg without a footfall in the cycle (or in contact throughout): ``irregular``
+- exactly one leg without a footfall in the cycle (held up, or in contact throughout, as an
+  injured leg): ``three-legged``; more than one: ``irregular``
 - fore pair and hind pair each in phase: ``pronk`` if the pairs are also in phase, else ``bound``
 - diagonals in phase (RF with LH, LF with RH) and the hind pair half a cycle apart: ``trot``
 - ipsilateral pairs in phase (LF with LH, RF with RH), hind pair half apart: ``pace``
@@ -31,7 +35,7 @@ import yaml
 
 from legbot.recording import channels
 
-MIN_SPELL_S = 0.04  # s: shorter contact or swing spells are sensor chatter
+MIN_SPELL_S = 0.1  # s: shorter swing (then contact) spells are unloading or chatter, not steps
 ON_FRACTION, OFF_FRACTION = 0.2, 0.05  # of a foot's 90th-percentile force: contact on / off
 IN_PHASE = 0.1  # cycles
 HALF = 0.15  # cycles
@@ -77,7 +81,10 @@ def _circular(a, b):
 
 def label_quadruped(lag, duty):
     """Gait name from phase lags relative to LH and mean duty factor (rules in the module doc)."""
-    if any(v is None for v in lag.values()):
+    missing = [leg for leg, v in lag.items() if v is None]
+    if len(missing) == 1:
+        return "three-legged"
+    if missing:
         return "irregular"
 
     def inph(a, b):
@@ -137,7 +144,8 @@ def cycles(t, contacts):
     t = np.asarray(t, dtype=float)
     clean = {leg: clean_contacts(t, c) for leg, c in contacts.items()}
     falls = {leg: footfalls(t, c) for leg, c in clean.items()}
-    reference = "LH" if "LH" in clean else next(iter(clean))
+    most = max(len(f) for f in falls.values())
+    reference = "LH" if "LH" in clean and 2 * len(falls["LH"]) >= most else max(falls, key=lambda leg: len(falls[leg]))
     label = _labeller(list(clean))
     out = []
     starts = falls[reference]

@@ -26,6 +26,8 @@ from legbot.config import field
 from legbot.errors import UserError
 from legbot.locomotion.cpg_network import LEG_ORDER, CpgConstants, CpgNetwork, gain_a, gain_b
 from legbot.methods.base import CONTROLLERS, Command, Controller
+from legbot.perception.affordance import UNSAFE, safe_foothold
+from legbot.perception.tof_map import TopologicalMap, crop, merge_tof
 from legbot.readings import first_of_kind
 from legbot.robots import UnreachableError
 
@@ -67,6 +69,11 @@ class CpgParams:
     sway_fraction: float = field(0.4, doc="part of a swing at its start spent swaying before the foot lifts "
                                           "(and at its end swaying back after it lands)", min=0, max=0.45)
     contact_sensor: str = field("", doc="name of the foot_contact sensor; empty: the first one")
+    perception_hz: float = field(0.0, doc="DD-GNG map updates per second from the tof sensors (merged); 0: off",
+                                 unit="Hz", min=0)
+    redirect_clearance_m: float = field(0.04, doc="a swing lands at least this far (x-y) from unsafe nodes",
+                                        unit="m", gt=0)
+    max_redirect_m: float = field(0.08, doc="farthest a swing's landing point may move", unit="m", gt=0)
 
 
 def stimulus(params, cpg_step):
@@ -86,7 +93,12 @@ class _Leg:
     """One leg's swing/stance state; offsets (m) from its neutral foot point."""
 
     dx: float = 0.0
+    dy: float = 0.0
     dz: float = 0.0
+    land_dx: float = 0.0
+    land_dy: float = 0.0
+    swing_from_dy: float = 0.0
+    redirected: bool = False
     swinging: bool = False
     swing_start_t: float = 0.0
     swing_duration: float = 0.0
@@ -121,6 +133,8 @@ class Cpg(Controller):
         self.cpg_step = 0
         self.targets = {}
         self.weight_n = robot.mass_kg * GRAVITY
+        self.map = TopologicalMap(seed=context.seed) if params.perception_hz > 0 else None
+        self.next_map_t = 0.0
 
     def _check_reach(self):
         half, lift = self.params.step_length_m / 2, self.params.step_height_m
@@ -160,7 +174,8 @@ class Cpg(Controller):
         limit = self.params.swing_fraction * leg.cycle_s if leg.cycle_s else self.params.swing_s
         leg.swinging, leg.swing_start_t = True, t
         leg.swing_duration = min(self.params.swing_s, limit)
-        leg.swing_from_dx = leg.dx
+        leg.swing_from_dx, leg.swing_from_dy = leg.dx, leg.dy
+        leg.land_dx, leg.land_dy, leg.redirected = self.params.step_length_m / 2, 0.0, False
         decisions.append({"kind": "swing_start", "leg": name, "cpg_step": self.cpg_step, "s_stim": s_stim})
 
     def _swing_phases(self, leg, t):
@@ -176,7 +191,9 @@ class Cpg(Controller):
         leg, half = self.state[name], self.params.step_length_m / 2
         if leg.swinging:
             _, lift, phase = self._swing_phases(leg, t)
-            leg.dx = leg.swing_from_dx + (half - leg.swing_from_dx) * (1 - math.cos(math.pi * lift)) / 2
+            blend = (1 - math.cos(math.pi * lift)) / 2
+            leg.dx = leg.swing_from_dx + (leg.land_dx - leg.swing_from_dx) * blend
+            leg.dy = leg.swing_from_dy + (leg.land_dy - leg.swing_from_dy) * blend
             leg.dz = self.params.step_height_m * pf_lift(lift)
             if phase >= 1.0:
                 leg.swinging, leg.dz = False, 0.0
@@ -193,6 +210,58 @@ class Cpg(Controller):
                 corner = np.array(leg.neutral_foot_xyz[:2])
                 shift += self.params.sway_m * self._swing_phases(state, t)[0] * corner / np.linalg.norm(corner)
         return shift
+
+    def _to_world(self, pose, offset):
+        """World point of a base-frame point (roll and pitch neglected: the body stays level)."""
+        yaw = pose.values["yaw"]
+        c, s = math.cos(yaw), math.sin(yaw)
+        x, y, z = pose.values["position"]
+        return np.array([x + c * offset[0] - s * offset[1], y + s * offset[0] + c * offset[1], z + offset[2]])
+
+    def _landing(self, pose, leg):
+        state = self.state[leg.name]
+        return self._to_world(pose, np.array(leg.neutral_foot_xyz) + [state.land_dx, state.land_dy, 0.0])
+
+    def _perceive(self, t, readings, decisions):
+        """A DD-GNG update from the merged ToF clouds when due, then swing redirects; the map Readings."""
+        if t + 1e-9 < self.next_map_t:
+            return []
+        self.next_map_t = t + 1.0 / self.params.perception_hz
+        pose = first_of_kind(readings, "body_pose")
+        if pose is None or first_of_kind(readings, "tof") is None:
+            raise UserError("controller.params.perception_hz: the cpg controller's perception needs "
+                            "body_pose and tof sensors; add them or set perception_hz: 0")
+        points = crop(merge_tof(readings), pose.values["position"][:2], pose.values["yaw"])
+        lifting = [leg for leg in self.legs if self.state[leg.name].swinging]
+        self.map.update(points, {leg.name: self._landing(pose, leg) for leg in lifting})
+        for leg in lifting:
+            self._redirect(leg, pose, t, decisions)
+        return [self.map.reading("ddgng", t)]
+
+    def _redirect(self, leg, pose, t, decisions):
+        """Move a swing's landing point to the nearest safe node when unsafe nodes crowd it."""
+        state, nodes, labels = self.state[leg.name], self.map.gng.nodes, self.map.labels
+        if state.redirected or not (labels == UNSAFE).any():
+            return
+        target = self._landing(pose, leg)
+        if np.linalg.norm(nodes[labels == UNSAFE][:, :2] - target[:2], axis=1).min() >= self.params.redirect_clearance_m:
+            return
+        near = np.linalg.norm(nodes[:, :2] - target[:2], axis=1) <= self.params.max_redirect_m
+        choice = safe_foothold(nodes[near | (labels == UNSAFE)], labels[near | (labels == UNSAFE)], target[:2],
+                               self.params.redirect_clearance_m)
+        if choice is None:
+            return
+        yaw = pose.values["yaw"]
+        dxw, dyw = choice[0] - pose.values["position"][0], choice[1] - pose.values["position"][1]
+        base = (math.cos(yaw) * dxw + math.sin(yaw) * dyw, -math.sin(yaw) * dxw + math.cos(yaw) * dyw)
+        land = (base[0] - leg.neutral_foot_xyz[0], base[1] - leg.neutral_foot_xyz[1])
+        try:
+            leg.ik(np.array(leg.neutral_foot_xyz) + [land[0], land[1], 0.0])
+        except UnreachableError:
+            return
+        state.land_dx, state.land_dy, state.redirected = land[0], land[1], True
+        decisions.append({"kind": "swing_redirect", "leg": leg.name, "from_xy": [float(v) for v in target[:2]],
+                          "to_xy": [float(choice[0]), float(choice[1])]})
 
     def step(self, t, readings):
         """Joint targets from the CPG; see the module docstring."""
@@ -211,6 +280,7 @@ class Cpg(Controller):
                 if spikes[i] and not self.state[name].injured and not self.state[name].swinging:
                     self._start_swing(name, self.cpg_step * self.constants.dt, s_stim, decisions)
             self.cpg_step += 1
+        perception = self._perceive(t, readings, decisions) if self.map is not None else []
         for leg in self.legs:
             if not self.state[leg.name].injured or not self.targets:
                 self._move(leg.name, t, self.context.control_dt)
@@ -219,11 +289,12 @@ class Cpg(Controller):
             state = self.state[leg.name]
             if state.injured and self.targets:
                 continue  # no CPG signal: the joints hold their last targets
-            target = np.array(leg.neutral_foot_xyz) + [state.dx + sway[0], sway[1], state.dz]
+            target = np.array(leg.neutral_foot_xyz) + [state.dx + sway[0], state.dy + sway[1], state.dz]
             self.targets.update(zip(leg.joints, leg.ik(target)))
         s_now = stimulus(self.params.stimulus, self.cpg_step)
         cpg_state = {"s_stim": s_now, "g_a": gain_a(s_now), "g_b": gain_b(s_now),
                      "y": {n: float(v) for n, v in zip(LEG_ORDER, self.network.y)},
                      "swing": {n: self.state[n].swinging for n in LEG_ORDER},
                      "force": {n: float(f) for n, f in zip(LEG_ORDER, force)}}
-        return Command(joint_positions=dict(self.targets), decisions=decisions, state=cpg_state)
+        return Command(joint_positions=dict(self.targets), decisions=decisions, state=cpg_state,
+                       perception=perception)

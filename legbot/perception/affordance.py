@@ -3,9 +3,11 @@ Locomotion): triangular facets of the node graph, their normals (eq 1) and slope
 per-node safe / unsafe labels.
 
 Frames: world z up, so the paper's vertical reference N_ver = [0 1 0] (y up) is [0 0 1] here.
-A facet is any 3-clique of the edge graph. A node is ``safe`` to step on when it has at least
-one facet and every facet it belongs to slopes less than ``max_slope_deg``; ``unsafe`` when one
-of them slopes more; ``unknown`` without facets.
+A facet is any 3-clique of the edge graph whose shape quality 4 sqrt(3) area / (a^2 + b^2 + c^2)
+(1 for an equilateral triangle, 0 for a degenerate one) is at least ``MIN_QUALITY``: the normal
+of a sliver is dominated by range noise. A node is ``safe`` to step on when it has at least
+one facet and the area-weighted mean normal of its facets slopes less than ``max_slope_deg``;
+``unsafe`` when it slopes more; ``unknown`` without facets.
 """
 
 import math
@@ -13,6 +15,7 @@ import math
 import numpy as np
 
 UP = np.array([0.0, 0.0, 1.0])
+MIN_QUALITY = 0.3
 SAFE, UNSAFE, UNKNOWN = "safe", "unsafe", "unknown"
 
 
@@ -29,6 +32,14 @@ def triangles(n_nodes, edges):
     return np.column_stack([edges[e[keep], 0], edges[e[keep], 1], k[keep]])
 
 
+def facet_quality(nodes, tris):
+    """Shape quality (T,) of triangles: 4 sqrt(3) area / sum of squared edge lengths, 0..1."""
+    n0, n1, n2 = (nodes[tris[:, i]] for i in range(3))
+    area = np.linalg.norm(np.cross(n1 - n0, n2 - n0), axis=1) / 2
+    squares = ((n1 - n0) ** 2).sum(1) + ((n2 - n1) ** 2).sum(1) + ((n0 - n2) ** 2).sum(1)
+    return 4 * math.sqrt(3) * area / np.where(squares > 0, squares, 1.0)
+
+
 def facet_normals(nodes, tris):
     """Unit normals (T, 3) of triangles ``tris`` over ``nodes`` (eq 1), oriented upwards."""
     n0, n1, n2 = (nodes[tris[:, i]] for i in range(3))
@@ -43,26 +54,34 @@ def facet_slopes(normals):
     return np.arccos(np.clip(normals @ UP, -1.0, 1.0))  # eq 2 with |N_ver| = |N| = 1
 
 
-def node_labels(n_nodes, tris, slopes, max_slope_deg=20.0):
-    """Per node: (label safe/unsafe/unknown, largest slope (rad) of its facets or nan)."""
-    worst = np.full(n_nodes, -np.inf)
+def node_labels(nodes, tris, normals, max_slope_deg=20.0):
+    """Per node: (label safe/unsafe/unknown, slope (rad) of its area-weighted mean facet normal
+    or nan). Averaging over a node's facets keeps range noise on small facets from making a
+    flat floor look steep."""
+    n0, n1, n2 = (nodes[tris[:, i]] for i in range(3))
+    area = np.linalg.norm(np.cross(n1 - n0, n2 - n0), axis=1, keepdims=True) / 2
+    summed = np.zeros((len(nodes), 3))
     for i in range(3):
-        np.maximum.at(worst, tris[:, i], slopes)
-    labels = np.full(n_nodes, UNKNOWN, dtype=object)
-    has = np.isfinite(worst)
-    labels[has & (worst <= math.radians(max_slope_deg))] = SAFE
-    labels[has & (worst > math.radians(max_slope_deg))] = UNSAFE
-    return labels, np.where(has, worst, np.nan)
+        np.add.at(summed, tris[:, i], normals * area)
+    length = np.linalg.norm(summed, axis=1)
+    has = length > 0
+    slope = np.full(len(nodes), np.nan)
+    slope[has] = facet_slopes(summed[has] / length[has, None])
+    labels = np.full(len(nodes), UNKNOWN, dtype=object)
+    labels[has & (slope <= math.radians(max_slope_deg))] = SAFE
+    labels[has & (slope > math.radians(max_slope_deg))] = UNSAFE
+    return labels, slope
 
 
 def affordances(nodes, edges, max_slope_deg=20.0):
     """Facets, normals, slopes and node labels of a topological map: a dict of arrays."""
     nodes = np.asarray(nodes, dtype=float)
     tris = triangles(len(nodes), edges)
+    tris = tris[facet_quality(nodes, tris) >= MIN_QUALITY] if len(tris) else tris
     normals = facet_normals(nodes, tris) if len(tris) else np.zeros((0, 3))
     slopes = facet_slopes(normals)
-    labels, worst = node_labels(len(nodes), tris, slopes, max_slope_deg)
-    return {"triangles": tris, "normals": normals, "slopes": slopes, "labels": labels, "node_slope": worst}
+    labels, node_slope = node_labels(nodes, tris, normals, max_slope_deg)
+    return {"triangles": tris, "normals": normals, "slopes": slopes, "labels": labels, "node_slope": node_slope}
 
 
 def safe_foothold(nodes, labels, target_xy, clearance_m=0.04):

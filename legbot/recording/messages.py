@@ -6,6 +6,7 @@ import cv2
 import numpy as np
 from foxglove_schemas_protobuf.CompressedImage_pb2 import CompressedImage
 from foxglove_schemas_protobuf.FrameTransforms_pb2 import FrameTransforms
+from foxglove_schemas_protobuf.LinePrimitive_pb2 import LinePrimitive
 from foxglove_schemas_protobuf.Log_pb2 import Log
 from foxglove_schemas_protobuf.PackedElementField_pb2 import PackedElementField
 from foxglove_schemas_protobuf.PointCloud_pb2 import PointCloud
@@ -136,4 +137,30 @@ def point_cloud(ns, frame_id, points):
     message.pose.orientation.w = 1.0
     for offset, name in ((0, "x"), (4, "y"), (8, "z")):
         message.fields.add(name=name, offset=offset, type=PackedElementField.FLOAT32)
+    return message
+
+
+TOPOLOGY_NODE_M = 0.012  # sphere diameter of a topological-map node
+
+
+def topology_scene(ns, name, markers):
+    """SceneUpdate of a topological map in the world frame: entity ``<name>`` with one sphere
+    per node (its rgba colour) and one line list of the edges."""
+    message = SceneUpdate()
+    entity = message.entities.add(frame_id=WORLD_FRAME, id=name)
+    _stamp(entity, ns)
+    nodes = np.asarray(markers["nodes"], dtype=float)
+    for xyz, rgba in zip(nodes, markers["colors"]):
+        sphere = entity.spheres.add()
+        _set_pose(sphere.pose, xyz, (0.0, 0.0, 0.0, 1.0))
+        sphere.size.x = sphere.size.y = sphere.size.z = TOPOLOGY_NODE_M
+        _set_color(sphere.color, tuple(float(c) for c in rgba))
+    if len(markers["edges"]):
+        lines = entity.lines.add(type=LinePrimitive.LINE_LIST, thickness=1.0, scale_invariant=True)
+        _set_pose(lines.pose, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
+        for i, j in markers["edges"]:
+            for k in (i, j):
+                point = lines.points.add()
+                point.x, point.y, point.z = (float(v) for v in nodes[k])
+        _set_color(lines.color, (0.3, 0.3, 0.9, 0.8))
     return message

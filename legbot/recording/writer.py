@@ -129,6 +129,9 @@ class Recorder:
         if reading.points is not None:
             self._write_proto(channels.SENSOR_POINTS.topic_for(name), ns,
                               messages.point_cloud(ns, name, reading.points))
+        if reading.markers is not None:
+            self._write_proto(channels.SENSOR_SCENE.topic_for(name), ns,
+                              messages.topology_scene(ns, name, reading.markers))
 
     def pose(self, t, position, quaternion_xyzw):
         """Record the body pose in the world frame (m; quaternion x, y, z, w) on /robot/pose."""

@@ -54,15 +54,25 @@ def _obstacle_shapes(obstacle, client):
     return col, vis
 
 
+PARKED_Z_M = -50.0  # a sudden obstacle waits this far below the ground until it appears
+
+
+def obstacle_pose(obstacle, parked=False):
+    """(position, quaternion) of a scenario obstacle in place, or parked below the ground."""
+    x, y = obstacle.position
+    z = PARKED_Z_M if parked else obstacle.center_z
+    return [x, y, z], p.getQuaternionFromEuler([0, 0, math.radians(obstacle.yaw_deg)])
+
+
 def add_obstacles(obstacles, client):
-    """Create every obstacle; returns their body ids in scenario order."""
+    """Create every obstacle (a sudden one parked below the ground); returns their body ids in
+    scenario order."""
     ids = []
     for obstacle in obstacles:
         col, vis = _obstacle_shapes(obstacle, client)
-        x, y = obstacle.position
-        orientation = p.getQuaternionFromEuler([0, 0, math.radians(obstacle.yaw_deg)])
+        position, orientation = obstacle_pose(obstacle, parked=obstacle.appear_at_s is not None)
         body = p.createMultiBody(baseMass=obstacle.mass_kg, baseCollisionShapeIndex=col,
-                                 baseVisualShapeIndex=vis, basePosition=[x, y, obstacle.center_z],
+                                 baseVisualShapeIndex=vis, basePosition=position,
                                  baseOrientation=orientation, physicsClientId=client)
         p.changeDynamics(body, -1, lateralFriction=obstacle.friction, physicsClientId=client)
         ids.append(body)

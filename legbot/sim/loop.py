@@ -19,7 +19,7 @@ from legbot.recording.writer import Recorder
 from legbot.robots import load_robot
 from legbot.sensors.base import SENSORS, Mount
 from legbot.sim import termination as ends
-from legbot.sim.build import base_state, build_world
+from legbot.sim.build import base_state, build_world, obstacle_pose
 
 
 @dataclasses.dataclass
@@ -83,9 +83,36 @@ def _metadata(scenario):
     }
 
 
-def _scene_obstacles(scenario):
+def _scene_obstacles(scenario, t=0.0):
+    """The obstacles in place at time ``t`` (s), as /scene dicts."""
     return [{"type": o.type, "position": [o.position[0], o.position[1], o.center_z],
-             "yaw": math.radians(o.yaw_deg), "size": list(o.size)} for o in scenario.obstacles]
+             "yaw": math.radians(o.yaw_deg), "size": list(o.size)} for o in scenario.obstacles
+            if o.appear_at_s is None or o.appear_at_s <= t]
+
+
+class _SuddenObstacles:
+    """Moves each sudden obstacle into place at its appear_at_s and re-records /scene then."""
+
+    def __init__(self, scenario, world, recorder):
+        self.scenario, self.world, self.recorder = scenario, world, recorder
+        self.pending = sorted((o.appear_at_s, i) for i, o in enumerate(scenario.obstacles)
+                              if o.appear_at_s is not None)
+
+    def update(self, t):
+        """Place every obstacle due by time ``t`` (s)."""
+        due = [i for at, i in self.pending if at <= t]
+        if not due:
+            return
+        self.pending = [(at, i) for at, i in self.pending if at > t]
+        for i in due:
+            position, orientation = obstacle_pose(self.scenario.obstacles[i])
+            p.resetBasePositionAndOrientation(self.world.obstacle_ids[i], position, orientation,
+                                              physicsClientId=self.world.client)
+        self.recorder.scene(t, _scene_obstacles(self.scenario, t), self._goal())
+        self.recorder.log(t, "info", f"sudden obstacle(s) {', '.join(map(str, due))} appeared")
+
+    def _goal(self):
+        return {"position": list(self.scenario.goal.position), "tolerance_m": self.scenario.goal.tolerance_m}
 
 
 class _Actuators:
@@ -216,6 +243,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
     latest = {}
     recorder.scene(0.0, _scene_obstacles(scenario), {"position": list(scenario.goal.position),
                                                      "tolerance_m": scenario.goal.tolerance_m})
+    sudden = _SuddenObstacles(scenario, world, recorder)
     recorder.json(channels.RUN_STATUS.topic, 0.0, {"status": "running", "reason": ""})
     recorder.log(0.0, "info", f"run {scenario.name} seed {scenario.seed} started")
     status, reason, t = "timeout", f"time limit {scenario.duration_s:g} s reached", 0.0
@@ -226,6 +254,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                 if stop.requested:
                     status, reason = "interrupted", "interrupted by a signal (Ctrl-C or SIGTERM)"
                     break
+                sudden.update(t)
                 for sensor, every in sensors:
                     if step % every == 0:
                         reading = sensor.read(t)
