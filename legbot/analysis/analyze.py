@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from legbot.analysis import metrics
-from legbot.analysis.gaits import analyze_gaits
+from legbot.analysis.legged import legged_metrics
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -40,7 +40,8 @@ class Analysis:
     ``final_error``: metrics.GoalError (Fig. 15 signs) or None without a goal. ``falls``:
     tilt episodes past 60 deg, at least one when the run ended with status "fall".
     ``overrides``: the swept --set values of a `legbot sweep` run (empty otherwise).
-    ``gaits``: footfall gait segments and cycles (legbot.analysis.gaits), None without foot contacts.
+    ``legged``: {"gaits": footfall gait segments and cycles (legbot.analysis.gaits),
+    "swing_redirects": sudden-obstacle redirects and latencies (legbot.analysis.redirects)}.
     """
 
     log: str
@@ -63,7 +64,7 @@ class Analysis:
     trajectory: Trajectory
     warnings: list
     overrides: dict = dataclasses.field(default_factory=dict)
-    gaits: dict | None = None
+    legged: dict = dataclasses.field(default_factory=dict)
 
     def to_json(self):
         """A JSON-ready dict with the keys of `legbot analyze --json`."""
@@ -89,7 +90,7 @@ class Analysis:
             "goal": self.goal,
             "warnings": self.warnings,
             "overrides": self.overrides,
-            "gaits": self.gaits,
+            **self.legged,
         }
 
 
@@ -173,7 +174,7 @@ def analyze(log_path):
         start={"x_m": float(start_xy[0]), "y_m": float(start_xy[1]),
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
-        overrides=json.loads(info.get("sweep_overrides", "{}")), gaits=analyze_gaits(log))
+        overrides=json.loads(info.get("sweep_overrides", "{}")), legged=legged_metrics(log))
 
 
 def _number(value, fmt, unit=""):

@@ -30,11 +30,12 @@ def plot_analysis(analysis, png_path):
     with start, goal tolerance circle and obstacle footprints; right yaw (deg) over time (s);
     below them the gait diagram when the log has foot contacts."""
     traj = analysis.trajectory
-    if analysis.gaits:
+    gaits = analysis.legged.get("gaits")
+    if gaits:
         fig, axes = plt.subplot_mosaic([["xy", "yaw"], ["gait", "gait"]], figsize=(12, 8),
                                        gridspec_kw={"width_ratios": [3, 2], "height_ratios": [5, 3]})
         ax_xy, ax_yaw = axes["xy"], axes["yaw"]
-        draw_gait_diagram(axes["gait"], analysis.gaits)
+        draw_gait_diagram(axes["gait"], gaits)
     else:
         fig, (ax_xy, ax_yaw) = plt.subplots(1, 2, figsize=(12, 5),
                                             gridspec_kw={"width_ratios": [3, 2]})

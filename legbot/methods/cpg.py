@@ -99,6 +99,7 @@ class _Leg:
     land_dy: float = 0.0
     swing_from_dy: float = 0.0
     redirected: bool = False
+    unsafe_seen: bool = False
     swinging: bool = False
     swing_start_t: float = 0.0
     swing_duration: float = 0.0
@@ -175,7 +176,7 @@ class Cpg(Controller):
         leg.swinging, leg.swing_start_t = True, t
         leg.swing_duration = min(self.params.swing_s, limit)
         leg.swing_from_dx, leg.swing_from_dy = leg.dx, leg.dy
-        leg.land_dx, leg.land_dy, leg.redirected = self.params.step_length_m / 2, 0.0, False
+        leg.land_dx, leg.land_dy, leg.redirected, leg.unsafe_seen = self.params.step_length_m / 2, 0.0, False, False
         decisions.append({"kind": "swing_start", "leg": name, "cpg_step": self.cpg_step, "s_stim": s_stim})
 
     def _swing_phases(self, leg, t):
@@ -239,12 +240,16 @@ class Cpg(Controller):
         return [self.map.reading("ddgng", t)]
 
     def _redirect(self, leg, pose, t, decisions):
-        """Move a swing's landing point to the nearest safe node when unsafe nodes crowd it."""
+        """Move a swing's landing point to the nearest safe node reachable when unsafe nodes crowd
+        it (closer than redirect_clearance_m) in two map updates running."""
         state, nodes, labels = self.state[leg.name], self.map.gng.nodes, self.map.labels
         if state.redirected or not (labels == UNSAFE).any():
+            state.unsafe_seen = False
             return
         target = self._landing(pose, leg)
-        if np.linalg.norm(nodes[labels == UNSAFE][:, :2] - target[:2], axis=1).min() >= self.params.redirect_clearance_m:
+        crowded = np.linalg.norm(nodes[labels == UNSAFE][:, :2] - target[:2], axis=1).min() < self.params.redirect_clearance_m
+        seen_before, state.unsafe_seen = state.unsafe_seen, crowded
+        if not (crowded and seen_before):  # unsafe in two map updates running: not a noisy node
             return
         near = np.linalg.norm(nodes[:, :2] - target[:2], axis=1) <= self.params.max_redirect_m
         choice = safe_foothold(nodes[near | (labels == UNSAFE)], labels[near | (labels == UNSAFE)], target[:2],

@@ -1,10 +1,19 @@
 # AQuRo paper, Avoiding a Sudden Obstacle / Fig. 13B: while the left fore paw swings, a small
-# block (a few pieces of wood) drops next to its intended foothold, 0.1 s after the paw lifts
-# (LF's swing starts at 3.96 s at S_STIM 2 with seed 0; its lift begins after the 0.48 s sway).
-# The DD-GNG map must see it and the swing must land on a safe node within 0.11 s.
+# block (a few pieces of wood) drops on its intended foothold 0.1 s after the paw lifts. With
+# seed 0 at S_STIM 2 and a 16 cm stride (so the landing point lies where the head's ToF sees
+# past the swinging leg), LF's second swing starts at 8.38 s, its lift after the 0.48 s sway at
+# 8.86 s, aiming at (0.348, 0.119) in the world. The DD-GNG map must see the block and the
+# swing must be redirected to a safe node within 0.11 s of its appearance.
 extends: tof-base.yaml
 name: aquro-sudden-obstacle
-description: a block appears at LF's intended foothold during its swing (paper Fig. 13B)
-duration_s: 6
+description: a block appears on LF's intended foothold during its swing (paper Fig. 13B)
+duration_s: 10
+controller:
+  name: cpg
+  rate_hz: 120
+  params:
+    stimulus: {start: 2.0}
+    step_length_m: 0.16
+    perception_hz: 30
 obstacles:
-  - {type: box, position: [0.255, 0.125], size: [0.03, 0.03, 0.02], appear_at_s: 4.54}
+  - {type: box, position: [0.35, 0.12], size: [0.03, 0.03, 0.02], appear_at_s: 8.96}
