@@ -25,6 +25,7 @@ test: $(STAMP) system-deps
 
 bench: $(STAMP)
 	$(BIN)/python bench/bench_demo.py
+	$(BIN)/python bench/bench_ddgng.py
 
 # The tactile hexapod paper: 16 conditions x (method, blind) x 9 seeds, then the report.
 reproduce-hexapod: $(STAMP)

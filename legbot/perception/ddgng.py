@@ -65,8 +65,13 @@ class DDGng:
     def sample_weights(points, regions):
         """Per-point sampling weight: the largest weight of the attention regions holding it, else 1."""
         weights = np.ones(len(points))
-        for region in regions:
-            inside = np.linalg.norm(points - np.asarray(region.center), axis=1) <= region.radius
+        if not regions:
+            return weights
+        centres = np.array([r.center for r in regions], dtype=float)
+        radii = np.array([r.radius for r in regions])[:, None]
+        near = np.flatnonzero(np.all((points >= (centres - radii).min(0)) & (points <= (centres + radii).max(0)), axis=1))
+        for region in regions:  # only the points inside the regions' joint bounding box
+            inside = near[np.linalg.norm(points[near] - np.asarray(region.center), axis=1) <= region.radius]
             weights[inside] = np.maximum(weights[inside], region.weight)
         return weights
 
@@ -78,9 +83,9 @@ class DDGng:
         if len(self.nodes) < 2:
             self._init(points)
         weights = self.sample_weights(points, regions)
-        prob = weights / weights.sum()
-        for _ in range(iterations):
-            batch = self.rng.choice(len(points), min(self.p.batch, len(points)), p=prob)
+        size = (iterations, min(self.p.batch, len(points)))
+        batches = self.rng.choice(len(points), size, p=weights / weights.sum())  # one draw for all batches
+        for batch in batches:
             self._adapt(points[batch], weights[batch])
         return self
 
@@ -118,12 +123,12 @@ class DDGng:
 
     def _connect(self, s1, s2):
         """Edges winner-runner-up (new, or refreshed to age 0)."""
-        pairs = np.unique(np.sort(np.stack([s1, s2], axis=1), axis=1), axis=0)
         n = max(len(self.nodes), 1)
+        new_keys = np.unique(np.minimum(s1, s2) * n + np.maximum(s1, s2))
         old_keys = self.edges[:, 0] * n + self.edges[:, 1]
-        new_keys = pairs[:, 0] * n + pairs[:, 1]
         self.ages[np.isin(old_keys, new_keys)] = 0
-        fresh = pairs[~np.isin(new_keys, old_keys)]
+        fresh_keys = new_keys[~np.isin(new_keys, old_keys)]
+        fresh = np.stack([fresh_keys // n, fresh_keys % n], axis=1)
         self.edges = np.concatenate([self.edges, fresh])
         self.ages = np.concatenate([self.ages, np.zeros(len(fresh), dtype=int)])
 

@@ -42,7 +42,9 @@ def crop(points, centre_xy, yaw, ahead_m=(0.05, 1.0), half_width_m=0.5, max_z_m=
 @dataclasses.dataclass(frozen=True)
 class MapParams:
     """Topological map settings: DD-GNG iterations per update, attention region radii and
-    weights, the affordance slope limit."""
+    weights, the affordance slope limit, the node budget, and the cloud size an update samples
+    from (a larger merged cloud is randomly thinned to ``max_points`` first; the gas draws only
+    iterations x batch points per update anyway)."""
 
     iterations: int = 40
     foothold_radius_m: float = 0.08
@@ -52,6 +54,7 @@ class MapParams:
     max_obstacle_regions: int = 20
     max_slope_deg: float = 20.0
     max_nodes: int = 300
+    max_points: int = 20000
 
 
 class TopologicalMap:
@@ -75,6 +78,8 @@ class TopologicalMap:
     def update(self, points, footholds):
         """One update over world ``points`` with attention on ``footholds`` (name -> xyz m)."""
         self.regions = self._attention(footholds)
+        if len(points) > self.params.max_points:
+            points = points[self.gng.rng.choice(len(points), self.params.max_points, replace=False)]
         self.gng.fit(points, self.params.iterations, self.regions)
         self.labels = affordances(self.gng.nodes, self.gng.edges, self.params.max_slope_deg)["labels"]
         return self
