@@ -27,6 +27,7 @@ from legbot.errors import UserError
 from legbot.locomotion.cpg_network import LEG_ORDER, CpgConstants, CpgNetwork, gain_a, gain_b
 from legbot.methods.base import CONTROLLERS, Command, Controller
 from legbot.perception.affordance import UNSAFE, safe_foothold
+from legbot.perception.ladder import detect_rungs
 from legbot.perception.tof_map import TopologicalMap, crop, merge_tof
 from legbot.readings import first_of_kind
 from legbot.robots import UnreachableError
@@ -73,6 +74,8 @@ class CpgParams:
                                  unit="Hz", min=0)
     redirect_clearance_m: float = field(0.04, doc="a swing lands at least this far (x-y) from unsafe nodes",
                                         unit="m", gt=0)
+    detect_rungs: bool = field(False, doc="find vertical-ladder rungs in the map (a ladder_rungs decision "
+                                          "whenever the rung count changes)")
     max_redirect_m: float = field(0.08, doc="farthest a swing's landing point may move", unit="m", gt=0)
 
 
@@ -136,6 +139,7 @@ class Cpg(Controller):
         self.weight_n = robot.mass_kg * GRAVITY
         self.map = TopologicalMap(seed=context.seed) if params.perception_hz > 0 else None
         self.next_map_t = 0.0
+        self.n_rungs = 0
 
     def _check_reach(self):
         half, lift = self.params.step_length_m / 2, self.params.step_height_m
@@ -237,6 +241,11 @@ class Cpg(Controller):
         self.map.update(points, {leg.name: self._landing(pose, leg) for leg in lifting})
         for leg in lifting:
             self._redirect(leg, pose, t, decisions)
+        if self.params.detect_rungs:
+            rungs = detect_rungs(self.map.gng.nodes)
+            if len(rungs) != self.n_rungs:
+                self.n_rungs = len(rungs)
+                decisions.append({"kind": "ladder_rungs", "rungs": rungs})
         return [self.map.reading("ddgng", t)]
 
     def _redirect(self, leg, pose, t, decisions):

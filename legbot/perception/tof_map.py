@@ -29,7 +29,7 @@ def merge_tof(readings):
     return np.vstack(clouds) if clouds else np.zeros((0, 3))
 
 
-def crop(points, centre_xy, yaw, ahead_m=(0.05, 1.0), half_width_m=0.5, max_z_m=0.5):
+def crop(points, centre_xy, yaw, ahead_m=(0.05, 1.5), half_width_m=0.5, max_z_m=1.0):
     """Points in a box ahead of the body: ``ahead_m`` (min, max) along the heading from
     ``centre_xy``, within ``half_width_m`` sideways and below ``max_z_m``."""
     d = points[:, :2] - np.asarray(centre_xy)
