@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8
+.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -45,6 +45,13 @@ reproduce-titan8: $(STAMP)
 	mkdir -p logs/titan8
 	for e in $(TITAN8); do $(BIN)/legbot run scenarios/titan8/$$e.yaml --quiet --out logs/titan8/$$e.mcap || exit 1; done
 	$(BIN)/legbot report titan8 logs/titan8 --out reports/titan8
+
+# The AQuRo paper: the S_STIM ramp, both injured-leg runs, the sudden obstacle, the ladder; then the report.
+AQURO := ramp injured-rf injured-lh sudden-obstacle ladder
+reproduce-aquro: $(STAMP)
+	mkdir -p logs/aquro
+	for e in $(AQURO); do $(BIN)/legbot run scenarios/aquro/$$e.yaml --quiet --out logs/aquro/$$e.mcap || exit 1; done
+	$(BIN)/legbot report aquro logs/aquro --out reports/aquro
 
 docs: $(STAMP)
 	$(BIN)/legbot schema > docs/scenario.md

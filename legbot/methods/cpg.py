@@ -202,9 +202,12 @@ class Cpg(Controller):
             leg.dz = self.params.step_height_m * pf_lift(lift)
             if phase >= 1.0:
                 leg.swinging, leg.dz = False, 0.0
-        elif leg.cycle_s:
-            stance_s = max(leg.cycle_s - leg.swing_duration, dt)
-            leg.dx = max(-half, leg.dx - self.params.step_length_m * dt / stance_s)
+        else:
+            # before this leg's first full cycle, the cycle another leg has measured
+            cycle = leg.cycle_s or next((o.cycle_s for o in self.state.values() if o.cycle_s), None)
+            if cycle:
+                stance_s = max(cycle - leg.swing_duration, dt)
+                leg.dx = max(-half, leg.dx - self.params.step_length_m * dt / stance_s)
 
     def _sway(self, t):
         """Shift (m, base x and y) of every foot towards the corners of the legs now swinging."""

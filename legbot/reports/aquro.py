@@ -1,0 +1,110 @@
+"""The AQuRo reproduction report (`legbot report aquro LOG_DIR`): gait diagrams along the S_STIM
+ramp and of the injured-leg runs, the sudden-obstacle timeline with node counts, the ladder-rung
+errors, each beside the paper's claim, all from the logs alone."""
+
+import pathlib
+
+import matplotlib
+import matplotlib.pyplot as plt
+
+from legbot.analysis.analyze import analyze
+from legbot.analysis.gait_plot import draw_gait_diagram
+from legbot.errors import UserError
+from legbot.recording.reader import open_log
+
+matplotlib.use("Agg")
+
+PAPER = {
+    "ramp": "S_STIM = time step / 1200 from 0: walk, amble, pace, (symmetrical walk), trot emerge (Fig. 12A)",
+    "injured": "right forelimb injured at step 1380, left hindlimb at 1400: a new gait at lower speed, no fall "
+               "(Fig. 12B, C)",
+    "sudden": "block dropped by the intended foothold 0.1 s after the swing starts; node density rises around "
+              "it; by 0.11 s the swing is redirected to a safe (green) area (Fig. 13B)",
+    "ladder": "rungs detected and tracked in real time; graspable locations found (Fig. 14A; no error figure)",
+}
+
+
+def _gait_figure(analysis, path):
+    fig, ax = plt.subplots(figsize=(12, 3))
+    draw_gait_diagram(ax, analysis.legged["gaits"])
+    ax.set_title(f"{analysis.scenario}: stance per leg (black), gait segments on top")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def _segments_table(gaits):
+    rows = ["| gait | start (s) | end (s) | cycles | duty factor | lags LF / RF / RH vs LH |", "|---|---|---|---|---|---|"]
+    for s in gaits["segments"]:
+        lags = " / ".join("-" if s["phase_lags"].get(k) is None else f"{s['phase_lags'][k]:.2f}" for k in ("LF", "RF", "RH"))
+        rows.append(f"| {s['gait']} | {s['start']:.1f} | {s['end']:.1f} | {s['n_cycles']} | {s['duty_factor']:.2f} | {lags} |")
+    return "\n".join(rows)
+
+
+def _timeline(log_path, appear_t):
+    """Node counts of the map around a sudden obstacle's appearance, and the decisions then."""
+    rows = ["| t (s) | nodes | unsafe | in foothold regions | in obstacle regions | event |", "|---|---|---|---|---|---|"]
+    events = {}
+    for topic, t, p in open_log(log_path).messages(["/controller/decisions"]):
+        if p.get("kind") == "swing_redirect":
+            events[round(t, 3)] = f"swing_redirect {p['leg']}"
+    marked = False
+    for _, t, p in open_log(log_path).messages(["/sensors/ddgng"]):
+        if appear_t - 0.1 <= t <= appear_t + 0.25:
+            regions = p["regions"]
+            foothold = sum(v for k, v in regions.items() if k.startswith("foothold_"))
+            mark = events.get(round(t, 3), "")
+            if t >= appear_t and not marked:
+                mark, marked = f"first update after the appearance ({appear_t:.3f} s) {mark}".strip(), True
+            rows.append(f"| {t:.3f} | {p['n_nodes']} | {p['n_unsafe']} | {foothold} | {regions['obstacle']} | {mark} |")
+    return "\n".join(rows)
+
+
+def _run_section(name, analysis, out_dir):
+    a = analysis
+    png = f"{name}.png"
+    _gait_figure(a, out_dir / png)
+    return (f"Scenario {a.scenario} (seed {a.seed}): {a.status}, {a.duration_s:.1f} s, path {a.path_length_m:.2f} m, "
+            f"falls {a.falls}.\n\n{_segments_table(a.legged['gaits'])}\n\n![{name}]({png})\n")
+
+
+def write_report(log_dir, out_dir):
+    """Write ``out_dir``/report.md (and PNGs) from the aquro logs in ``log_dir``; returns its path."""
+    log_dir, out_dir = pathlib.Path(log_dir), pathlib.Path(out_dir)
+    logs = {p.stem: p for p in sorted(log_dir.glob("*.mcap"))}
+    if not logs:
+        raise UserError(f"{log_dir}: no .mcap logs; run `make reproduce-aquro` first")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    runs = {name: analyze(path) for name, path in logs.items()}
+    lines = [f"# AQuRo (CPG gaits, DD-GNG attention, affordances, ladder rungs), reproduced\n",
+             f"Logs: `{log_dir}`. Everything below is computed from the logs (`legbot analyze`).\n"]
+    lines.append(f"## Gaits along the S_STIM ramp\n\nPaper: {PAPER['ramp']}.\n")
+    lines += [_run_section(n, runs[n], out_dir) for n in runs if n.startswith("ramp") and runs[n].legged["gaits"]]
+    lines.append(f"## Injured legs\n\nPaper: {PAPER['injured']}.\n")
+    lines += [_run_section(n, runs[n], out_dir) for n in runs if n.startswith("injured") and runs[n].legged["gaits"]]
+    lines.append(f"## Sudden obstacle\n\nPaper: {PAPER['sudden']}.\n")
+    for name, a in runs.items():
+        found = a.legged.get("swing_redirects")
+        if not name.startswith("sudden") or not found or not found["appearances"]:
+            continue
+        appear = found["appearances"][0]["t"]
+        after = [r for r in found["redirects"] if r["latency_s"] is not None]
+        first = (f"first redirect {after[0]['leg']} {after[0]['latency_s']:.3f} s after the appearance, landing "
+                 f"{'clear of' if after[0]['clear'] else 'ON'} the obstacle" if after else "no redirect after it")
+        others = len(found["redirects"]) - len(after)
+        lines.append(f"Scenario {a.scenario}: obstacle appears at {appear:.3f} s; {first}; redirects before any "
+                     f"obstacle appeared (false alarms): {others}; robot-obstacle contact begins: {a.contact_events}.\n")
+        lines.append(_timeline(logs[name], appear) + "\n")
+    lines.append(f"## Ladder rungs\n\nPaper: {PAPER['ladder']}.\n")
+    for name, a in runs.items():
+        ladder = a.legged.get("ladder")
+        if not ladder:
+            continue
+        rows = ["| true rung z (m) | error to its axis (m) | found in decisions |", "|---|---|---|"]
+        for e in ladder["errors"]:
+            error = "not found" if e["error_m"] is None else f"{e['error_m']:.4f}"
+            rows.append(f"| {e['z_true']:.3f} | {error} | {100 * e['found_fraction']:.0f} % |")
+        lines.append(f"Scenario {a.scenario}: {ladder['n_decisions']} ladder_rungs decisions.\n\n" + "\n".join(rows) + "\n")
+    path = out_dir / "report.md"
+    path.write_text("\n".join(lines))
+    return path
