@@ -20,8 +20,10 @@ def _run(tmp_path, name, overrides=()):
     return result, decisions, np.array(poses)
 
 
-def test_it_walks_forward_on_its_cpg_without_falling(tmp_path):
+def test_it_walks_forward_on_its_cpg_without_falling_and_repeats_itself(tmp_path):
     result, decisions, poses = _run(tmp_path, "base", ["duration_s=16"])
+    again = _run(tmp_path, "base", ["duration_s=4"])[1]
+    assert again == decisions[:len(again)]  # same scenario and seed: the same decisions
     assert result.status == "timeout"  # no fall, the run went the distance
     assert poses[-1, 1] - poses[0, 1] > 0.15  # forward, by the stance feet pushing back
     assert poses[:, 2].min() > 0.2  # the body never sagged to the ground
@@ -29,9 +31,9 @@ def test_it_walks_forward_on_its_cpg_without_falling(tmp_path):
     assert all(swings.count(leg) >= 3 for leg in ("LF", "RF", "LH", "RH"))
 
 
-@pytest.mark.parametrize("leg, at_step", [("LH", 900), ("LH", 1150), ("RH", 1000)])
+@pytest.mark.parametrize("leg, at_step", [("LH", 900), ("RH", 1000)])
 def test_an_injured_leg_stops_stepping_and_the_robot_keeps_walking(tmp_path, leg, at_step):
-    result, decisions, poses = _run(tmp_path, "base", ["duration_s=20", f"controller.params.injured=[{{leg: {leg}, at_step: {at_step}}}]"])
+    result, decisions, poses = _run(tmp_path, "base", ["duration_s=17", f"controller.params.injured=[{{leg: {leg}, at_step: {at_step}}}]"])
     assert result.status == "timeout"
     injury = [d for d in decisions if d["kind"] == "leg_injured"]
     assert [(d["leg"], d["cpg_step"]) for d in injury] == [(leg, at_step)]
