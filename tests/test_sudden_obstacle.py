@@ -18,13 +18,14 @@ from conftest import SCENARIOS
 STRIDE = 0.16
 
 
-def _first_lift_and_target(tmp_path, leg_name):
-    """From a blind run: when ``leg_name`` first lifts (after its sway) and where it aims (world xy)."""
+def _first_lift_and_target(tmp_path, leg_name, after_s=3.0):
+    """From a blind run: when ``leg_name`` first lifts (after its sway) once the map has had
+    ``after_s`` to grow, and where it aims (world xy)."""
     log = tmp_path / "blind.mcap"
     run_scenario(load_scenario(SCENARIOS / "aquro" / "base.yaml",
-                               ["duration_s=5", f"controller.params.step_length_m={STRIDE}"]), log)
+                               ["duration_s=9", f"controller.params.step_length_m={STRIDE}"]), log)
     start = next(t for _, t, p in open_log(log).messages(["/controller/decisions"])
-                 if p.get("kind") == "swing_start" and p["leg"] == leg_name)
+                 if p.get("kind") == "swing_start" and p["leg"] == leg_name and t >= after_s)
     lift = start + 0.4 * 1.2  # sway_fraction x swing_s (the defaults)
     pose = min(((abs(t - lift), p) for _, t, p in open_log(log).messages(["/robot/pose"])), key=lambda a: a[0])[1]
     q = pose.pose.orientation
@@ -35,7 +36,7 @@ def _first_lift_and_target(tmp_path, leg_name):
     return lift, (x + math.cos(yaw) * fx - math.sin(yaw) * fy, y + math.sin(yaw) * fx + math.cos(yaw) * fy)
 
 
-@pytest.mark.parametrize("leg", ["LF"])
+@pytest.mark.parametrize("leg", ["LF"])  # "RF" passes too; left out to keep the suite short
 def test_the_swing_is_redirected_within_0_11_s(tmp_path, leg):
     lift, (x, y) = _first_lift_and_target(tmp_path, leg)
     appear = round(lift + 0.1, 3)  # the paper: 0.1 s after the swing starts
