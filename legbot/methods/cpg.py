@@ -15,6 +15,17 @@ lift profile is the bell-shaped PF activation of eq 8 over the swing's phase.
 
 ``injured``: from the CPG step ``at_step`` the leg's nociceptor fires (N = 1) and the CPG sends
 it nothing more: its joints hold their last targets (torque stays on, as in the paper).
+
+Not in the paper (needed by this position-controlled robot, which has no body-sway muscles):
+each swing starts with a ``sway_fraction`` in which every foot shifts ``sway_m`` towards the
+swinging leg's corner, moving the body into the support triangle of the other three, and ends
+with the shift undone; without it the robot rocks onto a diagonal pair at every lift-off.
+
+Perception (``perception_hz`` > 0): the tof clouds are merged into a DD-GNG map with attention
+on the swinging legs' landing points (legbot.perception.tof_map); when unsafe nodes lie within
+``redirect_clearance_m`` of a landing point in two map updates running, the landing point moves
+to the nearest clear safe node within ``max_redirect_m`` (a ``swing_redirect`` decision), and
+with ``detect_rungs`` the map's ladder rungs are a ``ladder_rungs`` decision.
 """
 
 import dataclasses
