@@ -6,6 +6,7 @@ import pathlib
 
 import matplotlib
 import matplotlib.pyplot as plt
+import numpy as np
 
 from legbot.analysis.analyze import analyze
 from legbot.analysis.gait_plot import draw_gait_diagram
@@ -60,12 +61,38 @@ def _timeline(log_path, appear_t):
     return "\n".join(rows)
 
 
-def _run_section(name, analysis, out_dir):
+def _speed(trajectory, t0, t1):
+    """Mean speed (m/s) along the path between times t0 and t1 (s), or None."""
+    inside = (trajectory.t >= t0) & (trajectory.t <= t1)
+    if inside.sum() < 2:
+        return None
+    xy = trajectory.xy[inside]
+    return float(np.linalg.norm(xy[-1] - xy[0]) / (trajectory.t[inside][-1] - trajectory.t[inside][0]))
+
+
+def _cm_s(speed):
+    return "n/a" if speed is None else f"{100 * speed:.1f} cm/s"
+
+
+def _injury_text(log_path, analysis, window_s=10.0):
+    """The injury decisions and the mean speed over ``window_s`` before and after each."""
+    out = []
+    for _, t, p in open_log(log_path).messages(["/controller/decisions"]):
+        if p.get("kind") == "leg_injured":
+            before, after = _speed(analysis.trajectory, t - window_s, t), _speed(analysis.trajectory, t, t + window_s)
+            out.append(f"{p['leg']} injured at CPG step {p['cpg_step']} ({t:.2f} s, S_STIM {p['s_stim']:.2f}): mean "
+                       f"speed {_cm_s(before)} in the {window_s:g} s before, {_cm_s(after)} in the {window_s:g} s after.")
+    return " ".join(out)
+
+
+def _run_section(name, analysis, out_dir, log_path):
     a = analysis
     png = f"{name}.png"
     _gait_figure(a, out_dir / png)
+    injury = _injury_text(log_path, a)
     return (f"Scenario {a.scenario} (seed {a.seed}): {a.status}, {a.duration_s:.1f} s, path {a.path_length_m:.2f} m, "
-            f"falls {a.falls}.\n\n{_segments_table(a.legged['gaits'])}\n\n![{name}]({png})\n")
+            f"falls {a.falls}.{' ' + injury if injury else ''}\n\n{_segments_table(a.legged['gaits'])}\n\n"
+            f"![{name}]({png})\n")
 
 
 def write_report(log_dir, out_dir):
@@ -79,9 +106,10 @@ def write_report(log_dir, out_dir):
     lines = [f"# AQuRo (CPG gaits, DD-GNG attention, affordances, ladder rungs), reproduced\n",
              f"Logs: `{log_dir}`. Everything below is computed from the logs (`legbot analyze`).\n"]
     lines.append(f"## Gaits along the S_STIM ramp\n\nPaper: {PAPER['ramp']}.\n")
-    lines += [_run_section(n, runs[n], out_dir) for n in runs if n.startswith("ramp") and runs[n].legged["gaits"]]
+    lines += [_run_section(n, runs[n], out_dir, logs[n]) for n in runs if n.startswith("ramp") and runs[n].legged["gaits"]]
     lines.append(f"## Injured legs\n\nPaper: {PAPER['injured']}.\n")
-    lines += [_run_section(n, runs[n], out_dir) for n in runs if n.startswith("injured") and runs[n].legged["gaits"]]
+    lines += [_run_section(n, runs[n], out_dir, logs[n]) for n in runs
+              if n.startswith("injured") and runs[n].legged["gaits"]]
     lines.append(f"## Sudden obstacle\n\nPaper: {PAPER['sudden']}.\n")
     for name, a in runs.items():
         found = a.legged.get("swing_redirects")
