@@ -14,7 +14,8 @@ class Reading:
     along the optical axis, ``points`` an (N, 3) float32 array in the sensor frame (x forward,
     y left, z up); each is None when the sensor has none. ``frame_id``: the frame of image,
     depth and points in the log, None for the sensor's own frame (named after the sensor); a
-    reading derived from another sensor's data names that sensor's frame.
+    reading derived from another sensor's data names that sensor's frame. ``markers``: a topological map to
+    draw, {"nodes": (N, 3) world m, "edges": (E, 2) node indices, "colors": (N, 4) rgba}.
     """
 
     sensor: str
@@ -25,6 +26,7 @@ class Reading:
     depth: np.ndarray | None = None
     points: np.ndarray | None = None
     frame_id: str | None = None
+    markers: dict | None = None
 
 
 def first_of_kind(readings, kind):

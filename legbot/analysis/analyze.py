@@ -16,6 +16,7 @@ import numpy as np
 from legbot.analysis import decisions as timeline
 from legbot.analysis import metrics
 from legbot.analysis.estimation import summarise as summarise_estimates
+from legbot.analysis.legged import legged_metrics
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -41,6 +42,8 @@ class Analysis:
     ``final_error``: metrics.GoalError (Fig. 15 signs) or None without a goal. ``falls``:
     tilt episodes past 60 deg, at least one when the run ended with status "fall".
     ``overrides``: the swept --set values of a `legbot sweep` run (empty otherwise).
+    ``legged``: {"gaits": footfall gait segments and cycles (legbot.analysis.gaits),
+    "swing_redirects": sudden-obstacle redirects and latencies (legbot.analysis.redirects)}.
     """
 
     log: str
@@ -67,6 +70,7 @@ class Analysis:
     trajectory: Trajectory
     warnings: list
     overrides: dict = dataclasses.field(default_factory=dict)
+    legged: dict = dataclasses.field(default_factory=dict)
 
     def to_json(self):
         """A JSON-ready dict with the keys of `legbot analyze --json`."""
@@ -96,6 +100,7 @@ class Analysis:
             "goal": self.goal,
             "warnings": self.warnings,
             "overrides": self.overrides,
+            **self.legged,
         }
 
 
@@ -211,7 +216,7 @@ def _analyze(log_path):
         start={"x_m": float(start_xy[0]), "y_m": float(start_xy[1]),
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
-        overrides=json.loads(info.get("sweep_overrides", "{}")))
+        overrides=json.loads(info.get("sweep_overrides", "{}")), legged=legged_metrics(log))
 
 
 def _number(value, fmt, unit=""):

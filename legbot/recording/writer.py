@@ -133,6 +133,9 @@ class Recorder:
             self._write_proto(depth_topic, ns, messages.depth_image(ns, frame, reading.depth))
         if reading.points is not None:
             self._write_proto(points_topic, ns, messages.point_cloud(ns, frame, reading.points))
+        if reading.markers is not None:
+            self._write_proto(channels.SENSOR_SCENE.topic_for(name), ns,
+                              messages.topology_scene(ns, frame, reading.markers))
 
     def pose(self, t, position, quaternion_xyzw):
         """Record the body pose in the world frame (m; quaternion x, y, z, w) on /robot/pose."""

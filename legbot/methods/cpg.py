@@ -1,0 +1,328 @@
+"""The ``cpg`` controller: AQuRo's Matsuoka CPG (paper eqs 1-7, Table 6) drives every leg.
+
+Each control step the controller reads the foot forces, advances the CPG network
+(legbot.locomotion.cpg_network) by as many of its own 0.01 s steps as the control period
+holds, and turns each leg's PF spike into a swing: the foot leaves its current point, lifts
+and lands ``step_length_m / 2`` ahead of its neutral point. Between spikes the leg is in
+stance and its foot moves back at the speed that spreads one stride over the leg's last
+measured cycle, which pushes the body forward. Feedback to the RG neurons is the measured normal
+force of each foot (as a fraction of the robot's weight) and its swing state (foot off the
+ground), gated by G_STIM,A and the nociceptor gain G_STIM,B as in eqs 3-5.
+
+Not modelled: the PF neurons' muscle activation and the muscle-to-torque conversion (eqs 8-10).
+The spike triggers a foot trajectory followed by position control through the leg's IK; the
+lift profile is the bell-shaped PF activation of eq 8 over the swing's phase.
+
+``injured``: from the CPG step ``at_step`` the leg's nociceptor fires (N = 1) and the CPG sends
+it nothing more: its joints hold their last targets (torque stays on, as in the paper).
+
+Not in the paper (needed by this position-controlled robot, which has no body-sway muscles):
+each swing starts with a ``sway_fraction`` in which every foot shifts ``sway_m`` towards the
+swinging leg's corner, moving the body into the support triangle of the other three, and ends
+with the shift undone; without it the robot rocks onto a diagonal pair at every lift-off.
+
+Perception (``perception_hz`` > 0): the tof clouds are merged into a DD-GNG map with attention
+on the swinging legs' landing points (legbot.perception.tof_map); when unsafe nodes lie within
+``redirect_clearance_m`` of a landing point in two map updates running, the landing point moves
+to the nearest clear safe node within ``max_redirect_m`` (a ``swing_redirect`` decision), and
+with ``detect_rungs`` the map's ladder rungs are a ``ladder_rungs`` decision.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from legbot.config import field
+from legbot.errors import UserError
+from legbot.locomotion.cpg_network import LEG_ORDER, CpgConstants, CpgNetwork, gain_a, gain_b
+from legbot.methods.base import CONTROLLERS, Command, Controller
+from legbot.perception.affordance import UNSAFE, safe_foothold
+from legbot.perception.ladder import detect_rungs
+from legbot.perception.tof_map import TopologicalMap, crop, merge_tof
+from legbot.readings import first_of_kind
+from legbot.robots import UnreachableError
+
+GRAVITY = 9.81
+
+
+@dataclasses.dataclass(frozen=True)
+class StimulusParams:
+    """S_STIM over time: ``start`` plus ``per_step`` per CPG step, capped at ``max``."""
+
+    start: float = field(1.5, doc="S_STIM at CPG step 0", min=0)
+    per_step: float = field(0.0, doc="S_STIM added per CPG step (the paper's ramp: 1/1200 = 0.000833)", min=0)
+    max: float = field(4.0, doc="largest S_STIM of a ramp", gt=0)
+
+
+@dataclasses.dataclass(frozen=True)
+class InjuryParams:
+    """One leg injured from a CPG step on."""
+
+    leg: str = field(doc="leg name of the robot card (the paper: RF at step 1380, LH at 1400)")
+    at_step: int = field(doc="CPG step (0.01 s each) at which the leg is injured", min=0)
+
+
+@dataclasses.dataclass(frozen=True)
+class CpgParams:
+    """Parameters of the cpg controller."""
+
+    stimulus: StimulusParams = field(factory=StimulusParams, doc="speed stimulus S_STIM, constant or a ramp")
+    injured: tuple[InjuryParams, ...] = field((), doc="legs injured during the run: [{leg, at_step}]")
+    step_length_m: float = field(0.08, doc="stride: the foot lands this far ahead of where stance ends",
+                                 unit="m", gt=0, max=0.2)
+    step_height_m: float = field(0.04, doc="swing lift of the foot", unit="m", gt=0, max=0.1)
+    swing_s: float = field(1.2, doc="longest swing duration, sways included", unit="s", gt=0)
+    swing_fraction: float = field(0.4, doc="a swing takes at most this fraction of the leg's last cycle",
+                                  gt=0, max=0.9)
+    sway_m: float = field(0.03, doc="static balance: before a foot lifts, every foot shifts this far towards its "
+                                    "corner, so the body moves into the support triangle of the other three",
+                          unit="m", min=0, max=0.08)
+    sway_fraction: float = field(0.4, doc="part of a swing at its start spent swaying before the foot lifts "
+                                          "(and at its end swaying back after it lands)", min=0, max=0.45)
+    contact_sensor: str = field("", doc="name of the foot_contact sensor; empty: the first one")
+    perception_hz: float = field(0.0, doc="DD-GNG map updates per second from the tof sensors (merged); 0: off",
+                                 unit="Hz", min=0)
+    redirect_clearance_m: float = field(0.04, doc="a swing lands at least this far (x-y) from unsafe nodes",
+                                        unit="m", gt=0)
+    detect_rungs: bool = field(False, doc="find vertical-ladder rungs in the map (a ladder_rungs decision "
+                                          "whenever the rung count changes)")
+    max_redirect_m: float = field(0.08, doc="farthest a swing's landing point may move", unit="m", gt=0)
+
+
+def stimulus(params, cpg_step):
+    """S_STIM at CPG step ``cpg_step``."""
+    return min(params.max, params.start + params.per_step * cpg_step) if params.per_step else params.start
+
+
+def pf_lift(phase):
+    """Lift profile over a swing's phase 0..1: eq 8's bell-shaped PF activation, 0 at both ends."""
+    bell = math.exp(-abs(phase - 0.5) / 0.5 / 0.35)  # eq 8 with mu = 0.5, c1 = -1, delta_w = 0.35
+    end = math.exp(-1.0 / 0.35)
+    return max(0.0, (bell - end) / (1.0 - end))
+
+
+@dataclasses.dataclass
+class _Leg:
+    """One leg's swing/stance state; offsets (m) from its neutral foot point."""
+
+    dx: float = 0.0
+    dy: float = 0.0
+    dz: float = 0.0
+    land_dx: float = 0.0
+    land_dy: float = 0.0
+    swing_from_dy: float = 0.0
+    redirected: bool = False
+    unsafe_seen: bool = False
+    swinging: bool = False
+    swing_start_t: float = 0.0
+    swing_duration: float = 0.0
+    swing_from_dx: float = 0.0
+    last_spike_t: float | None = None
+    cycle_s: float | None = None
+    injured: bool = False
+
+
+@CONTROLLERS.register("cpg")
+class Cpg(Controller):
+    """AQuRo's CPG locomotion on any four-legged card with legs LF, RF, LH, RH."""
+
+    Params = CpgParams
+    required_sensors = ("foot_contact",)
+
+    def __init__(self, params, robot, context):
+        super().__init__(params, robot, context)
+        missing = [n for n in LEG_ORDER if n not in robot.leg_names]
+        if missing or len(robot.legs) != 4:
+            raise UserError(f"controller.params: the cpg controller needs a robot with legs "
+                            f"{', '.join(LEG_ORDER)}; robot {robot.name!r} has {', '.join(robot.leg_names)}")
+        for i, injury in enumerate(params.injured):
+            if injury.leg not in LEG_ORDER:
+                raise UserError(f"controller.params.injured.{i}.leg: expected one of {', '.join(LEG_ORDER)}, "
+                                f"found {injury.leg!r}")
+        self.legs = [robot.leg(n) for n in LEG_ORDER]
+        self._check_reach()
+        self.constants = CpgConstants()
+        self.network = CpgNetwork(self.constants, seed=context.seed)
+        self.state = {n: _Leg() for n in LEG_ORDER}
+        self.cpg_step = 0
+        self.targets = {}
+        self.weight_n = robot.mass_kg * GRAVITY
+        self.map = TopologicalMap(seed=context.seed) if params.perception_hz > 0 else None
+        self.next_map_t = 0.0
+        self.n_rungs = 0
+
+    def _check_reach(self):
+        half, lift = self.params.step_length_m / 2, self.params.step_height_m
+        for leg in self.legs:
+            for dx, dz in ((half, 0), (-half, 0), (0, lift), (half, lift), (-half, lift)):
+                try:
+                    leg.ik(np.array(leg.neutral_foot_xyz) + [dx, 0, dz])
+                except UnreachableError as exc:
+                    raise UserError(f"controller.params: step_length_m {self.params.step_length_m} m with "
+                                    f"step_height_m {lift} m is beyond the reach of robot "
+                                    f"{self.robot.name!r}: {exc}") from None
+
+    def _feedback(self, readings):
+        """(force fraction of body weight, swing 0/1) per leg in LEG_ORDER from the foot sensor."""
+        name = self.params.contact_sensor
+        reading = readings.get(name) if name else first_of_kind(readings, "foot_contact")
+        if reading is None:
+            return np.zeros(4), np.zeros(4)
+        force = np.array([reading.values["force"].get(leg.foot_link, 0.0) for leg in self.legs]) / self.weight_n
+        swing = np.array([0.0 if reading.values["in_contact"].get(leg.foot_link, False) else 1.0
+                          for leg in self.legs])
+        return force, swing
+
+    def _injuries(self, decisions, t):
+        for injury in self.params.injured:
+            leg = self.state[injury.leg]
+            if not leg.injured and self.cpg_step >= injury.at_step:
+                leg.injured = True
+                decisions.append({"kind": "leg_injured", "leg": injury.leg, "cpg_step": self.cpg_step,
+                                  "s_stim": stimulus(self.params.stimulus, self.cpg_step)})
+
+    def _start_swing(self, name, t, s_stim, decisions):
+        leg = self.state[name]
+        if leg.last_spike_t is not None:
+            leg.cycle_s = t - leg.last_spike_t
+        leg.last_spike_t = t
+        limit = self.params.swing_fraction * leg.cycle_s if leg.cycle_s else self.params.swing_s
+        leg.swinging, leg.swing_start_t = True, t
+        leg.swing_duration = min(self.params.swing_s, limit)
+        leg.swing_from_dx, leg.swing_from_dy = leg.dx, leg.dy
+        leg.land_dx, leg.land_dy, leg.redirected, leg.unsafe_seen = self.params.step_length_m / 2, 0.0, False, False
+        decisions.append({"kind": "swing_start", "leg": name, "cpg_step": self.cpg_step, "s_stim": s_stim})
+
+    def _swing_phases(self, leg, t):
+        """(sway 0..1, lift phase 0..1 or None) of a swinging leg at time ``t``."""
+        phase = min(1.0, (t - leg.swing_start_t) / leg.swing_duration)
+        lead = self.params.sway_fraction
+        sway = min(1.0, phase / lead, (1.0 - phase) / lead) if lead > 0 else 0.0
+        lift = min(1.0, max(0.0, (phase - lead) / (1.0 - 2 * lead)))
+        return max(0.0, sway), lift, phase
+
+    def _move(self, name, t, dt):
+        """Advance one leg's foot offset to time ``t``; ``dt`` (s) since the last control step."""
+        leg, half = self.state[name], self.params.step_length_m / 2
+        if leg.swinging:
+            _, lift, phase = self._swing_phases(leg, t)
+            blend = (1 - math.cos(math.pi * lift)) / 2
+            leg.dx = leg.swing_from_dx + (leg.land_dx - leg.swing_from_dx) * blend
+            leg.dy = leg.swing_from_dy + (leg.land_dy - leg.swing_from_dy) * blend
+            leg.dz = self.params.step_height_m * pf_lift(lift)
+            if phase >= 1.0:
+                leg.swinging, leg.dz = False, 0.0
+        else:
+            # before this leg's first full cycle, the cycle another leg has measured
+            cycle = leg.cycle_s or next((o.cycle_s for o in self.state.values() if o.cycle_s), None)
+            if cycle:
+                stance_s = max(cycle - leg.swing_duration, dt)
+                leg.dx = max(-half, leg.dx - self.params.step_length_m * dt / stance_s)
+
+    def _sway(self, t):
+        """Shift (m, base x and y) of every foot towards the corners of the legs now swinging."""
+        shift = np.zeros(2)
+        for leg in self.legs:
+            state = self.state[leg.name]
+            if state.swinging:
+                corner = np.array(leg.neutral_foot_xyz[:2])
+                shift += self.params.sway_m * self._swing_phases(state, t)[0] * corner / np.linalg.norm(corner)
+        return shift
+
+    def _to_world(self, pose, offset):
+        """World point of a base-frame point (roll and pitch neglected: the body stays level)."""
+        yaw = pose.values["yaw"]
+        c, s = math.cos(yaw), math.sin(yaw)
+        x, y, z = pose.values["position"]
+        return np.array([x + c * offset[0] - s * offset[1], y + s * offset[0] + c * offset[1], z + offset[2]])
+
+    def _landing(self, pose, leg):
+        state = self.state[leg.name]
+        return self._to_world(pose, np.array(leg.neutral_foot_xyz) + [state.land_dx, state.land_dy, 0.0])
+
+    def _perceive(self, t, readings, decisions):
+        """A DD-GNG update from the merged ToF clouds when due, then swing redirects; the map Readings."""
+        if t + 1e-9 < self.next_map_t:
+            return []
+        self.next_map_t = t + 1.0 / self.params.perception_hz
+        pose = first_of_kind(readings, "body_pose")
+        if pose is None or first_of_kind(readings, "tof") is None:
+            raise UserError("controller.params.perception_hz: the cpg controller's perception needs "
+                            "body_pose and tof sensors; add them or set perception_hz: 0")
+        points = crop(merge_tof(readings), pose.values["position"][:2], pose.values["yaw"])
+        lifting = [leg for leg in self.legs if self.state[leg.name].swinging]
+        self.map.update(points, {leg.name: self._landing(pose, leg) for leg in lifting})
+        for leg in lifting:
+            self._redirect(leg, pose, t, decisions)
+        if self.params.detect_rungs:
+            rungs = detect_rungs(self.map.gng.nodes)
+            if len(rungs) != self.n_rungs:
+                self.n_rungs = len(rungs)
+                decisions.append({"kind": "ladder_rungs", "rungs": rungs})
+        return [self.map.reading("ddgng", t)]
+
+    def _redirect(self, leg, pose, t, decisions):
+        """Move a swing's landing point to the nearest safe node reachable when unsafe nodes crowd
+        it (closer than redirect_clearance_m) in two map updates running."""
+        state, nodes, labels = self.state[leg.name], self.map.gng.nodes, self.map.labels
+        if state.redirected or not (labels == UNSAFE).any():
+            state.unsafe_seen = False
+            return
+        target = self._landing(pose, leg)
+        crowded = np.linalg.norm(nodes[labels == UNSAFE][:, :2] - target[:2], axis=1).min() < self.params.redirect_clearance_m
+        seen_before, state.unsafe_seen = state.unsafe_seen, crowded
+        if not (crowded and seen_before):  # unsafe in two map updates running: not a noisy node
+            return
+        near = np.linalg.norm(nodes[:, :2] - target[:2], axis=1) <= self.params.max_redirect_m
+        choice = safe_foothold(nodes[near | (labels == UNSAFE)], labels[near | (labels == UNSAFE)], target[:2],
+                               self.params.redirect_clearance_m)
+        if choice is None:
+            return
+        yaw = pose.values["yaw"]
+        dxw, dyw = choice[0] - pose.values["position"][0], choice[1] - pose.values["position"][1]
+        base = (math.cos(yaw) * dxw + math.sin(yaw) * dyw, -math.sin(yaw) * dxw + math.cos(yaw) * dyw)
+        land = (base[0] - leg.neutral_foot_xyz[0], base[1] - leg.neutral_foot_xyz[1])
+        try:
+            leg.ik(np.array(leg.neutral_foot_xyz) + [land[0], land[1], 0.0])
+        except UnreachableError:
+            return
+        state.land_dx, state.land_dy, state.redirected = land[0], land[1], True
+        decisions.append({"kind": "swing_redirect", "leg": leg.name, "from_xy": [float(v) for v in target[:2]],
+                          "to_xy": [float(choice[0]), float(choice[1])]})
+
+    def step(self, t, readings):
+        """Joint targets from the CPG; see the module docstring."""
+        decisions = []
+        if not self.targets:
+            decisions.append({"kind": "cpg_start", "stimulus": dataclasses.asdict(self.params.stimulus),
+                              "step_length_m": self.params.step_length_m, "dt": self.constants.dt})
+        force, swing = self._feedback(readings)
+        # the CPG runs at its own dt: as many steps as have elapsed by time t
+        while self.cpg_step * self.constants.dt <= t:
+            self._injuries(decisions, t)
+            injured = np.array([1.0 if self.state[n].injured else 0.0 for n in LEG_ORDER])
+            s_stim = stimulus(self.params.stimulus, self.cpg_step)
+            spikes = self.network.step(s_stim, force, swing * (1 - injured), injured)
+            for i, name in enumerate(LEG_ORDER):
+                if spikes[i] and not self.state[name].injured and not self.state[name].swinging:
+                    self._start_swing(name, self.cpg_step * self.constants.dt, s_stim, decisions)
+            self.cpg_step += 1
+        perception = self._perceive(t, readings, decisions) if self.map is not None else []
+        for leg in self.legs:
+            if not self.state[leg.name].injured or not self.targets:
+                self._move(leg.name, t, self.context.control_dt)
+        sway = self._sway(t)
+        for leg in self.legs:
+            state = self.state[leg.name]
+            if state.injured and self.targets:
+                continue  # no CPG signal: the joints hold their last targets
+            target = np.array(leg.neutral_foot_xyz) + [state.dx + sway[0], state.dy + sway[1], state.dz]
+            self.targets.update(zip(leg.joints, leg.ik(target)))
+        s_now = stimulus(self.params.stimulus, self.cpg_step)
+        cpg_state = {"s_stim": s_now, "g_a": gain_a(s_now), "g_b": gain_b(s_now),
+                     "y": {n: float(v) for n, v in zip(LEG_ORDER, self.network.y)},
+                     "swing": {n: self.state[n].swinging for n in LEG_ORDER},
+                     "force": {n: float(f) for n, f in zip(LEG_ORDER, force)}}
+        return Command(joint_positions=dict(self.targets), decisions=decisions, state=cpg_state,
+                       perception=perception)
