@@ -1,13 +1,11 @@
 """Contact sensors on robot links: binary tactile plates and per-foot normal force.
 
-Both take one p.getContactPoints call for the whole robot per read and split it by link;
-contacts between two robot links (self-collision) are ignored. Contact points are those of the
-last physics step.
+Both take the robot's contact points (one p.getContactPoints call per physics step, shared
+through World.robot_contacts) and split them by link; contacts between two robot links
+(self-collision) are ignored. Contact points are those of the last physics step.
 """
 
 import dataclasses
-
-import pybullet as p
 
 from legbot.config import field
 from legbot.errors import UserError
@@ -40,7 +38,7 @@ def normal_forces(world, links, index_to_link=None):
         index_to_link = {world.links[name]: name for name in links}
     forces = {name: [] for name in links}
     robot = world.robot_id
-    for point in p.getContactPoints(bodyA=robot, physicsClientId=world.client):
+    for point in world.robot_contacts():
         name = index_to_link.get(point[3])
         if name is not None and point[2] != robot:
             forces[name].append(point[9])

@@ -116,7 +116,7 @@ class _ContactTracker:
         if not self.obstacle_index:  # no obstacles, no events: skip the contact query
             return []
         now = set()
-        for point in p.getContactPoints(bodyA=self.world.robot_id, physicsClientId=self.world.client):
+        for point in self.world.robot_contacts():
             if point[2] in self.obstacle_index:
                 now.add((self.link_names[point[3]], self.obstacle_index[point[2]]))
         events = [{"t": t, "event": "begin", "link": link, "obstacle": obstacle}
@@ -212,6 +212,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
         try:
             for step in range(n_steps + 1):
                 t = step * dt
+                world.step = step  # the contact points are shared within one step
                 if stop.requested:
                     status, reason = "interrupted", "interrupted by a signal (Ctrl-C or SIGTERM)"
                     break
