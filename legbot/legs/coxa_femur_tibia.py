@@ -60,23 +60,29 @@ class CoxaFemurTibiaLeg:
         """
         coxa, femur, tibia = self.lengths
         hx, hy, hz = self.hip_xyz
-        fx, fy, fz = (float(v) for v in foot_xyz)
+        fx, fy, fz = foot_xyz
+        fx, fy, fz = float(fx), float(fy), float(fz)
         dx, dy, dz = fx - hx, fy - hy, fz - hz
-        where = f"leg {self.name}: foot target ({fx:.3f}, {fy:.3f}, {fz:.3f}) m"
         horizontal = math.hypot(dx, dy)
         if horizontal < 1e-6:
-            raise UnreachableError(f"{where} lies on the coxa axis")
+            raise UnreachableError(f"{self._where(fx, fy, fz)} lies on the coxa axis")
         q_coxa = math.remainder(math.atan2(dy, dx) - self.hip_yaw, math.tau)
         radial = horizontal - coxa
         reach = math.hypot(radial, dz)
         if not abs(femur - tibia) - 1e-9 <= reach <= femur + tibia + 1e-9:
-            raise UnreachableError(f"{where} is {reach:.3f} m from the femur joint; the leg reaches "
-                                   f"{abs(femur - tibia):.3f}-{femur + tibia:.3f} m")
+            raise UnreachableError(f"{self._where(fx, fy, fz)} is {reach:.3f} m from the femur joint; the leg "
+                                   f"reaches {abs(femur - tibia):.3f}-{femur + tibia:.3f} m")
         knee = math.acos(min(1.0, max(-1.0, (femur ** 2 + tibia ** 2 - reach ** 2) / (2 * femur * tibia))))
         lift = math.acos(min(1.0, max(-1.0, (femur ** 2 + reach ** 2 - tibia ** 2) / (2 * femur * reach))))
         q = (q_coxa, math.atan2(dz, radial) + lift, math.pi / 2 - knee)
-        check_limits(self, q, where)
+        for angle, limit in zip(q, self.limits):
+            if not limit.lower - 1e-9 <= angle <= limit.upper + 1e-9:  # JointLimit.contains, inlined
+                check_limits(self, q, self._where(fx, fy, fz))  # raises, naming the joint
         return q
+
+    def _where(self, fx, fy, fz):
+        # the error messages' subject, formatted only when a target fails
+        return f"leg {self.name}: foot target ({fx:.3f}, {fy:.3f}, {fz:.3f}) m"
 
 
 def build(spec, where, urdf, base_link, problems):

@@ -1,6 +1,7 @@
 """Gait schedules: when each leg lifts off within the cycle and for how long it swings."""
 
 import dataclasses
+import functools
 
 from legbot.errors import UserError
 from legbot.registry import Registry
@@ -38,13 +39,17 @@ class Gait:
         """Fraction of the cycle each leg spends in swing."""
         return 1.0 - self.duty_factor
 
+    @functools.cached_property
+    def _offset_of(self):
+        return dict(self.offsets)
+
     def offset(self, leg):
         """Lift-off time of ``leg`` as a fraction of the cycle."""
-        return dict(self.offsets)[leg]
+        return self._offset_of[leg]
 
     def leg_phase(self, leg, cycles):
         """Phase of ``leg`` in [0, 1), 0 at lift-off, at ``cycles`` cycles since the gait started."""
-        return (cycles - self.offset(leg)) % 1.0
+        return (cycles - self._offset_of[leg]) % 1.0
 
     def in_swing(self, leg, cycles):
         """True while ``leg`` is in its swing phase at ``cycles`` cycles since the gait started."""

@@ -17,14 +17,20 @@ import math
 import numpy as np
 
 
-def swing_point(start_xy, end_xy, height, s):
-    """Foot point (x, y, z) at swing progress ``s`` in [0, 1] from ``start_xy`` to ``end_xy`` (m).
+def swing_xyz(start_xy, end_xy, height, s):
+    """Foot point (x, y, z) as floats at swing progress ``s`` in [0, 1] from ``start_xy`` to
+    ``end_xy`` (m).
 
     x and y move linearly in time (eqs 2-3, swing branch); z = height * sin(pi s) (eq 4).
     """
-    start, end = np.asarray(start_xy, dtype=float), np.asarray(end_xy, dtype=float)
-    xy = start + (end - start) * s
-    return np.array([xy[0], xy[1], height * math.sin(math.pi * s)])
+    (x0, y0), (x1, y1) = start_xy, end_xy
+    x0, y0, x1, y1 = float(x0), float(y0), float(x1), float(y1)
+    return x0 + (x1 - x0) * s, y0 + (y1 - y0) * s, height * math.sin(math.pi * s)
+
+
+def swing_point(start_xy, end_xy, height, s):
+    """swing_xyz as an array (m)."""
+    return np.array(swing_xyz(start_xy, end_xy, height, s))
 
 
 def foot_offset(t, phase, period, length, height, direction):

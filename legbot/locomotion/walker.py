@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from legbot.locomotion.trajectory import swing_point
+from legbot.locomotion.trajectory import swing_xyz
 
 
 def mean_speed(gait, period_s, step_length_m):
@@ -31,17 +31,18 @@ def mean_speed(gait, period_s, step_length_m):
 
 def _rotate(xy, angle):
     c, s = math.cos(angle), math.sin(angle)
-    return np.array([c * xy[0] - s * xy[1], s * xy[0] + c * xy[1]])
+    return c * xy[0] - s * xy[1], s * xy[0] + c * xy[1]
 
 
 @dataclasses.dataclass
 class _Leg:
-    neutral: np.ndarray
-    xy: np.ndarray
+    # points are tuples of floats: scalar maths, the same operations as elementwise numpy
+    neutral: tuple
+    xy: tuple
     step: int = 0
     swinging: bool = False
-    start_xy: np.ndarray | None = None
-    target_xy: np.ndarray | None = None
+    start_xy: tuple | None = None
+    target_xy: tuple | None = None
     length: float = 0.0
     height: float = 0.0
     z: float = 0.0
@@ -72,8 +73,11 @@ class Walker:
         self.turn_rad = 0.0
         self.stopping = False
         self.last_lift_offs = ()
-        self._legs = {name: _Leg(np.asarray(xyz, dtype=float), np.asarray(xyz, dtype=float)[:2].copy(),
-                                 z=float(xyz[2])) for name, xyz in neutral_feet.items()}
+        self._legs = {}
+        for name, xyz in neutral_feet.items():
+            neutral = tuple(float(v) for v in xyz)
+            self._legs[name] = _Leg(neutral, neutral[:2], z=neutral[2])
+        self._motion_fraction = gait.stance_motion_fraction()
         self._start_t = start_t
         self._t = start_t
 
@@ -117,14 +121,14 @@ class Walker:
 
     def _target(self, leg, length):
         # the foothold half a stroke ahead: turned by half the turn, shifted by half the length
-        heading = np.array([math.cos(self.direction_rad), math.sin(self.direction_rad)])
-        return _rotate(leg.neutral[:2], self.turn_rad / 2) + heading * length / 2
+        x, y = _rotate(leg.neutral, self.turn_rad / 2)
+        return (x + math.cos(self.direction_rad) * length / 2, y + math.sin(self.direction_rad) * length / 2)
 
     def _lift_off(self, leg):
-        leg.start_xy = leg.xy.copy()
+        leg.start_xy = leg.xy
         if self.stopping:
             leg.length, leg.height, leg.last_step = 0.0, self.step_height_m, True
-            leg.target_xy = leg.neutral[:2].copy()
+            leg.target_xy = leg.neutral[:2]
         else:
             leg.length, leg.height = leg.request or (self.step_length_m, self.step_height_m)
             leg.target_xy = self._target(leg, leg.length)
@@ -146,14 +150,18 @@ class Walker:
         swing_now = {name: self.gait.in_swing(name, cycles) for name in self._legs}
         moving = not self.stopping and not (self.gait.intermittent and any(
             swing_now[name] and not leg.resting for name, leg in self._legs.items()))
-        speed = self.step_length_m / (self.gait.stance_motion_fraction() * self.period_s)
-        turn_rate = self.turn_rad / (self.gait.stance_motion_fraction() * self.period_s)
-        heading = np.array([math.cos(self.direction_rad), math.sin(self.direction_rad)])
-        turned, shifted = (-turn_rate, -heading * speed) if moving else (0.0, np.zeros(2))
+        speed = self.step_length_m / (self._motion_fraction * self.period_s)
+        turn_rate = self.turn_rad / (self._motion_fraction * self.period_s)
+        if moving:
+            turned = -turn_rate
+            shift_x, shift_y = -math.cos(self.direction_rad) * speed, -math.sin(self.direction_rad) * speed
+        else:
+            turned, shift_x, shift_y = 0.0, 0.0, 0.0
 
         def support(leg, duration):
             # a support foot stays put on the ground while the body moves and turns
-            leg.xy = _rotate(leg.xy, turned * duration) + shifted * duration
+            x, y = _rotate(leg.xy, turned * duration)
+            leg.xy = (x + shift_x * duration, y + shift_y * duration)
 
         lifted = []
         for name, leg in self._legs.items():
@@ -162,20 +170,20 @@ class Walker:
             since = self.gait.leg_phase(name, cycles) * self.period_s  # time since this leg's lift-off
             if swing_now[name] and not leg.swinging:
                 support(leg, max(0.0, dt - since))  # the support motion up to the lift-off instant
-                if self.stopping and np.linalg.norm(leg.xy - leg.neutral[:2]) < 1e-3:
+                if self.stopping and np.linalg.norm(np.subtract(leg.xy, leg.neutral[:2])) < 1e-3:
                     leg.resting = True
                     continue
                 self._lift_off(leg)
                 lifted.append(name)
             elif leg.swinging and not swing_now[name]:
-                leg.xy, leg.z, leg.swinging = leg.target_xy.copy(), float(leg.neutral[2]), False
+                leg.xy, leg.z, leg.swinging = leg.target_xy, leg.neutral[2], False
                 leg.resting = leg.last_step
                 support(leg, min(dt, since - self.gait.swing_fraction * self.period_s))  # since touchdown
                 continue
             if leg.swinging:
                 s = since / (self.gait.swing_fraction * self.period_s)
-                x, y, lift = swing_point(leg.start_xy, leg.target_xy, leg.height, s)
-                leg.xy, leg.z = np.array([x, y]), float(leg.neutral[2]) + lift
+                x, y, lift = swing_xyz(leg.start_xy, leg.target_xy, leg.height, s)
+                leg.xy, leg.z = (x, y), leg.neutral[2] + lift
             else:
                 support(leg, dt)
         self.last_lift_offs = tuple(lifted)

@@ -149,7 +149,7 @@ class TactileController(Controller):
     def _react(self, t, touched):
         """Request the obstacle step for each touched leg's next step (eqs 5-7); the decisions."""
         decisions = []
-        status = self.walker.status()
+        status = self.walker.status() if touched else None
         for leg in touched:
             if self.pending[leg]:
                 continue
@@ -163,7 +163,7 @@ class TactileController(Controller):
     def _lift_offs(self):
         """Decisions for the legs that lifted off in the last update: back to normal steps."""
         decisions = []
-        status = self.walker.status()
+        status = self.walker.status() if self.walker.last_lift_offs else None
         for leg in self.walker.last_lift_offs:
             was_obstacle = self.obstacle_step[leg]
             self.obstacle_step[leg] = self.pending[leg] and not self.walker.stopping
