@@ -73,9 +73,8 @@ def instrument(accounts, scenario):
         cls.read = accounts.wrap(f"sensor {kind}", cls.read)
     controller = CONTROLLERS.get(scenario.controller.name)
     controller.step = accounts.wrap(f"controller {scenario.controller.name} (without IK)", controller.step)
-    leg_card = getattr(robots, "LegCard", None)  # where the IK lives today; else it stays in the controller
-    if leg_card is not None and hasattr(leg_card, "ik"):
-        leg_card.ik = accounts.wrap("IK (legbot/robots.py)", leg_card.ik)
+    for kind in {type(leg) for leg in robots.load_robot(scenario.robot.name).legs}:  # each leg kind's IK
+        kind.ik = accounts.wrap(f"IK ({kind.__module__})", kind.ik)
     for name in RECORDER_METHODS:
         setattr(Recorder, name, accounts.wrap(f"recorder.{name}", getattr(Recorder, name)))
 

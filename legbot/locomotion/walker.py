@@ -137,11 +137,16 @@ class Walker:
         leg.swinging = True
 
     def update(self, t):
-        """Advance to time ``t`` (s) and return leg -> foot target xyz (m, body frame).
+        """Advance to time ``t`` (s) and return leg -> foot target xyz (m, body frame, arrays).
 
         Call at least a few times per swing; ``last_lift_offs`` then lists the legs that lifted
         off during this call.
         """
+        self.advance(t)
+        return self.feet()
+
+    def advance(self, t):
+        """update() with the foot targets as (x, y, z) float tuples, for a control loop."""
         dt = t - self._t
         if dt < 0:
             raise ValueError(f"time went backwards: {t} s after {self._t} s")
@@ -187,7 +192,7 @@ class Walker:
             else:
                 support(leg, dt)
         self.last_lift_offs = tuple(lifted)
-        return self.feet()
+        return {name: (leg.xy[0], leg.xy[1], leg.z) for name, leg in self._legs.items()}
 
     def feet(self):
         """Leg -> current foot target xyz (m, body frame)."""

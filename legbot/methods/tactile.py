@@ -203,7 +203,7 @@ class TactileController(Controller):
         if self.params.enabled and not self.walker.stopping:
             decisions += self._react(t, touched)
         was_stopped = self.walker.stopped
-        feet = self.walker.update(t)
+        feet = self.walker.advance(t)
         decisions += self._lift_offs()
         if self.walker.stopped and not was_stopped:
             decisions.append({"kind": "standing", "reason": "every foot down on its neutral point"})

@@ -134,7 +134,7 @@ class Walk(Controller):
         if not self.walker.stopping:
             self.walker.steer(length, direction, turn)
         was_stopped = self.walker.stopped
-        feet = self.walker.update(t)
+        feet = self.walker.advance(t)
         if self.walker.stopped and not was_stopped:
             decisions.append({"kind": "standing", "reason": "every foot down on its neutral point"})
         state.update({"cycle": round(self.walker.cycles(t), 4), "step_length_m": self.walker.step_length_m,
