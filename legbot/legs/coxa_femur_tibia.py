@@ -7,6 +7,7 @@ angles in rad, points in the base frame (x forward, y left, z up).
 """
 
 import dataclasses
+import functools
 import math
 
 import numpy as np
@@ -60,6 +61,7 @@ class CoxaFemurTibiaLeg:
         """
         coxa, femur, tibia = self.lengths
         hx, hy, hz = self.hip_xyz
+        shortest, longest, f2t2, f2, t2, two_f, two_ft, bounds = self._ik_constants
         fx, fy, fz = foot_xyz
         fx, fy, fz = float(fx), float(fy), float(fz)
         dx, dy, dz = fx - hx, fy - hy, fz - hz
@@ -69,16 +71,27 @@ class CoxaFemurTibiaLeg:
         q_coxa = math.remainder(math.atan2(dy, dx) - self.hip_yaw, math.tau)
         radial = horizontal - coxa
         reach = math.hypot(radial, dz)
-        if not abs(femur - tibia) - 1e-9 <= reach <= femur + tibia + 1e-9:
+        if not shortest <= reach <= longest:
             raise UnreachableError(f"{self._where(fx, fy, fz)} is {reach:.3f} m from the femur joint; the leg "
                                    f"reaches {abs(femur - tibia):.3f}-{femur + tibia:.3f} m")
-        knee = math.acos(min(1.0, max(-1.0, (femur ** 2 + tibia ** 2 - reach ** 2) / (2 * femur * tibia))))
-        lift = math.acos(min(1.0, max(-1.0, (femur ** 2 + reach ** 2 - tibia ** 2) / (2 * femur * reach))))
+        r2 = reach ** 2
+        knee = math.acos(min(1.0, max(-1.0, (f2t2 - r2) / two_ft)))
+        lift = math.acos(min(1.0, max(-1.0, (f2 + r2 - t2) / (two_f * reach))))
         q = (q_coxa, math.atan2(dz, radial) + lift, math.pi / 2 - knee)
-        for angle, limit in zip(q, self.limits):
-            if not limit.lower - 1e-9 <= angle <= limit.upper + 1e-9:  # JointLimit.contains, inlined
+        for angle, (lower, upper) in zip(q, bounds):
+            if not lower <= angle <= upper:
                 check_limits(self, q, self._where(fx, fy, fz))  # raises, naming the joint
         return q
+
+    @functools.cached_property
+    def _ik_constants(self):
+        # the terms of ik() that depend on the leg only, each computed as ik() wrote it before:
+        # reach bounds, f^2 + t^2, f^2, t^2, 2 f, 2 f t, and the joint limits with
+        # JointLimit.contains' tolerance
+        _, femur, tibia = self.lengths
+        bounds = tuple((limit.lower - 1e-9, limit.upper + 1e-9) for limit in self.limits)
+        return (abs(femur - tibia) - 1e-9, femur + tibia + 1e-9, femur ** 2 + tibia ** 2, femur ** 2,
+                tibia ** 2, 2 * femur, 2 * femur * tibia, bounds)
 
     def _where(self, fx, fy, fz):
         # the error messages' subject, formatted only when a target fails

@@ -152,7 +152,10 @@ class Walker:
             raise ValueError(f"time went backwards: {t} s after {self._t} s")
         self._t = t
         cycles = self.cycles(t)
-        swing_now = {name: self.gait.in_swing(name, cycles) for name in self._legs}
+        swing_fraction = self.gait.swing_fraction
+        swing_s = swing_fraction * self.period_s
+        phases = {name: self.gait.leg_phase(name, cycles) for name in self._legs}
+        swing_now = {name: phase < swing_fraction for name, phase in phases.items()}  # Gait.in_swing
         moving = not self.stopping and not (self.gait.intermittent and any(
             swing_now[name] and not leg.resting for name, leg in self._legs.items()))
         speed = self.step_length_m / (self._motion_fraction * self.period_s)
@@ -163,16 +166,19 @@ class Walker:
         else:
             turned, shift_x, shift_y = 0.0, 0.0, 0.0
 
-        def support(leg, duration):
+        def support(leg, duration, turn=None):
             # a support foot stays put on the ground while the body moves and turns
-            x, y = _rotate(leg.xy, turned * duration)
-            leg.xy = (x + shift_x * duration, y + shift_y * duration)
+            c, s = turn or (math.cos(turned * duration), math.sin(turned * duration))
+            x, y = leg.xy
+            leg.xy = (c * x - s * y + shift_x * duration, s * x + c * y + shift_y * duration)
+
+        turn_dt = (math.cos(turned * dt), math.sin(turned * dt))  # the turn of a whole step, shared
 
         lifted = []
         for name, leg in self._legs.items():
             if leg.resting:
                 continue
-            since = self.gait.leg_phase(name, cycles) * self.period_s  # time since this leg's lift-off
+            since = phases[name] * self.period_s  # time since this leg's lift-off
             if swing_now[name] and not leg.swinging:
                 support(leg, max(0.0, dt - since))  # the support motion up to the lift-off instant
                 if self.stopping and np.linalg.norm(np.subtract(leg.xy, leg.neutral[:2])) < 1e-3:
@@ -183,14 +189,13 @@ class Walker:
             elif leg.swinging and not swing_now[name]:
                 leg.xy, leg.z, leg.swinging = leg.target_xy, leg.neutral[2], False
                 leg.resting = leg.last_step
-                support(leg, min(dt, since - self.gait.swing_fraction * self.period_s))  # since touchdown
+                support(leg, min(dt, since - swing_s))  # since touchdown
                 continue
             if leg.swinging:
-                s = since / (self.gait.swing_fraction * self.period_s)
-                x, y, lift = swing_xyz(leg.start_xy, leg.target_xy, leg.height, s)
+                x, y, lift = swing_xyz(leg.start_xy, leg.target_xy, leg.height, since / swing_s)
                 leg.xy, leg.z = (x, y), leg.neutral[2] + lift
             else:
-                support(leg, dt)
+                support(leg, dt, turn_dt)
         self.last_lift_offs = tuple(lifted)
         return {name: (leg.xy[0], leg.xy[1], leg.z) for name, leg in self._legs.items()}
 
