@@ -87,9 +87,10 @@ class Tactile(_LinkContactSensor):
 
     def read(self, t):
         """Which plates are touched at time ``t`` (s)."""
-        forces = self._forces()
-        touched = {link: any(f > self.params.min_force_n for f in forces[link])
-                   for link in self.links}
+        robot, index_to_link, threshold = self.world.robot_id, self._index_to_link, self.params.min_force_n
+        pressed = {index_to_link.get(point[3]) for point in self.world.robot_contacts()
+                   if point[9] > threshold and point[2] != robot}
+        touched = {link: link in pressed for link in self.links}
         return Reading(self.name, self.kind, t, {"touched": touched, "any": any(touched.values())})
 
 
