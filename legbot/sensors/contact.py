@@ -118,7 +118,7 @@ class FootContact(_LinkContactSensor):
     def read(self, t):
         """Foot normal forces (N) at time ``t`` (s)."""
         forces = self._forces()
-        noise = self.rng.normal(0.0, self.params.force_noise_std_n, len(self.links))
+        noise = self.rng.normal(0.0, self.params.force_noise_std_n, len(self.links)).tolist()  # floats: same sums
         force = {link: float(max(0.0, sum(forces[link]) + n)) for link, n in zip(self.links, noise)}
         in_contact = {link: f > self.params.contact_threshold_n for link, f in force.items()}
         return Reading(self.name, self.kind, t, {"force": force, "in_contact": in_contact})
