@@ -59,6 +59,13 @@ def check_reach(robot, gait, params):
                                     f"{robot.name!r}: {exc}") from None
 
 
+def _clip(value, lower, upper):
+    """float(np.clip(value, lower, upper)) for one float, without numpy's scalar overhead: a value
+    equal to a bound (or NaN) is kept as np.clip keeps it, so -0.0 and NaN come out alike."""
+    value = value if value >= lower or value != value else lower
+    return value if value <= upper or value != value else upper
+
+
 @CONTROLLERS.register("walk")
 class Walk(Controller):
     """Walks to the goal with one gait; finished once standing still (at the goal with feedback)."""
@@ -99,9 +106,9 @@ class Walk(Controller):
         bearing = math.remainder(math.atan2(gy - y, gx - x) - yaw, math.tau)
         limit = math.radians(self.params.max_turn_deg)
         far = distance > self.params.approach_m
-        turn = float(np.clip(self.params.turn_gain * bearing, -limit, limit)) if far else 0.0
-        length = self.params.step_length_m * self._ramp(t) * float(np.clip(distance / self.params.approach_m,
-                                                                          self.params.approach_floor, 1.0))
+        turn = _clip(self.params.turn_gain * bearing, -limit, limit) if far else 0.0
+        length = self.params.step_length_m * self._ramp(t) * _clip(distance / self.params.approach_m,
+                                                                  self.params.approach_floor, 1.0)
         return length, bearing, turn, distance
 
     def _joint_targets(self, feet):
