@@ -329,3 +329,24 @@ def test_body_pose_reports_position_and_yaw(session):
     assert values["yaw"] == pytest.approx(0.7, abs=1e-6)
     assert values["roll"] == pytest.approx(0.0, abs=1e-6)
     assert values["linear_velocity"] == pytest.approx([0, 0, 0], abs=1e-9)
+
+
+def test_contact_sensors_share_one_query_per_step_and_see_each_new_step(session, monkeypatch):
+    calls = []
+    query = p.getContactPoints
+    monkeypatch.setattr(p, "getContactPoints", lambda *a, **k: calls.append(1) or query(*a, **k))
+    world = make_world(session, position=(0, 0, 0.5), fixed=False)  # in the air: no contacts yet
+    feet = make_sensor(world, "foot_contact", {"force_noise_std_n": 0.0})
+    plates = make_sensor(world, "tactile")
+    world.step = 0
+    assert not any(feet.read(0.0).values["in_contact"].values()) and plates.read(0.0).values["any"] is False
+    assert len(calls) == 1  # both sensors, one query
+    step(world, 480)  # fallen onto its feet
+    world.step = 480
+    values = feet.read(2.0).values
+    assert len(calls) == 2
+    assert sum(values["force"].values()) == pytest.approx(ROBOT_MASS * 9.81, rel=0.05)
+    world.step = None  # outside the loop every read queries
+    feet.read(2.0)
+    plates.read(2.0)
+    assert len(calls) == 4
