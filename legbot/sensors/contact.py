@@ -1,13 +1,11 @@
 """Contact sensors on robot links: binary tactile plates and per-foot normal force.
 
-Both take one p.getContactPoints call for the whole robot per read and split it by link;
-contacts between two robot links (self-collision) are ignored. Contact points are those of the
-last physics step.
+Both take the robot's contact points (one p.getContactPoints call per physics step, shared
+through World.robot_contacts) and split them by link; contacts between two robot links
+(self-collision) are ignored. Contact points are those of the last physics step.
 """
 
 import dataclasses
-
-import pybullet as p
 
 from legbot.config import field
 from legbot.errors import UserError
@@ -40,7 +38,7 @@ def normal_forces(world, links, index_to_link=None):
         index_to_link = {world.links[name]: name for name in links}
     forces = {name: [] for name in links}
     robot = world.robot_id
-    for point in p.getContactPoints(bodyA=robot, physicsClientId=world.client):
+    for point in world.robot_contacts():
         name = index_to_link.get(point[3])
         if name is not None and point[2] != robot:
             forces[name].append(point[9])
@@ -89,9 +87,10 @@ class Tactile(_LinkContactSensor):
 
     def read(self, t):
         """Which plates are touched at time ``t`` (s)."""
-        forces = self._forces()
-        touched = {link: any(f > self.params.min_force_n for f in forces[link])
-                   for link in self.links}
+        robot, index_to_link, threshold = self.world.robot_id, self._index_to_link, self.params.min_force_n
+        pressed = {index_to_link.get(point[3]) for point in self.world.robot_contacts()
+                   if point[9] > threshold and point[2] != robot}
+        touched = {link: link in pressed for link in self.links}
         return Reading(self.name, self.kind, t, {"touched": touched, "any": any(touched.values())})
 
 
@@ -119,7 +118,7 @@ class FootContact(_LinkContactSensor):
     def read(self, t):
         """Foot normal forces (N) at time ``t`` (s)."""
         forces = self._forces()
-        noise = self.rng.normal(0.0, self.params.force_noise_std_n, len(self.links))
+        noise = self.rng.normal(0.0, self.params.force_noise_std_n, len(self.links)).tolist()  # floats: same sums
         force = {link: float(max(0.0, sum(forces[link]) + n)) for link, n in zip(self.links, noise)}
         in_contact = {link: f > self.params.contact_threshold_n for link, f in force.items()}
         return Reading(self.name, self.kind, t, {"force": force, "in_contact": in_contact})
