@@ -6,7 +6,8 @@ hip poses and joint limits are read from the URDF, so the two cannot drift apart
 
 Frames: the base frame is the base link's frame, x forward, y left, z up; lengths in m,
 angles in rad. A leg's kind (legbot.legs) fixes its joint layout and kinematics: the default
-``coxa_femur_tibia`` (hexapod, titan8) or ``sagittal`` (hip abduction, hip and knee flexion).
+``coxa_femur_tibia`` (hexapod, titan8), ``sagittal`` (hip abduction, hip and knee flexion) or
+``wheeled`` (centauro: hip yaw, hip/knee/ankle pitch, steering and a driven wheel).
 """
 
 import dataclasses
@@ -68,6 +69,11 @@ class RobotCard:
             angles.update(zip(leg.joints, leg.ik(leg.neutral_foot_xyz)))
         return angles
 
+    @property
+    def wheel_joints(self):
+        """Names of the velocity-controlled wheel joints (legs of the ``wheeled`` kind), in leg order."""
+        return tuple(leg.wheel_joint for leg in self.legs if getattr(leg, "wheel_joint", None))
+
     def joint_limit(self, joint):
         """The JointLimit of a leg joint named ``joint``."""
         for leg in self.legs:
@@ -100,6 +106,12 @@ class LegSpec:
     haa: str | None = field(None, doc="sagittal: hip abduction/adduction joint, about x")
     hfe: str | None = field(None, doc="sagittal: hip flexion/extension joint, about y")
     kfe: str | None = field(None, doc="sagittal: knee flexion/extension joint, about y")
+    hip_yaw: str | None = field(None, doc="wheeled: hip yaw joint, about z")
+    hip_pitch: str | None = field(None, doc="wheeled: hip pitch joint, about y")
+    knee_pitch: str | None = field(None, doc="wheeled: knee pitch joint, about y")
+    ankle_pitch: str | None = field(None, doc="wheeled: ankle pitch joint, about y")
+    ankle_yaw: str | None = field(None, doc="wheeled: ankle yaw (steering) joint, about z")
+    wheel: str | None = field(None, doc="wheeled: continuous wheel joint, about y (velocity-controlled)")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -38,7 +38,7 @@ def test_hexapod_card_matches_the_paper(hexapod):
 def test_every_card_loads_and_its_neutral_stance_is_consistent(name):
     card = load_robot(name)
     angles = card.neutral_joint_positions()
-    assert len(angles) == 3 * len(card.legs)
+    assert len(angles) == sum(len(leg.joints) for leg in card.legs)
     for leg in card.legs:
         q = [angles[j] for j in leg.joints]
         assert leg.fk(q) == pytest.approx(leg.neutral_foot_xyz, abs=1e-9)

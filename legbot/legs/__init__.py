@@ -11,12 +11,13 @@ A kind is a module with ``ROLES`` (the card fields naming its joints, in order) 
 every problem. Register a new kind in LEG_KINDS.
 """
 
-from legbot.legs import coxa_femur_tibia, sagittal
+from legbot.legs import coxa_femur_tibia, sagittal, wheeled
 from legbot.legs.common import JointLimit, UnreachableError
 
 LEG_KINDS = {
     "coxa_femur_tibia": coxa_femur_tibia,
     "sagittal": sagittal,
+    "wheeled": wheeled,
 }
 
 __all__ = ["LEG_KINDS", "JointLimit", "UnreachableError"]

@@ -2,7 +2,7 @@
 
 A controller never calls PyBullet. The step loop calls ``step`` at the controller's rate with
 the latest reading of every sensor; the returned Command's joint targets are applied with
-position control until the next call.
+position control until the next call; wheel speeds (if the robot has wheels) with velocity control.
 """
 
 import abc
@@ -25,6 +25,8 @@ class Command:
     ``perception``: Readings the controller derived from its sensors (an obstacle measurement
     with its binarised image, say); they are recorded like sensor readings, on
     /sensors/<reading.sensor>.
+    ``wheel_velocities``: wheel joint name -> target speed (rad/s) for the robot's velocity-
+    controlled wheels (legbot.sim.wheels); a wheel never named keeps its last target (0 at start).
     """
 
     joint_positions: dict
@@ -32,6 +34,7 @@ class Command:
     state: dict = dataclasses.field(default_factory=dict)
     finished: bool = False
     perception: list = dataclasses.field(default_factory=list)
+    wheel_velocities: dict = dataclasses.field(default_factory=dict)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -20,6 +20,7 @@ from legbot.robots import load_robot
 from legbot.sensors.base import SENSORS, Mount
 from legbot.sim import termination as ends
 from legbot.sim.build import base_state, build_world
+from legbot.sim.wheels import WheelDrive
 
 
 @dataclasses.dataclass
@@ -93,7 +94,7 @@ class _Actuators:
 
     def __init__(self, world):
         self.world = world
-        self.names = list(world.joints)
+        self.names = [n for n in world.joints if n not in world.card.wheel_joints]  # wheels: sim.wheels
         self.indices = [world.joints[n] for n in self.names]
         infos = [p.getJointInfo(world.robot_id, i, physicsClientId=world.client) for i in self.indices]
         self.forces = [info[10] for info in infos]
@@ -209,6 +210,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
     progress_every = every_n_steps(1.0, dt)
     n_steps = int(round(scenario.duration_s / dt))
     actuators = _Actuators(world)
+    wheels = WheelDrive(world)
     contacts = _ContactTracker(world)
     stuck = ends.StuckDetector(scenario.termination.stuck_window_s, scenario.termination.stuck_min_progress_m)
     term = scenario.termination
@@ -239,7 +241,10 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                 if step % control_every == 0:
                     command = controller.step(t, latest)
                     actuators.apply(command.joint_positions)
-                    recorder.json(channels.COMMANDS.topic, t, {"joints": command.joint_positions})
+                    wheels.apply(command.wheel_velocities)
+                    recorder.json(channels.COMMANDS.topic, t, {"joints": command.joint_positions,
+                                                              **({"wheels": command.wheel_velocities}
+                                                                 if command.wheel_velocities else {})})
                     for decision in command.decisions:
                         recorder.json(channels.DECISIONS.topic, t, {"t": t, **decision})
                     if command.state:

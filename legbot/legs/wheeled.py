@@ -1,0 +1,181 @@
+"""The 5-DoF wheeled leg of CENTAURO-like robots: hip yaw, hip pitch, knee pitch, ankle pitch,
+ankle yaw (steering) and a continuously turning, velocity-controlled wheel.
+
+Layout (checked against the URDF): ``hip_yaw`` turns the leg about the base's z axis at the
+hip; ``hip_pitch`` sits at a fixed offset from it and pitches the thigh about y; ``knee_pitch``
+at (0, oy, -thigh) and ``ankle_pitch`` at (0, oy, -shank) pitch about y, so every lateral offset
+adds up along the pitch axes and the leg is planar in the hip-yaw frame; ``ankle_yaw`` at
+(0, 0, -ankle) turns the wheel fork about its z axis; the ``wheel`` (continuous, about y) at
+(0, 0, -fork) below it. The foot link is fixed to the fork at the wheel's ground-contact point
+(wheel centre minus the wheel radius), straight below the steering axis.
+
+Kinematics (lengths m, angles rad, points in the base frame x forward, y left, z up): the
+contact point does not depend on the steering or wheel angle. ``ik`` keeps the steering axis
+vertical (ankle pitch = -(hip pitch + knee)) and points the wheel along ``heading`` (rad, base
+frame; 0 rolls along +x) with the ankle yaw. Of the two knee bends it prefers the knee ahead of
+the hip-ankle line (knee > 0) and takes the other when the limits demand it.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from legbot.legs.common import UnreachableError, check_limits, check_tactile, chain, close, foot_offset, link_roles
+
+ROLES = ("hip_yaw", "hip_pitch", "knee_pitch", "ankle_pitch", "ankle_yaw", "wheel")
+JOINT_ROLES = ROLES[:5]
+AXES = {"hip_yaw": (0.0, 0.0, 1.0), "hip_pitch": (0.0, 1.0, 0.0), "knee_pitch": (0.0, 1.0, 0.0),
+        "ankle_pitch": (0.0, 1.0, 0.0), "ankle_yaw": (0.0, 0.0, 1.0), "wheel": (0.0, 1.0, 0.0)}
+LINK_ROLES = ("hip", "thigh", "shank", "ankle", "fork", "wheel")
+
+
+@dataclasses.dataclass(frozen=True)
+class WheeledLeg:
+    """One hip-yaw / hip-pitch / knee / ankle-pitch / ankle-yaw leg ending in a wheel.
+
+    ``hip_xyz``: hip-yaw joint origin (m, base frame). ``pitch_offset``: the hip-pitch joint's
+    origin in the hip-yaw frame (m). ``lateral_m``: the sum of the y offsets of hip pitch, knee
+    and ankle pitch (m, hip-yaw frame). ``lengths``: (thigh, shank, ankle pitch to contact
+    point) in m. ``wheel_radius_m``: wheel radius (m). ``joints``: the five position-controlled
+    joints in role order; ``wheel_joint``: the velocity-controlled wheel joint.
+    """
+
+    name: str
+    joints: tuple
+    wheel_joint: str
+    foot_link: str
+    wheel_link: str
+    tactile_link: str | None
+    hip_xyz: tuple
+    pitch_offset: tuple
+    lateral_m: float
+    lengths: tuple
+    wheel_radius_m: float
+    neutral_foot_xyz: tuple
+    limits: tuple
+    link_roles: dict = dataclasses.field(default_factory=dict, compare=False)
+    kind: str = "wheeled"
+
+    def fk(self, q):
+        """Contact point (m, base frame) for ``q`` = (hip_yaw, hip_pitch, knee, ankle_pitch,
+        ankle_yaw) in rad; the ankle yaw does not move the point."""
+        q_yaw, q_hip, q_knee, q_ankle = (float(v) for v in q[:4])
+        thigh, shank, lower = self.lengths
+        ox, _, oz = self.pitch_offset
+        x = ox - thigh * math.sin(q_hip) - shank * math.sin(q_hip + q_knee) - lower * math.sin(q_hip + q_knee + q_ankle)
+        z = oz - thigh * math.cos(q_hip) - shank * math.cos(q_hip + q_knee) - lower * math.cos(q_hip + q_knee + q_ankle)
+        c, s = math.cos(q_yaw), math.sin(q_yaw)
+        hx, hy, hz = self.hip_xyz
+        return np.array([hx + c * x - s * self.lateral_m, hy + s * x + c * self.lateral_m, hz + z])
+
+    def ik(self, foot_xyz, heading=0.0):
+        """Joint angles (hip_yaw, hip_pitch, knee, ankle_pitch, ankle_yaw) in rad putting the
+        contact point at ``foot_xyz`` (m, base frame) with the steering axis vertical and the
+        wheel rolling along ``heading`` (rad, base frame).
+
+        Raises UnreachableError when the point is out of reach or no solution keeps every
+        joint within its limits.
+        """
+        thigh, shank, lower = self.lengths
+        ox, _, oz = self.pitch_offset
+        hx, hy, hz = self.hip_xyz
+        fx, fy, fz = (float(v) for v in foot_xyz)
+        where = f"leg {self.name}: wheel contact target ({fx:.3f}, {fy:.3f}, {fz:.3f}) m"
+        dx, dy = fx - hx, fy - hy
+        radial = math.hypot(dx, dy)
+        if radial <= abs(self.lateral_m) + 1e-9:
+            raise UnreachableError(f"{where} is within the leg's lateral offset {abs(self.lateral_m):.3f} m "
+                                   f"of the hip-yaw axis")
+        # the lateral offset stays fixed in the hip-yaw frame: r sin(phi - yaw) = lateral
+        phi, tilt = math.atan2(dy, dx), math.asin(self.lateral_m / radial)
+        yaws = sorted((math.remainder(phi - tilt, math.tau), math.remainder(phi - math.pi + tilt, math.tau)),
+                      key=abs)
+        candidates, too_far = [], None
+        for q_yaw in yaws:
+            forward = math.cos(q_yaw) * dx + math.sin(q_yaw) * dy
+            sx, sz = forward - ox, fz - hz - oz + lower  # the ankle-pitch joint, from the hip pitch
+            reach = math.hypot(sx, sz)
+            if not abs(thigh - shank) - 1e-9 <= reach <= thigh + shank + 1e-9:
+                too_far = too_far or (f"{where} puts the ankle {reach:.3f} m from the hip pitch; the leg "
+                                      f"reaches {abs(thigh - shank):.3f}-{thigh + shank:.3f} m")
+                continue
+            cos_knee = (reach * reach - thigh * thigh - shank * shank) / (2 * thigh * shank)
+            bend = math.acos(min(1.0, max(-1.0, cos_knee)))
+            for q_knee in (bend, -bend):
+                q_hip = math.atan2(-sx, -sz) - math.atan2(shank * math.sin(q_knee), thigh + shank * math.cos(q_knee))
+                q_hip = math.remainder(q_hip, math.tau)
+                q_steer = math.remainder(heading - q_yaw, math.tau)
+                candidates.append((q_yaw, q_hip, q_knee, -(q_hip + q_knee), q_steer))
+        for q in candidates:
+            if all(limit.contains(angle) for angle, limit in zip(q, self.limits)):
+                return q
+        if not candidates:
+            raise UnreachableError(too_far)
+        check_limits(self, candidates[0], where)
+
+    def steering(self, q_hip_yaw, heading):
+        """Ankle-yaw angle (rad) that points the wheel along ``heading`` (rad, base frame) with
+        the steering axis vertical and the hip yaw at ``q_hip_yaw``."""
+        return math.remainder(heading - q_hip_yaw, math.tau)
+
+
+def _check_layout(joints, where, urdf, problems):
+    """Record a problem unless every joint has the axis and origin the kinematics assume."""
+    for role, joint in zip(ROLES, joints):
+        xyz, rpy = urdf.origin(joint)
+        if role in ("knee_pitch", "ankle_pitch"):
+            offset_ok = close((xyz[0],), (0,))
+        elif role in ("ankle_yaw", "wheel"):
+            offset_ok = close(xyz[:2], (0, 0))
+        else:
+            offset_ok = True
+        if not close(urdf.axis(joint), AXES[role]) or not close(rpy, (0, 0, 0)) or not offset_ok:
+            problems.append(f"{where}.{role}: joint {joint.get('name')!r} must have axis {AXES[role]} and no "
+                            f"rotation{'' if role in ('hip_yaw', 'hip_pitch') else ', offset along y and -z only'}; "
+                            f"found axis {urdf.axis(joint)}, origin {xyz} rpy {rpy}")
+            return False
+    return True
+
+
+def _wheel_radius(urdf, link):
+    """Radius (m) of a wheel link's collision cylinder, or None."""
+    cylinder = urdf.links[link].find("collision/geometry/cylinder")
+    return float(cylinder.get("radius")) if cylinder is not None else None
+
+
+def build(spec, where, urdf, base_link, problems):
+    """A WheeledLeg from one card entry, checking the URDF has the layout the IK assumes."""
+    joints = chain(spec, JOINT_ROLES, where, urdf, base_link, problems)
+    if joints is None:
+        return None
+    wheel = urdf.joints.get(spec.wheel)
+    fork = urdf.child(joints[-1])
+    if wheel is None or wheel.get("type") != "continuous" or urdf.parent(wheel) != fork:
+        problems.append(f"{where}.wheel: expected a continuous joint of {urdf.path} that is a child of "
+                        f"{fork!r}, found {spec.wheel!r}")
+        return None
+    if not _check_layout([*joints, wheel], where, urdf, problems):
+        return None
+    radius = _wheel_radius(urdf, urdf.child(wheel))
+    foot_xyz = foot_offset(spec, where, urdf, fork, problems)
+    if foot_xyz is None or radius is None:
+        if radius is None:
+            problems.append(f"{where}.wheel: the wheel link {urdf.child(wheel)!r} needs a collision cylinder")
+        return None
+    axle = urdf.origin(wheel)[0]
+    if not close(foot_xyz, (0, 0, axle[2] - radius)):
+        problems.append(f"{where}.foot_link: expected a link fixed to {fork!r} at the wheel's contact point "
+                        f"(0, 0, {axle[2] - radius:.4f}), found {spec.foot_link!r} at {foot_xyz}")
+        return None
+    if not check_tactile(spec, where, urdf, problems):
+        return None
+    origins = [urdf.origin(j)[0] for j in joints]
+    roles = link_roles([*joints, wheel], LINK_ROLES, urdf, spec)
+    return WheeledLeg(
+        name=spec.name, joints=tuple(getattr(spec, role) for role in JOINT_ROLES), wheel_joint=spec.wheel,
+        foot_link=spec.foot_link, wheel_link=urdf.child(wheel), tactile_link=spec.tactile_link,
+        hip_xyz=origins[0], pitch_offset=origins[1], lateral_m=origins[1][1] + origins[2][1] + origins[3][1],
+        lengths=(-origins[2][2], -origins[3][2], -origins[4][2] - foot_xyz[2]), wheel_radius_m=radius,
+        neutral_foot_xyz=tuple(spec.neutral_foot_xyz), limits=tuple(urdf.limit(j) for j in joints),
+        link_roles=roles)
