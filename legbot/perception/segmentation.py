@@ -1,0 +1,262 @@
+"""Terrain segmentation of a merged LiDAR cloud with Open3D (the centauro paper, sec. 2.1).
+
+Pure functions on (N, 3) world-frame point arrays (m). The pipeline: crop in front of the robot
+(pass-through), voxel-grid downsampling, statistical outlier removal; horizontal planes (normals,
+keep those within 45 deg of vertical, Euclidean clustering, a RANSAC plane per cluster, the
+largest lowest one being the ground) and the gaps between them; obstacles (highest point per
+3 cm x-y cell, clustering on distance and height, a plane fit of each top surface, projection
+to x-y, oriented bounding box; height = mean z of the top-surface points above the ground).
+"""
+
+import dataclasses
+import math
+
+import cv2
+import numpy as np
+import open3d as o3d
+
+from legbot.config import field
+
+
+@dataclasses.dataclass(frozen=True)
+class SegmentationParams:
+    """Parameters of the segmentation pipeline (SI units)."""
+
+    crop_ahead_m: tuple[float, float] = field((0.3, 3.5), doc="pass-through crop: x range ahead of the "
+                                              "robot in its heading frame", unit="m")
+    crop_side_m: float = field(1.5, doc="pass-through crop: half width across the heading", unit="m", gt=0)
+    crop_z_m: tuple[float, float] = field((-0.3, 1.0), doc="pass-through crop: world z range", unit="m")
+    voxel_m: float = field(0.03, doc="voxel-grid cell (the paper's ~3 cm resolution)", unit="m", gt=0)
+    outlier_neighbours: int = field(10, doc="statistical outlier removal: neighbours", min=1)
+    outlier_std_ratio: float = field(2.0, doc="statistical outlier removal: std ratio", gt=0)
+    normal_radius_m: float = field(0.10, doc="neighbourhood radius for normals", unit="m", gt=0)
+    horizontal_deg: float = field(45.0, doc="a normal within this of vertical marks a horizontal surface",
+                                  unit="deg", gt=0, max=90)
+    plane_distance_m: float = field(0.04, doc="RANSAC plane inlier distance (ground, horizontal regions)",
+                                    unit="m", gt=0)
+    top_distance_m: float = field(0.02, doc="RANSAC inlier distance of an obstacle's top surface (tighter, "
+                                  "so that front-face points near the edge stay out of its mean z)", unit="m", gt=0)
+    cluster_eps_m: float = field(0.08, doc="Euclidean clustering distance (DBSCAN eps)", unit="m", gt=0)
+    cluster_min_points: int = field(8, doc="smallest cluster kept", min=1)
+    cell_m: float = field(0.03, doc="x-y cell of the highest-point map", unit="m", gt=0)
+    min_obstacle_height_m: float = field(0.03, doc="points lower than this above the ground are ground",
+                                         unit="m", min=0)
+
+
+@dataclasses.dataclass(frozen=True)
+class Box:
+    """An obstacle's oriented box: depth along ``yaw_deg`` (world frame), width across it (m);
+    height above the ground (m); ``center_xy`` (m, world); ``top_z`` world z of the top (m)."""
+
+    depth_m: float
+    width_m: float
+    height_m: float
+    center_xy: tuple
+    yaw_deg: float
+    top_z: float
+    n_top_points: int
+
+    def to_values(self):
+        """The box as the JSON fields of the plan and perception logs."""
+        return {"depth_m": self.depth_m, "width_m": self.width_m, "height_m": self.height_m,
+                "center_xy": list(self.center_xy), "yaw_deg": self.yaw_deg}
+
+    def corners(self):
+        """The four x-y corners (m, world) of the footprint, (4, 2)."""
+        c, s = math.cos(math.radians(self.yaw_deg)), math.sin(math.radians(self.yaw_deg))
+        u, v = np.array([c, s]), np.array([-s, c])
+        half_d, half_w = self.depth_m / 2, self.width_m / 2
+        centre = np.asarray(self.center_xy)
+        return np.array([centre + a * half_d * u + b * half_w * v for a, b in ((1, 1), (-1, 1), (-1, -1), (1, -1))])
+
+
+@dataclasses.dataclass(frozen=True)
+class Plane:
+    """A horizontal planar region: world z of its RANSAC plane at its centroid, centroid x-y,
+    and its x-y extent along the robot's heading (near, far) in m."""
+
+    z: float
+    centroid_xy: tuple
+    near_far_m: tuple
+    n_points: int
+
+
+@dataclasses.dataclass(frozen=True)
+class Segmentation:
+    """The pipeline's result: the filtered cloud with a label per point (-1 ground, -2 other
+    non-obstacle, k >= 0 obstacle k), the ground z, horizontal planes, the gaps between them
+    along the heading (m) and the obstacle boxes (nearest first)."""
+
+    points: np.ndarray
+    labels: np.ndarray
+    ground_z: float
+    planes: tuple
+    gaps_m: tuple
+    boxes: tuple
+    obstacle_cells: np.ndarray
+
+
+def _cloud(points):
+    cloud = o3d.geometry.PointCloud()
+    cloud.points = o3d.utility.Vector3dVector(np.ascontiguousarray(points, dtype=np.float64))
+    return cloud
+
+
+def crop_ahead(points, robot_xy, heading, params):
+    """The points in a box ahead of the robot: x in crop_ahead_m and |y| <= crop_side_m in the
+    robot's heading frame, z within crop_z_m (pass-through filter)."""
+    c, s = math.cos(heading), math.sin(heading)
+    rel = points[:, :2] - np.asarray(robot_xy)
+    x, y = rel @ [c, s], rel @ [-s, c]
+    (x0, x1), (z0, z1) = params.crop_ahead_m, params.crop_z_m
+    keep = (x >= x0) & (x <= x1) & (np.abs(y) <= params.crop_side_m) & (points[:, 2] >= z0) & (points[:, 2] <= z1)
+    return points[keep]
+
+
+def filter_cloud(points, params):
+    """Voxel-grid downsampling, then statistical outlier removal (Open3D)."""
+    cloud = _cloud(points).voxel_down_sample(params.voxel_m)
+    if len(cloud.points) > params.outlier_neighbours:
+        cloud, _ = cloud.remove_statistical_outlier(params.outlier_neighbours, params.outlier_std_ratio)
+    return np.asarray(cloud.points)
+
+
+def horizontal_mask(points, params):
+    """True for points whose estimated normal is within horizontal_deg of vertical."""
+    cloud = _cloud(points)
+    cloud.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=params.normal_radius_m, max_nn=30))
+    return np.abs(np.asarray(cloud.normals)[:, 2]) >= math.cos(math.radians(params.horizontal_deg))
+
+
+def horizontal_planes(points, heading, params):
+    """Planar horizontal regions: Euclidean clusters of the points, a RANSAC plane per cluster."""
+    if len(points) < params.cluster_min_points:
+        return []
+    labels = np.asarray(_cloud(points).cluster_dbscan(params.cluster_eps_m, params.cluster_min_points))
+    direction = np.array([math.cos(heading), math.sin(heading)])
+    planes = []
+    for k in range(labels.max() + 1 if len(labels) else 0):
+        members = points[labels == k]
+        if len(members) < 3:
+            continue
+        model, inliers = _cloud(members).segment_plane(params.plane_distance_m, 3, 200)
+        a, b, c, d = model
+        if abs(c) < 1e-6:
+            continue
+        centroid = members[inliers].mean(axis=0)
+        along = members[inliers, :2] @ direction
+        z = -(a * centroid[0] + b * centroid[1] + d) / c
+        planes.append(Plane(float(z), tuple(centroid[:2]), (float(along.min()), float(along.max())), len(inliers)))
+    return sorted(planes, key=lambda plane: -plane.n_points)
+
+
+def plane_gaps(planes):
+    """Distances (m) along the heading between consecutive horizontal regions, nearest first."""
+    spans = sorted(plane.near_far_m for plane in planes)
+    return tuple(max(0.0, b[0] - a[1]) for a, b in zip(spans, spans[1:]) if b[0] > a[1])
+
+
+def highest_per_cell(points, cell_m):
+    """The highest point of every occupied x-y cell of size ``cell_m`` (m)."""
+    if len(points) == 0:
+        return points
+    cells = np.floor(points[:, :2] / cell_m).astype(np.int64)
+    order = np.lexsort((-points[:, 2], cells[:, 1], cells[:, 0]))
+    cells, ordered = cells[order], points[order]
+    first = np.ones(len(ordered), bool)
+    first[1:] = np.any(cells[1:] != cells[:-1], axis=1)
+    return ordered[first]
+
+
+def oriented_box(top_points, footprint_points, ground_z, heading, cell_m):
+    """The Box of one obstacle: orientation from the minimum-area rectangle of the x-y
+    projection of ``footprint_points`` (OpenCV), extents along its axes from the 0.5th to the
+    99.5th percentile (robust to noisy strays) grown by half a ``cell_m``: the top surface's
+    outermost voxels straddle the edge and their normals tilt, so the points kept end about
+    a quarter cell inside each edge; height from the mean z of ``top_points`` above ``ground_z``;
+    depth is the side closer to ``heading``."""
+    xy = footprint_points[:, :2]
+    _, _, angle = cv2.minAreaRect(xy.astype(np.float32))
+    sides = []
+    for axis_angle in (math.radians(angle), math.radians(angle) + math.pi / 2):
+        along = xy @ [math.cos(axis_angle), math.sin(axis_angle)]
+        low, high = np.percentile(along, [0.5, 99.5])
+        sides.append((float(high - low) + cell_m / 2, axis_angle, (low + high) / 2))
+    # the depth axis: the rectangle axis closest to the robot's heading, signed along it
+    i = int(np.argmax([abs(math.cos(a - heading)) for _, a, _ in sides]))
+    (depth, depth_axis, mid_d), (width, width_axis, mid_w) = sides[i], sides[1 - i]
+    centre = (mid_d * np.array([math.cos(depth_axis), math.sin(depth_axis)]) +
+              mid_w * np.array([math.cos(width_axis), math.sin(width_axis)]))
+    if math.cos(depth_axis - heading) < 0:
+        depth_axis += math.pi
+    yaw = math.degrees(math.remainder(depth_axis, math.tau))
+    top = float(top_points[:, 2].mean())
+    return Box(depth, width, top - ground_z, (float(centre[0]), float(centre[1])), yaw, top, len(top_points))
+
+
+def segment(points, robot_xy, heading, params):
+    """Run the whole pipeline on world-frame ``points`` seen from a robot at ``robot_xy``
+    facing ``heading`` (rad); returns a Segmentation (boxes nearest first).
+
+    The ground is the RANSAC plane of the whole filtered crop (it dominates the view ahead);
+    normals, horizontal planes and obstacle clusters are computed on the rest only, which keeps
+    one merged scan within the paper's 10 Hz.
+    """
+    cropped = filter_cloud(crop_ahead(points, robot_xy, heading, params), params)
+    empty = Segmentation(cropped, np.full(len(cropped), -2), 0.0, (), (), (), np.zeros((0, 3)))
+    if len(cropped) < params.cluster_min_points:
+        return empty
+    model, inliers = _cloud(cropped).segment_plane(params.plane_distance_m, 3, 200)
+    if abs(model[2]) < math.cos(math.radians(params.horizontal_deg)):
+        return empty  # no horizontal ground in view
+    ground_pts = cropped[inliers]
+    ground_z = float(ground_pts[:, 2].mean())
+    labels = np.full(len(cropped), -2)
+    above = cropped[:, 2] - ground_z
+    labels[above < params.min_obstacle_height_m] = -1
+    raised = cropped[above >= params.min_obstacle_height_m]
+    ground_along = ground_pts[:, :2] @ [math.cos(heading), math.sin(heading)]
+    planes = [Plane(ground_z, tuple(ground_pts[:, :2].mean(axis=0)),
+                    (float(ground_along.min()), float(ground_along.max())), len(ground_pts))]
+    flat = horizontal_mask(raised, params) if len(raised) >= params.cluster_min_points else np.zeros(0, bool)
+    if len(raised) >= params.cluster_min_points:
+        planes += horizontal_planes(raised[flat], heading, params)
+    cells = highest_per_cell(raised, params.cell_m)
+    boxes, box_labels = [], np.full(len(cells), -1)
+    if len(cells) >= params.cluster_min_points:
+        # clustering on distance and height: DBSCAN on the cells' 3-D highest points
+        box_labels = np.asarray(_cloud(cells).cluster_dbscan(params.cluster_eps_m, params.cluster_min_points))
+    for k in range(box_labels.max() + 1 if len(box_labels) else 0):
+        box = _cluster_box(cells[box_labels == k], raised[flat], ground_z, heading, params)
+        if box is not None:
+            boxes.append(box)
+    origin = np.asarray(robot_xy)
+    boxes.sort(key=lambda box: float(np.linalg.norm(np.asarray(box.center_xy) - origin)))
+    for k, box in enumerate(boxes):
+        labels[_inside(cropped, box) & (above >= params.min_obstacle_height_m)] = k
+    return Segmentation(cropped, labels, ground_z, tuple(planes), plane_gaps(planes[1:]), tuple(boxes),
+                        cells[box_labels >= 0] if len(cells) else cells)
+
+
+def _cluster_box(cells, raised, ground_z, heading, params):
+    """The Box of one cluster of highest-point cells: its top surface is the RANSAC plane of
+    the raised horizontal-normal points ``raised`` over the cluster's cells (front-face points,
+    with horizontal normals, stay out), projected to x-y for the footprint."""
+    lo, hi = cells[:, :2].min(axis=0) - params.cell_m, cells[:, :2].max(axis=0) + params.cell_m
+    near = raised[np.all((raised[:, :2] >= lo) & (raised[:, :2] <= hi), axis=1)]
+    top_z = cells[:, 2].max()
+    candidates = near[near[:, 2] >= top_z - 3 * params.plane_distance_m]
+    if len(candidates) < 3:
+        return None
+    model, inliers = _cloud(candidates).segment_plane(params.top_distance_m, 3, 200)
+    if abs(model[2]) < math.cos(math.radians(params.horizontal_deg)) or len(inliers) < 3:
+        return None  # no horizontal top surface
+    top = candidates[inliers]
+    return oriented_box(top, top, ground_z, heading, params.voxel_m)
+
+
+def _inside(points, box):
+    """True for points whose x-y projection lies inside the box footprint."""
+    c, s = math.cos(math.radians(box.yaw_deg)), math.sin(math.radians(box.yaw_deg))
+    rel = points[:, :2] - np.asarray(box.center_xy)
+    return (np.abs(rel @ [c, s]) <= box.depth_m / 2) & (np.abs(rel @ [-s, c]) <= box.width_m / 2)
