@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from legbot.analysis import metrics
+from legbot.analysis import box_estimation, metrics
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -61,6 +61,7 @@ class Analysis:
     trajectory: Trajectory
     warnings: list
     overrides: dict = dataclasses.field(default_factory=dict)
+    boxes: dict | None = None  # centauro runs: legbot.analysis.box_estimation (estimation, plans)
 
     def to_json(self):
         """A JSON-ready dict with the keys of `legbot analyze --json`."""
@@ -86,6 +87,7 @@ class Analysis:
             "goal": self.goal,
             "warnings": self.warnings,
             "overrides": self.overrides,
+            **(self.boxes or {}),
         }
 
 
@@ -169,7 +171,7 @@ def analyze(log_path):
         start={"x_m": float(start_xy[0]), "y_m": float(start_xy[1]),
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
-        overrides=json.loads(info.get("sweep_overrides", "{}")))
+        overrides=json.loads(info.get("sweep_overrides", "{}")), boxes=box_estimation.estimation(log_path, obstacles))
 
 
 def _number(value, fmt, unit=""):

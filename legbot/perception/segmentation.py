@@ -15,32 +15,7 @@ import cv2
 import numpy as np
 import open3d as o3d
 
-from legbot.config import field
-
-
-@dataclasses.dataclass(frozen=True)
-class SegmentationParams:
-    """Parameters of the segmentation pipeline (SI units)."""
-
-    crop_ahead_m: tuple[float, float] = field((0.3, 3.5), doc="pass-through crop: x range ahead of the "
-                                              "robot in its heading frame", unit="m")
-    crop_side_m: float = field(1.5, doc="pass-through crop: half width across the heading", unit="m", gt=0)
-    crop_z_m: tuple[float, float] = field((-0.3, 1.0), doc="pass-through crop: world z range", unit="m")
-    voxel_m: float = field(0.03, doc="voxel-grid cell (the paper's ~3 cm resolution)", unit="m", gt=0)
-    outlier_neighbours: int = field(10, doc="statistical outlier removal: neighbours", min=1)
-    outlier_std_ratio: float = field(2.0, doc="statistical outlier removal: std ratio", gt=0)
-    normal_radius_m: float = field(0.10, doc="neighbourhood radius for normals", unit="m", gt=0)
-    horizontal_deg: float = field(45.0, doc="a normal within this of vertical marks a horizontal surface",
-                                  unit="deg", gt=0, max=90)
-    plane_distance_m: float = field(0.04, doc="RANSAC plane inlier distance (ground, horizontal regions)",
-                                    unit="m", gt=0)
-    top_distance_m: float = field(0.02, doc="RANSAC inlier distance of an obstacle's top surface (tighter, "
-                                  "so that front-face points near the edge stay out of its mean z)", unit="m", gt=0)
-    cluster_eps_m: float = field(0.08, doc="Euclidean clustering distance (DBSCAN eps)", unit="m", gt=0)
-    cluster_min_points: int = field(8, doc="smallest cluster kept", min=1)
-    cell_m: float = field(0.03, doc="x-y cell of the highest-point map", unit="m", gt=0)
-    min_obstacle_height_m: float = field(0.03, doc="points lower than this above the ground are ground",
-                                         unit="m", min=0)
+from legbot.perception.segmentation_params import SegmentationParams
 
 
 @dataclasses.dataclass(frozen=True)
@@ -94,6 +69,9 @@ class Segmentation:
     gaps_m: tuple
     boxes: tuple
     obstacle_cells: np.ndarray
+
+
+EDGE_QUANTILE = 0.1  # box extents from the 10th-90th percentile of the top points (see oriented_box)
 
 
 def _cloud(points):
@@ -168,20 +146,20 @@ def highest_per_cell(points, cell_m):
     return ordered[first]
 
 
-def oriented_box(top_points, footprint_points, ground_z, heading, cell_m):
+def oriented_box(top_points, footprint_points, ground_z, heading):
     """The Box of one obstacle: orientation from the minimum-area rectangle of the x-y
-    projection of ``footprint_points`` (OpenCV), extents along its axes from the 0.5th to the
-    99.5th percentile (robust to noisy strays) grown by half a ``cell_m``: the top surface's
-    outermost voxels straddle the edge and their normals tilt, so the points kept end about
-    a quarter cell inside each edge; height from the mean z of ``top_points`` above ``ground_z``;
-    depth is the side closer to ``heading``."""
+    projection of ``footprint_points`` (OpenCV); extent along each rectangle axis from the
+    10th and 90th percentiles of the points, scaled by 1 / 0.8 as for points spread evenly over
+    the top (the extreme points of a LiDAR with centimetres of range noise overshoot the edges
+    by about two noise deviations; inner percentiles barely move); height from the mean z of
+    ``top_points`` above ``ground_z``; depth is the side closer to ``heading``."""
     xy = footprint_points[:, :2]
     _, _, angle = cv2.minAreaRect(xy.astype(np.float32))
     sides = []
     for axis_angle in (math.radians(angle), math.radians(angle) + math.pi / 2):
         along = xy @ [math.cos(axis_angle), math.sin(axis_angle)]
-        low, high = np.percentile(along, [0.5, 99.5])
-        sides.append((float(high - low) + cell_m / 2, axis_angle, (low + high) / 2))
+        low, high = np.percentile(along, [EDGE_QUANTILE * 100, 100 - EDGE_QUANTILE * 100])
+        sides.append((float(high - low) / (1 - 2 * EDGE_QUANTILE), axis_angle, (low + high) / 2))
     # the depth axis: the rectangle axis closest to the robot's heading, signed along it
     i = int(np.argmax([abs(math.cos(a - heading)) for _, a, _ in sides]))
     (depth, depth_axis, mid_d), (width, width_axis, mid_w) = sides[i], sides[1 - i]
@@ -252,7 +230,7 @@ def _cluster_box(cells, raised, ground_z, heading, params):
     if abs(model[2]) < math.cos(math.radians(params.horizontal_deg)) or len(inliers) < 3:
         return None  # no horizontal top surface
     top = candidates[inliers]
-    return oriented_box(top, top, ground_z, heading, params.voxel_m)
+    return oriented_box(top, top, ground_z, heading)
 
 
 def _inside(points, box):

@@ -1,0 +1,212 @@
+"""Quasi-static motion of a wheeled-legged robot: driving on steered wheels, rolling one wheel
+in the body frame (Reshape), and lifting one leg along a swing path (the centauro paper's
+primitives, sec. 2.2).
+
+The ``Stance`` holds each wheel's contact point in the body frame, its heading and speed, and
+which wheels are on the ground; ``joint_targets`` and ``wheel_velocities`` turn it into the
+commands of one control step (leg IK with the steering axis vertical). Motions are generators:
+each ``next()`` advances one control step, reading the body pose the controller last received.
+A wheel on the ground only moves in the body frame by rolling (its wheel turns at the foot's
+speed along its heading); a lifted wheel does not turn. The support margin is the distance
+(m) of the estimated centre of mass inside the support polygon of the grounded wheels.
+"""
+
+import math
+
+import numpy as np
+
+from legbot.legs.common import Urdf
+
+STEER_TOLERANCE = 0.05  # rad: a wheel rolls only once its steering is this close to the heading
+
+
+class PlanError(RuntimeError):
+    """A motion the robot cannot execute (unreachable foothold, centre of mass outside support)."""
+
+
+def support_margin(points_xy, com_xy):
+    """Signed distance (m) from ``com_xy`` to the border of the convex polygon of ``points_xy``;
+    positive inside. Fewer than three points: minus the distance to the nearest point/segment."""
+    pts = np.asarray(points_xy, float)
+    com = np.asarray(com_xy, float)
+    if len(pts) < 3:
+        return -float(min(np.linalg.norm(pts - com, axis=1))) if len(pts) else -math.inf
+    centre = pts.mean(axis=0)
+    order = np.argsort(np.arctan2(pts[:, 1] - centre[1], pts[:, 0] - centre[0]))
+    pts = pts[order]
+    margin = math.inf
+    for a, b in zip(pts, np.roll(pts, -1, axis=0)):
+        edge = b - a
+        cross = edge[0] * (com[1] - a[1]) - edge[1] * (com[0] - a[0])  # > 0: left of a -> b (inside)
+        margin = min(margin, cross / float(np.linalg.norm(edge)))
+    return float(margin)
+
+
+class Stance:
+    """Wheel contact points (m, body frame), headings (rad, body frame), speeds (m/s) and the
+    grounded set of a wheeled-legged robot card; the centre-of-mass model lumps each leg's mass
+    halfway between its hip and its wheel and the rest at the base origin."""
+
+    def __init__(self, card):
+        self.card = card
+        self.legs = {leg.name: leg for leg in card.legs}
+        self.feet = {name: np.array(leg.neutral_foot_xyz, float) for name, leg in self.legs.items()}
+        self.headings = {name: 0.0 for name in self.legs}
+        self.speeds = {name: 0.0 for name in self.legs}
+        self.grounded = set(self.legs)
+        urdf = Urdf(card.urdf_path)
+        self.leg_mass = {name: sum(float(urdf.links[link].find("inertial/mass").get("value"))
+                                   for link in leg.link_roles if link in urdf.links)
+                         for name, leg in self.legs.items()}
+        self.total_mass = card.mass_kg
+
+    def com_xy(self):
+        """Estimated centre of mass (m, body frame x-y)."""
+        moment = np.zeros(2)
+        for name, leg in self.legs.items():
+            moment += self.leg_mass[name] * (np.asarray(leg.hip_xyz[:2]) + self.feet[name][:2]) / 2
+        return moment / self.total_mass
+
+    def margin(self, grounded=None):
+        """Support margin (m) of the centre of mass over the wheels in ``grounded`` (default: on the ground)."""
+        names = self.grounded if grounded is None else grounded
+        return support_margin([self.feet[n][:2] for n in sorted(names)], self.com_xy())
+
+    def joint_targets(self):
+        """Joint name -> angle (rad) for every leg joint; raises PlanError for an unreachable foot."""
+        targets = {}
+        for name, leg in self.legs.items():
+            try:
+                q = leg.ik(self.feet[name], heading=self.headings[name])
+            except ValueError as exc:
+                raise PlanError(str(exc)) from None
+            targets.update(zip(leg.joints, q))
+        return targets
+
+    def wheel_velocities(self):
+        """Wheel joint name -> speed (rad/s); lifted wheels stand still."""
+        return {leg.wheel_joint: (self.speeds[name] / leg.wheel_radius_m if name in self.grounded else 0.0)
+                for name, leg in self.legs.items()}
+
+    def steer(self, name, heading):
+        """Point wheel ``name`` along ``heading`` or its reverse, whichever the steering reaches
+        nearer its current angle; returns +1 or -1 (the rolling direction along ``heading``)."""
+        current = self.headings[name]
+        flipped = math.remainder(heading + math.pi, math.tau)
+        if abs(math.remainder(flipped - current, math.tau)) < abs(math.remainder(heading - current, math.tau)):
+            self.headings[name] = flipped
+            return -1.0
+        self.headings[name] = math.remainder(heading, math.tau)
+        return 1.0
+
+
+def twist_to_wheels(stance, vx, vy, wz):
+    """Set headings and speeds of the grounded wheels for a body twist (m/s, m/s, rad/s; body frame)."""
+    for name in stance.grounded:
+        x, y = stance.feet[name][:2]
+        u, v = vx - wz * y, vy + wz * x
+        speed = math.hypot(u, v)
+        if speed < 1e-4:
+            stance.speeds[name] = 0.0
+            continue
+        stance.speeds[name] = stance.steer(name, math.atan2(v, u)) * speed
+
+
+def _stop(stance):
+    for name in stance.legs:
+        stance.speeds[name] = 0.0
+
+
+def _smooth(s):
+    return s * s * (3 - 2 * s)
+
+
+def drive_to(stance, pose, target_xy, target_yaw, dt, speed=0.25, turn_rate=0.4, tolerance_m=0.01):
+    """Drive on the grounded wheels until the body is within ``tolerance_m`` of ``target_xy``
+    (m, world) facing ``target_yaw`` (rad): a proportional twist, limited in speed (m/s) and
+    turn rate (rad/s), steering the wheels before they roll. ``pose()`` -> (x, y, yaw)."""
+    settle = 0
+    while True:
+        x, y, yaw = pose()
+        ex, ey = target_xy[0] - x, target_xy[1] - y
+        eyaw = math.remainder(target_yaw - yaw, math.tau)
+        if math.hypot(ex, ey) < tolerance_m and abs(eyaw) < 0.02:
+            settle += 1
+            _stop(stance)
+            if settle * dt > 0.3:
+                return
+            yield
+            continue
+        settle = 0
+        c, s = math.cos(yaw), math.sin(yaw)
+        bx, by = c * ex + s * ey, -s * ex + c * ey
+        gain = 1.5
+        vx, vy = gain * bx, gain * by
+        norm = math.hypot(vx, vy)
+        if norm > speed:
+            vx, vy = vx * speed / norm, vy * speed / norm
+        wz = max(-turn_rate, min(turn_rate, 2.0 * eyaw))
+        before = dict(stance.headings)
+        twist_to_wheels(stance, vx, vy, wz)
+        if any(abs(math.remainder(stance.headings[n] - before[n], math.tau)) > STEER_TOLERANCE * 4 for n in stance.grounded):
+            _stop(stance)  # a large steering change: turn the wheels first, standing
+            for _ in range(int(0.4 / dt)):
+                yield
+            continue
+        yield
+
+
+def roll_foot(stance, name, target_xy, dt, speed=0.08):
+    """Roll grounded wheel ``name`` to ``target_xy`` (m, body frame) with the body standing still
+    (the others brake): steer along the motion, then move the foot target at ``speed`` (m/s)
+    with the wheel turning to match."""
+    start = stance.feet[name][:2].copy()
+    delta = np.asarray(target_xy, float) - start
+    length = float(np.linalg.norm(delta))
+    if length < 1e-4:
+        return
+    _stop(stance)
+    sign = stance.steer(name, math.atan2(delta[1], delta[0]))
+    for _ in range(int(0.4 / dt)):  # the ankle yaw turns the wheel
+        yield
+    steps = max(1, int(math.ceil(length / (speed * dt))))
+    for k in range(1, steps + 1):
+        stance.feet[name][:2] = start + delta * k / steps
+        stance.speeds[name] = sign * speed
+        yield
+    stance.speeds[name] = 0.0
+    for _ in range(int(0.3 / dt)):
+        yield
+
+
+def swing_foot(stance, name, target_xyz, apex_z, dt, min_margin_m, lift_dx=0.0, lower_dx=0.0, lift_s=1.2,
+               move_s=1.8, lower_s=1.2):
+    """Lift wheel ``name`` to ``apex_z`` (m, body frame) shifting ``lift_dx`` along x, carry it
+    to ``lower_dx`` beyond ``target_xyz`` and lower it there (quasi-static: the other wheels
+    brake). Raises PlanError
+    when the centre of mass would leave the other wheels' support polygon by less than
+    ``min_margin_m`` or a waypoint is out of reach."""
+    others = stance.grounded - {name}
+    start = stance.feet[name].copy()
+    target = np.asarray(target_xyz, float)
+    up = np.array([start[0] + lift_dx, start[1], apex_z])
+    over = np.array([target[0] + lower_dx, target[1], apex_z])
+    for point in (start, up, over, target):
+        try:
+            stance.legs[name].ik(point, heading=stance.headings[name])
+        except ValueError as exc:
+            raise PlanError(f"step of leg {name}: {exc}") from None
+    _stop(stance)
+    stance.grounded = others
+    if stance.margin() < min_margin_m:
+        stance.grounded = others | {name}
+        raise PlanError(f"step of leg {name}: centre of mass {stance.margin():.3f} m inside the support "
+                        f"polygon of {', '.join(sorted(others))}, below the {min_margin_m} m margin")
+    for a, b, duration in ((start, up, lift_s), (up, over, move_s), (over, target, lower_s)):
+        steps = max(1, int(round(duration / dt)))
+        for k in range(1, steps + 1):
+            stance.feet[name] = a + (b - a) * _smooth(k / steps)
+            yield
+    stance.grounded = others | {name}
+    for _ in range(int(0.4 / dt)):
+        yield

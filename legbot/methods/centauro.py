@@ -1,0 +1,270 @@
+"""The ``centauro`` controller: LiDAR segmentation and primitive planning on a wheeled-legged
+robot (the centauro paper, sec. 2).
+
+The mission: stand and scan (the paper's scanning phase), segment the merged cloud (Open3D,
+legbot.perception.segmentation), take the nearest obstacle on the way to the goal, plan its
+crossing with the finite-state planner (legbot.methods.centauro_plan), execute the primitives
+quasi-statically (legbot.locomotion.wheeled_motion), reset the map and scan again; with no
+obstacle ahead, drive to the goal (stopping to plan when an obstacle comes within
+``plan_distance_m``). Every plan is a decision {"kind": "plan", "primitives", "obstacle",
+"planning_ms"}; the estimate it used is logged on /sensors/centauro_obstacles as
+{"obstacles": [...]}, the segmented cloud (world frame) on /sensors/centauro_segmented/points.
+The support margin of the centre of mass is in the state of every control step.
+"""
+
+import dataclasses
+import math
+import time
+
+import numpy as np
+
+from legbot.config import field
+from legbot.errors import UserError
+from legbot.locomotion import wheeled_motion as motion
+from legbot.methods.base import CONTROLLERS, Command, Controller
+from legbot.methods.centauro_plan import Geometry, PlannerParams, check_disabled, plan_crossing
+from legbot.perception.cloud_map import CloudMap
+from legbot.perception.segmentation_params import SegmentationParams
+from legbot.planning.occupancy import astar, build_grid, thin_path
+from legbot.readings import Reading
+
+
+@dataclasses.dataclass(frozen=True)
+class CentauroParams:
+    """Parameters of the centauro controller."""
+
+    lidar: str = field("lidar", doc="name of the LiDAR sensor")
+    pose: str = field("pose", doc="name of the body_pose sensor (stands in for the paper's SLAM)")
+    disabled_primitives: tuple[str, ...] = field((), doc="primitives the planner may not use, e.g. [StepOver]")
+    scan_s: float = field(1.0, doc="standing scan before each plan", unit="s", gt=0)
+    map_scans: int = field(20, doc="scans kept in the merged map", min=1)
+    plan_distance_m: float = field(1.3, doc="stop and plan when an obstacle's nearest point is this close "
+                                   "ahead of the body", unit="m", gt=0)
+    watch_every_scans: int = field(3, doc="while driving, segment every n-th new scan to watch for obstacles", min=1)
+    corridor_half_width_m: float = field(0.7, doc="obstacles within this of the line to the goal are on "
+                                         "the way", unit="m", gt=0)
+    drive_speed_mps: float = field(0.25, doc="driving speed", unit="m/s", gt=0)
+    roll_speed_mps: float = field(0.12, doc="speed of a wheel rolling under a standing body (Reshape)",
+                                  unit="m/s", gt=0)
+    grid_cell_m: float = field(0.08, doc="occupancy grid cell", unit="m", gt=0)
+    inflation_margin_m: float = field(0.12, doc="occupancy inflation beyond the wheel footprint", unit="m", min=0)
+    planner: PlannerParams = field(doc="thresholds of the primitive planner", factory=PlannerParams)
+    segmentation: SegmentationParams = field(doc="the Open3D segmentation pipeline", factory=SegmentationParams)
+
+
+@CONTROLLERS.register("centauro")
+class Centauro(Controller):
+    """Perception-driven primitive planning: Drive, StepOver, StepOn, StepDown, Reshape, DriveAround."""
+
+    Params = CentauroParams
+    required_sensors = ("lidar", "body_pose")
+
+    def __init__(self, params, robot, context):
+        super().__init__(params, robot, context)
+        if len(robot.wheel_joints) != 4:
+            raise UserError(f"controller centauro: robot {robot.name!r} needs four wheeled legs (kind: wheeled)")
+        from legbot.perception import segmentation  # Open3D loads only for this controller
+        self.segment = segmentation.segment
+        self.disabled = check_disabled(params.disabled_primitives, "controller.params.disabled_primitives")
+        self.stance = motion.Stance(robot)
+        self.geometry = Geometry(robot)
+        self.map = CloudMap(params.map_scans)
+        self.dt = context.control_dt
+        self.heading = math.atan2(context.goal_xy[1] - context.start_xy[1], context.goal_xy[0] - context.start_xy[0])
+        self.pose_xyyaw = (*context.start_xy, context.start_yaw)
+        self.new_scan = False
+        self.scans_seen = 0
+        self.mission = None
+        self.finished = False
+        self.phase = "scan"
+        self.outbox, self.perception = [], []
+        self.segmentation = None
+        self.detour = None
+
+    def step(self, t, readings):
+        """Advance the mission by one control step."""
+        pose = readings.get(self.params.pose)
+        if pose is None or pose.kind != "body_pose":
+            raise UserError(f"controller.params.pose: no body_pose sensor named {self.params.pose!r}")
+        self.pose_xyyaw = (pose.values["position"][0], pose.values["position"][1], pose.values["yaw"])
+        lidar = readings.get(self.params.lidar)
+        if lidar is None or lidar.kind != "lidar":
+            raise UserError(f"controller.params.lidar: no lidar sensor named {self.params.lidar!r}")
+        if self.map.add(lidar):
+            self.scans_seen += 1
+            self.new_scan = self.new_scan or self.scans_seen % self.params.watch_every_scans == 0
+        self.t = t
+        if self.mission is None:
+            self.mission = self._mission()
+        if not self.finished:
+            try:
+                next(self.mission)
+            except StopIteration:
+                self.finished = True
+            except motion.PlanError as exc:
+                raise UserError(f"controller centauro: the plan cannot be executed: {exc}") from None
+        try:
+            joints = self.stance.joint_targets()
+        except motion.PlanError as exc:
+            raise UserError(f"controller centauro: the plan cannot be executed: {exc}") from None
+        decisions, perception = self.outbox, self.perception
+        self.outbox, self.perception = [], []
+        state = {"phase": self.phase, "support_margin_m": round(self.stance.margin(), 4),
+                 "grounded": sorted(self.stance.grounded),
+                 "feet_body": {n: [round(float(v), 4) for v in f] for n, f in self.stance.feet.items()}}
+        return Command(joint_positions=joints, decisions=decisions, state=state, finished=self.finished,
+                       perception=perception, wheel_velocities=self.stance.wheel_velocities())
+
+    # --- the mission -------------------------------------------------------------------
+
+    def _pose(self):
+        return self.pose_xyyaw
+
+    def _mission(self):
+        """Scan, plan and cross obstacle after obstacle, then drive to the goal."""
+        goal = self.context.goal_xy
+        while True:
+            yield from self._scan()
+            box = self._obstacle_ahead()
+            if box is None or self._distance_ahead(box) > self.params.plan_distance_m:
+                self.phase = "drive"
+                arrived = yield from self._drive_watching(goal)
+                if arrived:
+                    return
+                continue
+            yield from self._cross(box)
+            self.map.clear()
+
+    def _scan(self):
+        self.phase = "scan"
+        for name in self.stance.legs:
+            self.stance.speeds[name] = 0.0
+        for _ in range(int(round(self.params.scan_s / self.dt))):
+            yield
+
+    def _segment(self):
+        x, y, yaw = self.pose_xyyaw
+        self.segmentation = self.segment(self.map.points(), (x, y), yaw, self.params.segmentation)
+        self.new_scan = False
+        return self.segmentation
+
+    def _obstacle_ahead(self):
+        """The nearest segmented box on the way to the goal (within the corridor, before the goal)."""
+        x, y, _ = self.pose_xyyaw
+        goal = np.asarray(self.context.goal_xy)
+        here = np.array([x, y])
+        to_goal = goal - here
+        length = float(np.linalg.norm(to_goal))
+        if length < 1e-6:
+            return None
+        direction = to_goal / length
+        for box in self._segment().boxes:
+            if box.height_m < self.params.planner.drive_max_height_m:
+                continue  # drivable: the Drive primitive goes on over it
+            corners = box.corners()
+            along = (corners - here) @ direction
+            across = (corners - here) @ [-direction[1], direction[0]]
+            if along.max() > 0 and along.min() < length and across.min() < self.params.corridor_half_width_m \
+                    and across.max() > -self.params.corridor_half_width_m:
+                return box
+        return None
+
+    def _distance_ahead(self, box):
+        x, y, yaw = self.pose_xyyaw
+        along = (box.corners() - [x, y]) @ [math.cos(yaw), math.sin(yaw)]
+        return float(along.min())
+
+    def _drive_watching(self, goal):
+        """Drive to the goal; returns True on arrival, False when an obstacle comes within
+        plan_distance_m (the body stops first)."""
+        drive = motion.drive_to(self.stance, self._pose, goal, self.heading, self.dt, self.params.drive_speed_mps,
+                                tolerance_m=min(0.05, self.context.goal_tolerance_m / 2))
+        for _ in drive:
+            if self.new_scan:
+                box = self._obstacle_ahead()
+                if box is not None and self._distance_ahead(box) <= self.params.plan_distance_m:
+                    return False
+            yield
+        return True
+
+    def _cross(self, box):
+        """Plan the crossing of ``box``, log it, and execute its actions."""
+        started = time.perf_counter()
+        self.detour = None
+        plan = plan_crossing(box, self.geometry, self.params.planner, self.disabled, self._around_possible)
+        planning_ms = (time.perf_counter() - started) * 1e3
+        self.outbox.append({"kind": "plan", "primitives": plan.primitives, "obstacle": box.to_values(),
+                            "planning_ms": planning_ms})
+        self.outbox.append({"kind": "plan_reason", "reason": plan.reason})
+        self.perception.append(Reading("centauro_obstacles", "obstacle_estimate", self.t,
+                                       {"obstacles": [box.to_values()]}))
+        seg = self.segmentation
+        self.perception.append(Reading("centauro_segmented", "segmented_cloud", self.t,
+                                       {"ground_z": seg.ground_z, "n_points": int(len(seg.points)),
+                                        "labels": np.bincount(seg.labels + 2).tolist(), "gaps_m": list(seg.gaps_m),
+                                        "planes_z": [p.z for p in seg.planes]},
+                                       points=seg.points.astype(np.float32)))
+        self.phase = "cross"
+        for action in plan.actions:
+            if action.primitive:
+                self.outbox.append({"kind": "primitive", "primitive": action.primitive, "leg": action.leg or None})
+            yield from self._execute(action, box)
+        if plan.primitives == ["Drive"]:
+            yield from self._drive_over(box)
+
+    def _frame(self, box):
+        yaw = math.radians(box.yaw_deg)
+        return np.asarray(box.center_xy), np.array([math.cos(yaw), math.sin(yaw)]), yaw
+
+    def _execute(self, action, box):
+        """Run one planned action."""
+        stance, dt = self.stance, self.dt
+        if action.kind == "stance":
+            for name, xy in action.feet.items():
+                yield from motion.roll_foot(stance, name, xy, dt, self.params.roll_speed_mps)
+        elif action.kind == "reshape":
+            yield from motion.roll_foot(stance, action.leg, (stance.feet[action.leg][0], action.y), dt,
+                                        self.params.roll_speed_mps)
+        elif action.kind == "drive":
+            centre, axis, yaw = self._frame(box)
+            body_u = action.u - float(np.mean([stance.feet[n][0] for n in action.legs]))
+            across = np.array([-axis[1], axis[0]])
+            target = centre + body_u * axis + 0.0 * across
+            yield from motion.drive_to(stance, self._pose, tuple(target), yaw, dt, self.params.drive_speed_mps * 0.6)
+        elif action.kind == "step":
+            yield from motion.swing_foot(stance, action.leg, action.target, action.apex_z, dt,
+                                         self.params.planner.min_support_margin_m, action.lift_dx, action.lower_dx)
+        elif action.kind == "around":
+            for waypoint in self.detour[1:-1]:
+                yield from motion.drive_to(stance, self._pose, waypoint, self.heading, dt,
+                                           self.params.drive_speed_mps, tolerance_m=0.08)
+            yield from motion.drive_to(stance, self._pose, self.detour[-1], self.heading, dt,
+                                       self.params.drive_speed_mps, tolerance_m=0.03)
+
+    def _drive_over(self, box):
+        """Drive straight on past a drivable obstacle."""
+        x, y, _ = self.pose_xyyaw
+        beyond = self._distance_ahead(box) + box.depth_m + 0.8
+        target = (x + beyond * math.cos(self.heading), y + beyond * math.sin(self.heading))
+        yield from motion.drive_to(self.stance, self._pose, target, self.heading, self.dt, self.params.drive_speed_mps,
+                                   tolerance_m=0.05)
+
+    def _around_possible(self):
+        """Whether A* finds a detour past the obstacles on the inflated grid; caches the path."""
+        seg = self.segmentation
+        x, y, _ = self.pose_xyyaw
+        goal = np.asarray(self.context.goal_xy, float)
+        here = np.array([x, y])
+        cells = seg.obstacle_cells[:, :2] if len(seg.obstacle_cells) else np.zeros((0, 2))
+        radius = self.geometry.radius
+        half_x = max(abs(f[0]) for f in self.geometry.home.values()) + radius + self.params.inflation_margin_m
+        half_y = max(abs(f[1]) for f in self.geometry.home.values()) + 0.055 + self.params.inflation_margin_m
+        lo = np.minimum(here, goal) - 2.0
+        hi = np.maximum(here, goal) + 2.0
+        grid = build_grid(cells, lo, hi, self.params.grid_cell_m, (half_x, half_y))
+        self.grid = grid
+        path = astar(grid, here, goal)
+        if path is None:
+            return False
+        self.detour = thin_path(path, 0.25)
+        return True

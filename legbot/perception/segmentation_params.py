@@ -1,0 +1,32 @@
+"""Parameters of the Open3D terrain segmentation (legbot.perception.segmentation), apart so
+that scenario schemas load without importing Open3D."""
+
+import dataclasses
+
+from legbot.config import field
+
+
+@dataclasses.dataclass(frozen=True)
+class SegmentationParams:
+    """Parameters of the segmentation pipeline (SI units)."""
+
+    crop_ahead_m: tuple[float, float] = field((0.3, 3.5), doc="pass-through crop: x range ahead of the "
+                                              "robot in its heading frame", unit="m")
+    crop_side_m: float = field(1.5, doc="pass-through crop: half width across the heading", unit="m", gt=0)
+    crop_z_m: tuple[float, float] = field((-0.3, 1.0), doc="pass-through crop: world z range", unit="m")
+    voxel_m: float = field(0.03, doc="voxel-grid cell (the paper's ~3 cm resolution)", unit="m", gt=0)
+    outlier_neighbours: int = field(10, doc="statistical outlier removal: neighbours", min=1)
+    outlier_std_ratio: float = field(2.0, doc="statistical outlier removal: std ratio", gt=0)
+    normal_radius_m: float = field(0.08, doc="neighbourhood radius for normals", unit="m", gt=0)
+    horizontal_deg: float = field(45.0, doc="a normal within this of vertical marks a horizontal surface",
+                                  unit="deg", gt=0, max=90)
+    plane_distance_m: float = field(0.04, doc="RANSAC plane inlier distance (ground, horizontal regions)",
+                                    unit="m", gt=0)
+    top_distance_m: float = field(0.02, doc="RANSAC inlier distance of an obstacle's top surface (tighter, "
+                                  "so that front-face points near the edge stay out of its mean z)", unit="m", gt=0)
+    cluster_eps_m: float = field(0.08, doc="Euclidean clustering distance (DBSCAN eps)", unit="m", gt=0)
+    cluster_min_points: int = field(12, doc="smallest cluster kept", min=1)
+    cell_m: float = field(0.03, doc="x-y cell of the highest-point map", unit="m", gt=0)
+    min_obstacle_height_m: float = field(0.06, doc="points lower than this above the ground are ground (above "
+                                         "the ~5 cm drivable height and the 99.9th percentile of a 3 cm-noise "
+                                         "LiDAR's ground points after filtering)", unit="m", min=0)

@@ -1,0 +1,1 @@
+"""Path and grid planning shared by methods."""
