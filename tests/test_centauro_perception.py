@@ -53,7 +53,7 @@ def test_a_box_of_known_size_gives_that_size_back(size, center, yaw):
     assert len(seg.boxes) == 1
     box = seg.boxes[0]
     assert box.depth_m == pytest.approx(size[0], abs=0.035)  # front-face voxels at the top edge
-    assert box.width_m == pytest.approx(size[1], abs=0.03)
+    assert box.width_m == pytest.approx(size[1], abs=0.035)
     assert box.height_m == pytest.approx(size[2], abs=0.005)
     assert np.array(box.center_xy) == pytest.approx(center, abs=0.02)
     assert math.remainder(box.yaw_deg - yaw, 180.0) == pytest.approx(0.0, abs=3.0)

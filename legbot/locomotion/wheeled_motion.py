@@ -54,6 +54,7 @@ class Stance:
         self.headings = {name: 0.0 for name in self.legs}
         self.speeds = {name: 0.0 for name in self.legs}
         self.grounded = set(self.legs)
+        self.height = card.standing_height_m  # pelvis above the ground the wheels stand on (m)
         urdf = Urdf(card.urdf_path)
         self.leg_mass = {name: sum(float(urdf.links[link].find("inertial/mass").get("value"))
                                    for link in leg.link_roles if link in urdf.links)
@@ -73,13 +74,19 @@ class Stance:
         return support_margin([self.feet[n][:2] for n in sorted(names)], self.com_xy())
 
     def joint_targets(self):
-        """Joint name -> angle (rad) for every leg joint; raises PlanError for an unreachable foot."""
+        """Joint name -> angle (rad) for every leg joint; raises PlanError for an unreachable foot.
+        A wheel whose steering would pass its limit turns round (heading + pi, speed reversed)."""
         targets = {}
         for name, leg in self.legs.items():
             try:
                 q = leg.ik(self.feet[name], heading=self.headings[name])
-            except ValueError as exc:
-                raise PlanError(str(exc)) from None
+            except ValueError:
+                try:
+                    q = leg.ik(self.feet[name], heading=self.headings[name] + math.pi)
+                except ValueError as exc:
+                    raise PlanError(str(exc)) from None
+                self.headings[name] = math.remainder(self.headings[name] + math.pi, math.tau)
+                self.speeds[name] = -self.speeds[name]
             targets.update(zip(leg.joints, q))
         return targets
 
@@ -156,6 +163,22 @@ def drive_to(stance, pose, target_xy, target_yaw, dt, speed=0.25, turn_rate=0.4,
         yield
 
 
+def body_height(stance, height, dt, duration_s=1.5):
+    """Raise or lower the pelvis to ``height`` (m) above the ground by moving every wheel's
+    contact point in the body frame, the wheels braked."""
+    start = {name: stance.feet[name].copy() for name in stance.legs}
+    change = height - stance.height
+    if abs(change) < 1e-6:
+        return
+    _stop(stance)
+    steps = max(1, int(round(duration_s / dt)))
+    for k in range(1, steps + 1):
+        for name in stance.legs:
+            stance.feet[name][2] = start[name][2] - change * _smooth(k / steps)
+        yield
+    stance.height = height
+
+
 def roll_foot(stance, name, target_xy, dt, speed=0.08):
     """Roll grounded wheel ``name`` to ``target_xy`` (m, body frame) with the body standing still
     (the others brake): steer along the motion, then move the foot target at ``speed`` (m/s)
@@ -166,13 +189,15 @@ def roll_foot(stance, name, target_xy, dt, speed=0.08):
     if length < 1e-4:
         return
     _stop(stance)
-    sign = stance.steer(name, math.atan2(delta[1], delta[0]))
+    direction = math.atan2(delta[1], delta[0])
+    stance.steer(name, direction)
     for _ in range(int(0.4 / dt)):  # the ankle yaw turns the wheel
         yield
     steps = max(1, int(math.ceil(length / (speed * dt))))
     for k in range(1, steps + 1):
         stance.feet[name][:2] = start + delta * k / steps
-        stance.speeds[name] = sign * speed
+        # the steering may have turned round at a limit (Stance.joint_targets): roll accordingly
+        stance.speeds[name] = math.copysign(speed, math.cos(stance.headings[name] - direction))
         yield
     stance.speeds[name] = 0.0
     for _ in range(int(0.3 / dt)):

@@ -222,6 +222,8 @@ class Centauro(Controller):
         if action.kind == "stance":
             for name, xy in action.feet.items():
                 yield from motion.roll_foot(stance, name, xy, dt, self.params.roll_speed_mps)
+        elif action.kind == "height":
+            yield from motion.body_height(stance, action.u, dt)
         elif action.kind == "reshape":
             yield from motion.roll_foot(stance, action.leg, (stance.feet[action.leg][0], action.y), dt,
                                         self.params.roll_speed_mps)

@@ -50,21 +50,24 @@ class PlannerParams:
     side_margin_m: float = field(0.02, doc="StepOn: a wheel's outer face stays this far inside the box's side",
                                  unit="m", min=0)
     wheel_width_m: float = field(0.11, doc="wheel width (ROBOT-FACTS: 0.11 m)", unit="m", gt=0)
-    min_front_x_m: float = field(0.12, doc="front wheels never start a step nearer the pelvis than this (the "
+    min_front_x_m: float = field(0.10, doc="front wheels never start a step nearer the pelvis than this (the "
                                  "support triangle of a front lift shrinks with it)", unit="m", gt=0)
-    reach_margin_m: float = field(0.03, doc="stay this far inside the leg's reach", unit="m", min=0)
+    reach_margin_m: float = field(0.015, doc="stay this far inside the leg's reach", unit="m", min=0)
     around_max_width_m: float = field(0.6, doc="obstacles at most this wide are driven around when a path "
                                       "exists", unit="m", gt=0)
     max_step_height_m: float = field(0.30, doc="tallest obstacle to step on (paper: ~32 cm elevation)",
                                      unit="m", gt=0)
+    body_heights_m: tuple[float, ...] = field((0.719, 0.74, 0.76, 0.78), doc="pelvis heights tried for "
+                                              "stepping, lowest first (a taller stance frees the knee "
+                                              "for high lifts, a lower one reaches farther)", unit="m")
     min_support_margin_m: float = field(0.03, doc="lift a wheel only with the centre of mass this far inside "
                                         "the other wheels' support triangle", unit="m", min=0)
 
 
 @dataclasses.dataclass(frozen=True)
 class Action:
-    """One executable action. ``kind``: "stance" (roll grounded wheels to ``feet``: leg -> (x, y)
-    body frame), "drive" (body to u = ``u`` - the x of ``legs``' mean contact, heading the box
+    """One executable action. ``kind``: "height" (pelvis to ``u`` m above the ground), "stance"
+    (roll grounded wheels to ``feet``: leg -> (x, y) body frame), "drive" (body to u = ``u`` - the x of ``legs``' mean contact, heading the box
     yaw, v = 0), "reshape" (roll ``leg`` to y = ``y``), "step" (lift ``leg`` to apex z
     ``apex_z`` while moving ``lift_dx`` along x, carry it to ``lower_dx`` beyond ``target``
     (x, y, z) body frame and set it down there), "around" (A* detour)."""
@@ -163,7 +166,8 @@ def _drive(plan, pair, u):
     plan.actions.append(Action("drive", "Drive", legs=pair, u=u))
 
 
-def _stance(plan, geometry, front_x, rear_x, y):
+def _stance(plan, geometry, front_x, rear_x, y, height):
+    plan.actions.append(Action("height", None, u=height))
     feet = {}
     for name in geometry.front:
         feet[name] = (front_x, _side(name, geometry) * y)
@@ -172,9 +176,10 @@ def _stance(plan, geometry, front_x, rear_x, y):
     plan.actions.append(Action("stance", None, feet=feet))
 
 
-def step_over(box, geometry, params):
-    """The StepOver plan, or None when one swing per leg cannot clear the box."""
-    d, h, r, g, H = box.depth_m, box.height_m, geometry.radius, params.approach_gap_m, geometry.height
+def step_over(box, geometry, params, H):
+    """The StepOver plan with the pelvis ``H`` (m) above the ground, or None when one swing per
+    leg cannot clear the box."""
+    d, h, r, g = box.depth_m, box.height_m, geometry.radius, params.approach_gap_m
     y = params.step_half_track_m
     length = d + 2 * g + 2 * r  # stepping distance: face to face plus the wheel
     apex = -H + h + params.step_over_clearance_m
@@ -185,24 +190,24 @@ def step_over(box, geometry, params):
         return None
     slack = g - 0.01  # a wheel may advance this much while lifting/lowering without touching a face
     plan = Plan([], [], f"one swing clears {h:.3f} m x {d:.3f} m (stepping distance {length:.3f} m)")
-    _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0], y)
+    _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0], y, H)
     _drive(plan, geometry.front, -d / 2 - g - r)
     if not _pair_steps(plan, geometry.front, "StepOver", front_x, -H, front_x + length, -H, apex, y, geometry, slack):
         return None
-    _stance(plan, geometry, front_x + length, rear_x, y)
+    _stance(plan, geometry, front_x + length, rear_x, y, H)
     _drive(plan, geometry.rear, -d / 2 - g - r)
     if not _pair_steps(plan, geometry.rear, "StepOver", rear_x, -H, rear_x + length, -H, apex, y, geometry, slack):
         return None
     _stance(plan, geometry, geometry.home[geometry.front[0]][0], geometry.home[geometry.rear[0]][0],
-            geometry.home[geometry.front[0]][1])
+            geometry.home[geometry.front[0]][1], geometry.height)
     return plan
 
 
-def step_on(box, geometry, params):
-    """The StepOn ... StepDown plan (front pair, then rear pair; all four on top when the box is
-    longer than the wheelbase allows for), or None when the legs cannot do it."""
-    d, h, r, g, e, H = (box.depth_m, box.height_m, geometry.radius, params.approach_gap_m,
-                        params.edge_margin_m, geometry.height)
+def step_on(box, geometry, params, H):
+    """The StepOn ... StepDown plan with the pelvis ``H`` (m) above the ground (front pair, then
+    rear pair; all four on top when the box is longer than the wheelbase allows for), or None
+    when the legs cannot do it."""
+    d, h, r, g, e = (box.depth_m, box.height_m, geometry.radius, params.approach_gap_m, params.edge_margin_m)
     y = min(params.step_half_track_m, box.width_m / 2 - params.wheel_width_m / 2 - params.side_margin_m)
     if h > params.max_step_height_m or d < 2 * e or y < 0.2:
         return None
@@ -217,7 +222,7 @@ def step_on(box, geometry, params):
     slack, top = g - 0.01, -H + h
     wheelbase = front_x - rear_x
     plan = Plan([], [], f"{h:.3f} m high: step on (clearance {params.step_on_clearance_m} m above the top)")
-    _stance(plan, geometry, front_x, rear_x, y)
+    _stance(plan, geometry, front_x, rear_x, y, H)
     near, far = -d / 2 - g - r, d / 2 - e
     front, rear = geometry.front, geometry.rear
     steps = [lambda: _drive(plan, front, near),
@@ -237,7 +242,8 @@ def step_on(box, geometry, params):
                                   geometry, slack)]
     if any(step() is False for step in steps):
         return None
-    _stance(plan, geometry, geometry.home[front[0]][0], geometry.home[rear[0]][0], geometry.home[front[0]][1])
+    _stance(plan, geometry, geometry.home[front[0]][0], geometry.home[rear[0]][0], geometry.home[front[0]][1],
+            geometry.height)
     return plan
 
 
@@ -255,16 +261,16 @@ def plan_crossing(box, geometry, params, disabled, around_possible):
             return Plan(["DriveAround"], [Action("around", "DriveAround")],
                         f"{box.width_m:.3f} m wide / {box.height_m:.3f} m high: drive around")
         tried.append("DriveAround: no path on the occupancy grid")
-    if "StepOver" not in disabled:
-        plan = step_over(box, geometry, params)
-        if plan is not None and not disabled & set(plan.primitives):
-            return plan
-        tried.append("StepOver: one swing cannot clear it")
-    if "StepOn" not in disabled and "StepDown" not in disabled:
-        plan = step_on(box, geometry, params)
-        if plan is not None and not disabled & set(plan.primitives):
-            return plan
-        tried.append("StepOn/StepDown: the legs cannot step on it")
+    for name, planner, needs in (("StepOver", step_over, {"StepOver", "Reshape"}),
+                                 ("StepOn/StepDown", step_on, {"StepOn", "StepDown", "Reshape"})):
+        if needs & disabled:
+            continue
+        for height in params.body_heights_m:  # the pelvis height is regulated too: the lowest that works
+            plan = planner(box, geometry, params, height)
+            if plan is not None:
+                plan.reason += f"; pelvis {height:.3f} m up"
+                return plan
+        tried.append(f"{name}: no swing of the legs clears it at pelvis heights {list(params.body_heights_m)} m")
     if not prefer_around and "DriveAround" not in disabled and around_possible():
         return Plan(["DriveAround"], [Action("around", "DriveAround")], "no stepping plan: drive around")
     raise UserError(f"controller centauro: no plan crosses the obstacle {box.depth_m:.2f} x {box.width_m:.2f} x "

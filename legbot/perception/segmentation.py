@@ -71,7 +71,7 @@ class Segmentation:
     obstacle_cells: np.ndarray
 
 
-EDGE_QUANTILE = 0.1  # box extents from the 10th-90th percentile of the top points (see oriented_box)
+EDGE_QUANTILE = 0.05  # box extents from the 5th-95th percentile of the top points (see oriented_box)
 
 
 def _cloud(points):
@@ -149,7 +149,7 @@ def highest_per_cell(points, cell_m):
 def oriented_box(top_points, footprint_points, ground_z, heading):
     """The Box of one obstacle: orientation from the minimum-area rectangle of the x-y
     projection of ``footprint_points`` (OpenCV); extent along each rectangle axis from the
-    10th and 90th percentiles of the points, scaled by 1 / 0.8 as for points spread evenly over
+    5th and 95th percentiles of the points, scaled by 1 / 0.9 as for points spread evenly over
     the top (the extreme points of a LiDAR with centimetres of range noise overshoot the edges
     by about two noise deviations; inner percentiles barely move); height from the mean z of
     ``top_points`` above ``ground_z``; depth is the side closer to ``heading``."""
@@ -219,7 +219,8 @@ def segment(points, robot_xy, heading, params):
 def _cluster_box(cells, raised, ground_z, heading, params):
     """The Box of one cluster of highest-point cells: its top surface is the RANSAC plane of
     the raised horizontal-normal points ``raised`` over the cluster's cells (front-face points,
-    with horizontal normals, stay out), projected to x-y for the footprint."""
+    with horizontal normals, stay out); the footprint is the x-y projection of the cluster's
+    highest points at the top surface's height together with the top-surface points."""
     lo, hi = cells[:, :2].min(axis=0) - params.cell_m, cells[:, :2].max(axis=0) + params.cell_m
     near = raised[np.all((raised[:, :2] >= lo) & (raised[:, :2] <= hi), axis=1)]
     top_z = cells[:, 2].max()
@@ -230,7 +231,9 @@ def _cluster_box(cells, raised, ground_z, heading, params):
     if abs(model[2]) < math.cos(math.radians(params.horizontal_deg)) or len(inliers) < 3:
         return None  # no horizontal top surface
     top = candidates[inliers]
-    return oriented_box(top, top, ground_z, heading)
+    top_z = top[:, 2].mean()
+    edges = cells[cells[:, 2] >= top_z - params.top_distance_m]  # highest points on the top, edges included
+    return oriented_box(top, np.concatenate([top, edges]), ground_z, heading)
 
 
 def _inside(points, box):
