@@ -204,22 +204,25 @@ def sweep(sweep_file, jobs, out):
 
 
 @cli.command()
-@click.argument("paper", type=click.Choice(["hexapod", "titan8"]))
+@click.argument("paper", type=click.Choice(["hexapod", "titan8", "centauro"]))
 @click.argument("sweep_dir", type=click.Path(file_okay=False, path_type=pathlib.Path))
 @click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
               help="report directory (default reports/<paper>)")
 def report(paper, sweep_dir, out):
     """Write a paper's reproduction report (Markdown + PNG) from a sweep directory (hexapod) or
-    a directory of run logs (titan8).
+    a directory of run logs (titan8, centauro).
 
     \b
     Example:
       legbot sweep scenarios/hexapod/sweep.yaml --out sweeps/hexapod
       legbot report hexapod sweeps/hexapod --out reports/hexapod
       legbot report titan8 logs/titan8 --out reports/titan8
+      legbot report centauro logs/centauro --out reports/centauro
     """
     if paper == "titan8":
         from legbot.reports.titan8 import write_report
+    elif paper == "centauro":
+        from legbot.reports.centauro import write_report
     else:
         from legbot.reports.hexapod import write_report
 

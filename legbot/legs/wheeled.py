@@ -69,10 +69,11 @@ class WheeledLeg:
         hx, hy, hz = self.hip_xyz
         return np.array([hx + c * x - s * self.lateral_m, hy + s * x + c * self.lateral_m, hz + z])
 
-    def ik(self, foot_xyz, heading=0.0):
+    def ik(self, foot_xyz, heading=0.0, near=None):
         """Joint angles (hip_yaw, hip_pitch, knee, ankle_pitch, ankle_yaw) in rad putting the
         contact point at ``foot_xyz`` (m, base frame) with the steering axis vertical and the
-        wheel rolling along ``heading`` (rad, base frame).
+        wheel rolling along ``heading`` (rad, base frame). With ``near`` (the current angles)
+        the solution closest to it is taken, so a moving foot never jumps between branches.
 
         Raises UnreachableError when the point is out of reach or no solution keeps every
         joint within its limits.
@@ -107,9 +108,11 @@ class WheeledLeg:
                 q_hip = math.remainder(q_hip, math.tau)
                 q_steer = math.remainder(heading - q_yaw, math.tau)
                 candidates.append((q_yaw, q_hip, q_knee, -(q_hip + q_knee), q_steer))
-        for q in candidates:
-            if all(limit.contains(angle) for angle, limit in zip(q, self.limits)):
-                return q
+        valid = [q for q in candidates if all(limit.contains(a) for a, limit in zip(q, self.limits))]
+        if valid:
+            if near is not None:
+                return min(valid, key=lambda q: sum((a - b) ** 2 for a, b in zip(q[:4], near[:4])))
+            return valid[0]
         if not candidates:
             raise UnreachableError(too_far)
         check_limits(self, candidates[0], where)

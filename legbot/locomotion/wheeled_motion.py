@@ -55,6 +55,7 @@ class Stance:
         self.speeds = {name: 0.0 for name in self.legs}
         self.grounded = set(self.legs)
         self.height = card.standing_height_m  # pelvis above the ground the wheels stand on (m)
+        self.last_q = {}  # leg -> the joint angles last commanded (IK continuity)
         urdf = Urdf(card.urdf_path)
         self.leg_mass = {name: sum(float(urdf.links[link].find("inertial/mass").get("value"))
                                    for link in leg.link_roles if link in urdf.links)
@@ -78,15 +79,17 @@ class Stance:
         A wheel whose steering would pass its limit turns round (heading + pi, speed reversed)."""
         targets = {}
         for name, leg in self.legs.items():
+            near = self.last_q.get(name)
             try:
-                q = leg.ik(self.feet[name], heading=self.headings[name])
+                q = leg.ik(self.feet[name], heading=self.headings[name], near=near)
             except ValueError:
                 try:
-                    q = leg.ik(self.feet[name], heading=self.headings[name] + math.pi)
+                    q = leg.ik(self.feet[name], heading=self.headings[name] + math.pi, near=near)
                 except ValueError as exc:
                     raise PlanError(str(exc)) from None
                 self.headings[name] = math.remainder(self.headings[name] + math.pi, math.tau)
                 self.speeds[name] = -self.speeds[name]
+            self.last_q[name] = q
             targets.update(zip(leg.joints, q))
         return targets
 

@@ -1,0 +1,112 @@
+"""The centauro paper's report from a directory of centauro run logs: Table 1 (obstacle size
+errors) from our runs beside the paper's, per scenario the plan sequence, outcome, time and
+planning time, and one PNG per run of the wheel heights against the terrain (like Fig. 14)."""
+
+import math
+import pathlib
+import statistics
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from legbot.analysis.analyze import analyze  # noqa: E402
+from legbot.errors import UserError  # noqa: E402
+from legbot.recording.reader import open_log  # noqa: E402
+
+# Table 1 of the paper (simulation column), m
+PAPER_TABLE1 = {"depth": {"min": 0.007, "max": 0.053, "avg": 0.026, "std": 0.030},
+                "height": {"min": 0.001, "max": 0.010, "avg": 0.005, "std": 0.005}}
+PAPER_PLANNING_MS = 1.0
+WHEEL_LINKS = ("FL_contact", "FR_contact", "HL_contact", "HR_contact")
+
+
+def _stats(values):
+    if not values:
+        return None
+    return {"min": min(values), "max": max(values), "avg": statistics.fmean(values),
+            "std": statistics.pstdev(values) if len(values) > 1 else 0.0}
+
+
+def terrain_height(obstacles, x, y):
+    """Height (m) of the tallest scene box under the point (x, y), 0 on the ground."""
+    top = 0.0
+    for o in obstacles:
+        if o["type"] != "box":
+            continue
+        c, s = math.cos(o["yaw"]), math.sin(o["yaw"])
+        dx, dy = x - o["position"][0], y - o["position"][1]
+        if abs(c * dx + s * dy) <= o["size"][0] / 2 and abs(-s * dx + c * dy) <= o["size"][1] / 2:
+            top = max(top, o["size"][2])
+    return top
+
+
+def wheel_traces(log_path):
+    """Wheel-contact link -> [(t, x, y, z)] from the log's /tf."""
+    traces = {name: [] for name in WHEEL_LINKS}
+    for topic, t, message in open_log(log_path).messages(["/tf"]):
+        for tf in message.transforms:
+            if tf.child_frame_id in traces:
+                traces[tf.child_frame_id].append((t, tf.translation.x, tf.translation.y, tf.translation.z))
+    return traces
+
+
+def plot_wheels(log_path, obstacles, out_png):
+    """PNG of each wheel's contact height and the terrain height under it against time."""
+    traces = wheel_traces(log_path)
+    fig, axes = plt.subplots(len(WHEEL_LINKS), 1, figsize=(8, 8), sharex=True)
+    for ax, name in zip(axes, WHEEL_LINKS):
+        rows = traces[name]
+        if rows:
+            ax.plot([r[0] for r in rows], [r[3] for r in rows], label="wheel contact z")
+            ax.plot([r[0] for r in rows], [terrain_height(obstacles, r[1], r[2]) for r in rows], "--",
+                    label="terrain under it")
+        ax.set_ylabel(f"{name.split('_')[0]} z (m)")
+    axes[0].legend(loc="upper right")
+    axes[-1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=80)
+    plt.close(fig)
+
+
+def write_report(log_dir, out_dir):
+    """Analyse every .mcap of ``log_dir`` and write ``out_dir``/report.md and the PNGs."""
+    log_dir, out_dir = pathlib.Path(log_dir), pathlib.Path(out_dir)
+    paths = sorted(log_dir.glob("*.mcap")) if log_dir.is_dir() else []
+    if not paths:
+        raise UserError(f"{log_dir}: no .mcap logs in this directory; run the centauro scenarios first")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rows, errors = [], {"depth": [], "height": [], "center": []}
+    for path in paths:
+        report = analyze(path)
+        data = report.to_json()
+        for scored in data.get("estimation", []):
+            errors["depth"].append(scored["depth_error_m"])
+            errors["height"].append(scored["height_error_m"])
+            errors["center"].append(scored["center_error_m"])
+        plans = data.get("plans", [])
+        png = out_dir / f"{path.stem}-wheels.png"
+        plot_wheels(path, report.obstacles, png)
+        rows.append((report.scenario, path.name, report.status, report.duration_s,
+                     " | ".join(" ".join(p["primitives"]) for p in plans) or "-",
+                     max((p["planning_ms"] for p in plans), default=float("nan")), png.name))
+    lines = ["# CENTAURO reproduction (primitive planning from LiDAR)", "",
+             f"{len(paths)} runs from `{log_dir}`.", "", "## Table 1: obstacle size errors (m)", "",
+             "| quantity | ours min | max | avg | std | paper (sim) min | max | avg | std |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for name in ("depth", "height", "center"):
+        ours = _stats(errors[name])
+        paper = PAPER_TABLE1.get(name)
+        cells = [f"{ours[k]:.3f}" for k in ("min", "max", "avg", "std")] if ours else ["n/a"] * 4
+        theirs = [f"{paper[k]:.3f}" for k in ("min", "max", "avg", "std")] if paper else ["within 0.01"] + [""] * 3
+        lines.append(f"| {name} | " + " | ".join(cells + theirs) + " |")
+    lines += ["", f"{len(errors['depth'])} estimates scored against the nearest true box of /scene.", "",
+              "## Runs", "", "| scenario | log | status | sim time (s) | plan sequence | planning (ms, max) | wheels |",
+              "|---|---|---|---|---|---|---|"]
+    for scenario, name, status, duration, seq, planning, png in rows:
+        lines.append(f"| {scenario} | {name} | {status} | {duration:.1f} | {seq} | {planning:.2f} | ![]({png}) |")
+    lines += ["", f"Paper: every plan correct, planning ~{PAPER_PLANNING_MS:g} ms."]
+    report_path = out_dir / "report.md"
+    report_path.write_text("\n".join(lines) + "\n")
+    return report_path
