@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8
+.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-centauro
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -24,8 +24,9 @@ demo: $(STAMP) system-deps
 test: $(STAMP) system-deps
 	$(BIN)/pytest -q
 
-bench: $(STAMP)
+bench: $(STAMP) system-deps
 	$(BIN)/python bench/bench_demo.py
+	$(BIN)/python bench/bench_centauro.py
 
 # The tactile hexapod paper: 16 conditions x (method, blind) x 9 seeds, then the report.
 reproduce-hexapod: $(STAMP)
@@ -45,6 +46,13 @@ reproduce-titan8: $(STAMP)
 	mkdir -p logs/titan8
 	for e in $(TITAN8); do $(BIN)/legbot run scenarios/titan8/$$e.yaml --quiet --out logs/titan8/$$e.mcap || exit 1; done
 	$(BIN)/legbot report titan8 logs/titan8 --out reports/titan8
+
+# The CENTAURO paper (sec. 3): obstacles A-D, A without StepOver and the three-obstacle course.
+CENTAURO := A B C D A-no-stepover course
+reproduce-centauro: $(STAMP) system-deps
+	mkdir -p logs/centauro
+	for s in $(CENTAURO); do $(BIN)/legbot run scenarios/centauro/$$s.yaml --quiet --out logs/centauro/$$s.mcap || exit 1; done
+	$(BIN)/legbot report centauro logs/centauro --out reports/centauro
 
 docs: $(STAMP)
 	$(BIN)/legbot schema > docs/scenario.md
