@@ -52,26 +52,43 @@ def build_grid(points_xy, lo, hi, cell_m, inflate_xy):
     return Grid(occupied, inflated, (float(lo[0]), float(lo[1])), float(cell_m))
 
 
+def free_graph(free):
+    """networkx graph of the 8-connected free cells of the bool array ``free`` (node = i * ny + j;
+    a diagonal step needs both cells beside it free), edge weights the step lengths in cells."""
+    nx_, ny = free.shape
+    graph = nx.Graph()
+    graph.add_nodes_from((np.flatnonzero(free)).tolist())
+    for di, dj in ((1, 0), (0, 1), (1, 1), (1, -1)):
+        a = free[: nx_ - di, max(0, -dj): ny - max(0, dj)]
+        b = free[di:, max(0, dj): ny - max(0, -dj) if dj < 0 else ny]
+        ok = a & b
+        if di and dj:
+            ok &= free[di:, max(0, -dj): ny - max(0, dj)] & free[: nx_ - di, max(0, dj): ny - max(0, -dj) if dj < 0 else ny]
+        i, j = np.nonzero(ok)
+        j = j + max(0, -dj)
+        weight = math.sqrt(di * di + dj * dj)
+        graph.add_weighted_edges_from(zip((i * ny + j).tolist(), ((i + di) * ny + j + dj).tolist(),
+                                          [weight] * len(i)))
+    return graph
+
+
 def astar(grid, start_xy, goal_xy):
     """World x-y waypoints (m) of the shortest 8-connected free path from ``start_xy`` to
     ``goal_xy``, or None when either end is blocked or outside, or no path exists."""
     start, goal = grid.index(start_xy), grid.index(goal_xy)
     if start is None or goal is None or grid.inflated[start] or grid.inflated[goal]:
         return None
-    free = ~grid.inflated
-    graph = nx.grid_2d_graph(*free.shape)
-    graph.remove_nodes_from(map(tuple, np.argwhere(~free)))
-    diagonal = math.sqrt(2.0)
-    for i, j in list(graph.nodes):
-        for di, dj in ((1, 1), (1, -1)):
-            other = (i + di, j + dj)
-            if other in graph and (i + di, j) in graph and (i, j + dj) in graph:
-                graph.add_edge((i, j), other, weight=diagonal)
+    ny = grid.inflated.shape[1]
+    graph = free_graph(~grid.inflated)
+
+    def distance(a, b):
+        return math.hypot(a // ny - b // ny, a % ny - b % ny)
+
     try:
-        cells = nx.astar_path(graph, start, goal, heuristic=lambda a, b: math.dist(a, b), weight="weight")
+        nodes = nx.astar_path(graph, start[0] * ny + start[1], goal[0] * ny + goal[1], heuristic=distance)
     except nx.NetworkXNoPath:
         return None
-    return [grid.centre(c) for c in cells]
+    return [grid.centre((n // ny, n % ny)) for n in nodes]
 
 
 def thin_path(path, spacing_m):
