@@ -225,8 +225,7 @@ class Centauro(Controller):
         elif action.kind == "height":
             yield from motion.body_height(stance, action.u, dt)
         elif action.kind == "reshape":
-            yield from motion.roll_foot(stance, action.leg, (stance.feet[action.leg][0], action.y), dt,
-                                        self.params.roll_speed_mps)
+            yield from motion.roll_foot(stance, action.leg, action.target, dt, self.params.roll_speed_mps)
         elif action.kind == "drive":
             centre, axis, yaw = self._frame(box)
             body_u = action.u - float(np.mean([stance.feet[n][0] for n in action.legs]))

@@ -68,7 +68,7 @@ class PlannerParams:
 class Action:
     """One executable action. ``kind``: "height" (pelvis to ``u`` m above the ground), "stance"
     (roll grounded wheels to ``feet``: leg -> (x, y) body frame), "drive" (body to u = ``u`` - the x of ``legs``' mean contact, heading the box
-    yaw, v = 0), "reshape" (roll ``leg`` to y = ``y``), "step" (lift ``leg`` to apex z
+    yaw, v = 0), "reshape" (roll ``leg`` to ``target`` (x, y) body frame), "step" (lift ``leg`` to apex z
     ``apex_z`` while moving ``lift_dx`` along x, carry it to ``lower_dx`` beyond ``target``
     (x, y, z) body frame and set it down there), "around" (A* detour)."""
 
@@ -149,16 +149,40 @@ def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, y, ge
     """Reshape + step for each leg of ``pair``: the partner rolls under the pelvis, the leg
     steps from x ``x_from`` to ``x_to``, y +-``y``, height ``z_from`` to ``z_to``, the partner
     rolls back. Returns False when a swing is out of reach."""
-    for leg, partner in ((pair[0], pair[1]), (pair[1], pair[0])):
+    for k, (leg, partner) in enumerate(((pair[0], pair[1]), (pair[1], pair[0]))):
         offsets = swing_offsets(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, slack_m)
-        if offsets is None:
-            return False
+        partner_x, partner_z = (x_from, z_from) if k == 0 else (x_to, z_to)
+        under = reshape_target(geometry, partner, partner_x, _side(partner, geometry) * y, partner_z, slack_m)
+        if offsets is None or under is None:
+            return False  # a swing, or the partner's Reshape roll under the pelvis, is out of reach
         plan.primitives += ["Reshape", primitive]
-        plan.actions += [Action("reshape", "Reshape", leg=partner, y=0.0),
+        plan.actions += [Action("reshape", "Reshape", leg=partner, target=under),
                          Action("step", primitive, leg=leg, target=(x_to, _side(leg, geometry) * y, z_to),
                                 apex_z=apex_z, lift_dx=offsets[0], lower_dx=offsets[1]),
-                         Action("reshape", None, leg=partner, y=_side(partner, geometry) * y)]
+                         Action("reshape", None, leg=partner, target=(partner_x, _side(partner, geometry) * y))]
     return True
+
+
+def reshape_target(geometry, leg, x, y, z, slack_m, free_m=0.08, max_inward_y_m=0.25):
+    """Where the Reshape rolls wheel ``leg`` from (x, y) (body frame): towards under the pelvis
+    (y = 0), along the straight roll that gets nearest to it with every point reachable (the
+    hip-yaw axis and the joint limits leave holes in the workspace), ending at most ``slack_m``
+    forward or ``free_m`` back; None unless it gets within ``max_inward_y_m`` of y = 0."""
+    best = None
+    for dx in sorted(np.arange(-free_m, slack_m + 1e-9, 0.01), key=abs):
+        reached = None
+        for f in np.linspace(0.0, 1.0, 13):
+            point = (x + dx * f, y * (1 - f), z)
+            if not geometry.reachable(leg, *point):
+                break
+            reached = point
+        if reached is not None and (best is None or abs(reached[1]) < abs(best[1]) - 1e-9):
+            best = reached
+        if best is not None and abs(best[1]) < 1e-9:
+            break
+    if best is None or abs(best[1]) > max_inward_y_m:
+        return None
+    return (float(best[0]), float(best[1]))
 
 
 def _drive(plan, pair, u):
