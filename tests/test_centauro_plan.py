@@ -33,8 +33,8 @@ def _plan(geometry, box, disabled=(), around=True):
     (_box(0.12, 1.3, 0.10, yaw=12.0), "StepOver"),   # thin and low: one swing clears it
     (_box(0.18, 0.9, 0.17, y=0.3), "StepOver"),
     (_box(0.55, 1.2, 0.12), "StepOn"),               # too deep for one swing
-    (_box(1.10, 1.0, 0.17, yaw=-8.0), "StepOn"),
-    (_box(0.30, 1.1, 0.17, x=3.0), "StepOn"),        # too deep and tall for one swing
+    (_box(1.10, 1.0, 0.16, yaw=-8.0), "StepOn"),
+    (_box(0.30, 1.1, 0.16, x=3.0), "StepOn"),        # too deep and tall for one swing
 ])
 def test_stepping_primitive_follows_height_and_depth(geometry, box, first_step):
     plan = _plan(geometry, box)
@@ -61,7 +61,7 @@ def test_low_narrow_and_tall_obstacles(geometry):
     assert _plan(geometry, _box(0.3, 1.0, 0.03)).primitives == ["Drive"]
     assert _plan(geometry, _box(0.2, 0.4, 0.18)).primitives == ["DriveAround"]
     assert _plan(geometry, _box(0.3, 1.5, 0.45)).primitives == ["DriveAround"]
-    # this leg model steps onto at most ~0.17 m (the paper's robot ~0.32 m): beyond, go around
+    # this leg model steps onto at most ~0.16 m (the paper's robot ~0.32 m): beyond, go around
     assert _plan(geometry, _box(0.3, 1.1, 0.25)).primitives == ["DriveAround"]
 
 

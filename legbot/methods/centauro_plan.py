@@ -42,8 +42,9 @@ class PlannerParams:
                                        "height (paper: +7 cm)", unit="m", gt=0)
     step_over_clearance_m: float = field(0.07, doc="StepOver: wheel bottom this far above the estimated height",
                                          unit="m", gt=0)
-    approach_gap_m: float = field(0.04, doc="wheel front to the obstacle face before a lift, and past the far "
-                                  "face after a StepOver/StepDown", unit="m", gt=0)
+    approach_gap_m: float = field(0.06, doc="wheel front to the obstacle face before a lift (room for the "
+                                  "estimate's error and for the body's sway while the wheels steer)", unit="m", gt=0)
+    landing_gap_m: float = field(0.02, doc="wheel back past the far face after a StepOver/StepDown", unit="m", gt=0)
     edge_margin_m: float = field(0.08, doc="a wheel set on top rests this far inside the edge", unit="m", gt=0)
     step_half_track_m: float = field(0.35, doc="wheel y (+-) while stepping; narrower on a box too narrow "
                                      "for it (StepOn)", unit="m", gt=0)
@@ -205,14 +206,14 @@ def step_over(box, geometry, params, H):
     leg cannot clear the box."""
     d, h, r, g = box.depth_m, box.height_m, geometry.radius, params.approach_gap_m
     y = params.step_half_track_m
-    length = d + 2 * g + 2 * r  # stepping distance: face to face plus the wheel
+    length = d + g + params.landing_gap_m + 2 * r  # stepping distance: face to face plus the wheel
     apex = -H + h + params.step_over_clearance_m
     front_max = geometry.reach_x(geometry.front[0], y, -H)[1] - params.reach_margin_m
     rear_min = geometry.reach_x(geometry.rear[0], y, -H)[0] + params.reach_margin_m
     front_x, rear_x = front_max - length, rear_min
     if front_x < params.min_front_x_m or rear_x + length > -params.min_front_x_m:
         return None
-    slack = g - 0.01  # a wheel may advance this much while lifting/lowering without touching a face
+    slack = min(g, params.landing_gap_m) - 0.01  # a wheel may shift this much towards a face at the apex
     plan = Plan([], [], f"one swing clears {h:.3f} m x {d:.3f} m (stepping distance {length:.3f} m)")
     _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0], y, H)
     _drive(plan, geometry.front, -d / 2 - g - r)
@@ -235,7 +236,7 @@ def step_on(box, geometry, params, H):
     y = min(params.step_half_track_m, box.width_m / 2 - params.wheel_width_m / 2 - params.side_margin_m)
     if h > params.max_step_height_m or d < 2 * e or y < 0.2:
         return None
-    up, down = g + r + e, e + r + g  # stepping distances: onto the top past its edge, off past the far face
+    up, down = g + r + e, e + r + params.landing_gap_m  # stepping distances: onto the top past its edge, off it
     apex = -H + h + params.step_on_clearance_m  # paper: clearance = estimated height + 7 cm
     front_max = geometry.reach_x(geometry.front[0], y, -H)[1] - params.reach_margin_m
     rear_min = geometry.reach_x(geometry.rear[0], y, -H)[0] + params.reach_margin_m
