@@ -67,7 +67,7 @@ def main():
           f"target <= 50 ms)")
     geometry = Geometry(load_robot("centauro"))
     planner = PlannerParams()
-    plan_crossing(Box(*BOXES["A"], (2.0, 0.0), 0.0, 0.15, 200), geometry, planner, (), lambda: True)  # warm caches
+    geometry.precompute(planner)  # as the controller does at start-up
     for name, (d, w, h) in BOXES.items():
         box = Box(d, w, h, (2.0, 0.0), 0.0, h, 200)
         median, worst = timed(lambda: plan_crossing(box, geometry, planner, (), lambda: True), args.repeat)

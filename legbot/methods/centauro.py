@@ -68,6 +68,7 @@ class Centauro(Controller):
         self.disabled = check_disabled(params.disabled_primitives, "controller.params.disabled_primitives")
         self.stance = motion.Stance(robot)
         self.geometry = Geometry(robot)
+        self.geometry.precompute(params.planner)
         self.map = CloudMap(params.map_scans)
         self.dt = context.control_dt
         self.heading = math.atan2(context.goal_xy[1] - context.start_xy[1], context.goal_xy[0] - context.start_xy[0])

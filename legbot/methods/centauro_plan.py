@@ -117,6 +117,13 @@ class Geometry:
         except ValueError:
             return False
 
+    def precompute(self, params):
+        """Scan the ground-level reach of both leg pairs at every stepping height once, so that
+        planning itself only looks it up."""
+        for height in params.body_heights_m:
+            self.reach_x(self.front[0], params.step_half_track_m, -height)
+            self.reach_x(self.rear[0], params.step_half_track_m, -height)
+
     def reach_x(self, name, y, z, step=0.005):
         """(min, max) body x (m) that leg ``name`` reaches at (y, z), scanning in ``step``
         (remembered per leg, y and z)."""
