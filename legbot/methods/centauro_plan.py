@@ -147,9 +147,12 @@ def swing_offsets(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, slack_m,
     shifts = sorted(np.arange(-free_m, free_m + 1e-9, 0.01), key=abs)
     lift = next((dx for dx in shifts if dx <= slack_m and geometry.reachable(leg, x_from + dx, side, apex_z)), None)
     lower = next((dx for dx in shifts if dx >= -slack_m and geometry.reachable(leg, x_to + dx, side, apex_z)), None)
-    if lift is None or lower is None or not (geometry.reachable(leg, x_from, side, z_from) and
-                                             geometry.reachable(leg, x_to, side, z_to)):
+    if lift is None or lower is None:
         return None
+    waypoints = [(x_from, z_from), (x_from + lift, apex_z), (x_to + lower, apex_z), (x_to, z_to)]
+    for (xa, za), (xb, zb) in zip(waypoints, waypoints[1:]):  # the whole path, not only its corners
+        if not all(geometry.reachable(leg, xa + (xb - xa) * f, side, za + (zb - za) * f) for f in np.linspace(0, 1, 9)):
+            return None
     return float(lift), float(lower)
 
 
