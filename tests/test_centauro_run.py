@@ -43,7 +43,7 @@ def d_log(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def a_log(tmp_path_factory):
-    return _run(tmp_path_factory, "A", ["robot.start.x=0.55"])  # plans right after the first scan
+    return _run(tmp_path_factory, "A")
 
 
 def test_wheels_drive_the_robot_to_a_goal_on_flat_ground(drive_log):
