@@ -225,11 +225,11 @@ def swing_foot(stance, name, target_xyz, apex_z, dt, min_margin_m, lift_dx=0.0, 
         except ValueError as exc:
             raise PlanError(f"step of leg {name}: {exc}") from None
     _stop(stance)
-    stance.grounded = others
-    if stance.margin() < min_margin_m:
-        stance.grounded = others | {name}
-        raise PlanError(f"step of leg {name}: centre of mass {stance.margin():.3f} m inside the support "
+    margin = stance.margin(others)
+    if margin < min_margin_m:
+        raise PlanError(f"step of leg {name}: centre of mass {margin:.3f} m inside the support "
                         f"polygon of {', '.join(sorted(others))}, below the {min_margin_m} m margin")
+    stance.grounded = others
     for a, b, duration in ((start, up, lift_s), (up, over, move_s), (over, target, lower_s)):
         steps = max(1, int(round(duration / dt)))
         for k in range(1, steps + 1):
