@@ -26,15 +26,16 @@ from legbot.methods.centauro_plan import Geometry, PlannerParams, check_disabled
 from legbot.perception.cloud_map import CloudMap
 from legbot.perception.segmentation_params import SegmentationParams
 from legbot.planning.occupancy import astar, build_grid, thin_path
-from legbot.readings import Reading
+from legbot.readings import Reading, first_of_kind
 
 
 @dataclasses.dataclass(frozen=True)
 class CentauroParams:
     """Parameters of the centauro controller."""
 
-    lidar: str = field("lidar", doc="name of the LiDAR sensor")
-    pose: str = field("pose", doc="name of the body_pose sensor (stands in for the paper's SLAM)")
+    lidar: str = field("lidar", doc="name of the LiDAR sensor (default: the first LiDAR)")
+    pose: str = field("pose", doc="name of the body_pose sensor, standing in for the paper's SLAM (default: "
+                      "the first body_pose sensor)")
     disabled_primitives: tuple[str, ...] = field((), doc="primitives the planner may not use, e.g. [StepOver]")
     scan_s: float = field(1.0, doc="standing scan before each plan", unit="s", gt=0)
     map_scans: int = field(20, doc="scans kept in the merged map", min=1)
@@ -84,11 +85,11 @@ class Centauro(Controller):
 
     def step(self, t, readings):
         """Advance the mission by one control step."""
-        pose = readings.get(self.params.pose)
+        pose = readings.get(self.params.pose) or first_of_kind(readings, "body_pose")
         if pose is None or pose.kind != "body_pose":
             raise UserError(f"controller.params.pose: no body_pose sensor named {self.params.pose!r}")
         self.pose_xyyaw = (pose.values["position"][0], pose.values["position"][1], pose.values["yaw"])
-        lidar = readings.get(self.params.lidar)
+        lidar = readings.get(self.params.lidar) or first_of_kind(readings, "lidar")
         if lidar is None or lidar.kind != "lidar":
             raise UserError(f"controller.params.lidar: no lidar sensor named {self.params.lidar!r}")
         if self.map.add(lidar):

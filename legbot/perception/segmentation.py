@@ -180,6 +180,7 @@ def segment(points, robot_xy, heading, params):
     normals, horizontal planes and obstacle clusters are computed on the rest only, which keeps
     one merged scan within the paper's 10 Hz.
     """
+    o3d.utility.random.seed(params.ransac_seed)  # Open3D's RANSAC samples at random: same cloud, same boxes
     cropped = filter_cloud(crop_ahead(points, robot_xy, heading, params), params)
     empty = Segmentation(cropped, np.full(len(cropped), -2), 0.0, (), (), (), np.zeros((0, 3)))
     if len(cropped) < params.cluster_min_points:
