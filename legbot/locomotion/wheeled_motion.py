@@ -18,6 +18,7 @@ import numpy as np
 from legbot.legs.common import Urdf
 
 STEER_TOLERANCE = 0.05  # rad: a wheel rolls only once its steering is this close to the heading
+STEER_ROOM = 0.5  # rad: a heading whose steering angle is nearer its limit than this is avoided
 
 
 class PlanError(RuntimeError):
@@ -99,15 +100,22 @@ class Stance:
                 for name, leg in self.legs.items()}
 
     def steer(self, name, heading):
-        """Point wheel ``name`` along ``heading`` or its reverse, whichever the steering reaches
-        nearer its current angle; returns +1 or -1 (the rolling direction along ``heading``)."""
+        """Point wheel ``name`` along ``heading`` or its reverse; returns +1 or -1 (the rolling
+        direction along ``heading``). Of the two, the one whose steering angle stays farther
+        inside the ankle-yaw limits at the current hip yaw wins (so a rolling wheel need not turn
+        round at a limit, which would twist the body), the nearer to the current heading on a tie."""
+        leg = self.legs[name]
+        hip_yaw = self.last_q[name][0] if name in self.last_q else 0.0
+        limit = leg.limits[4]
         current = self.headings[name]
-        flipped = math.remainder(heading + math.pi, math.tau)
-        if abs(math.remainder(flipped - current, math.tau)) < abs(math.remainder(heading - current, math.tau)):
-            self.headings[name] = flipped
-            return -1.0
-        self.headings[name] = math.remainder(heading, math.tau)
-        return 1.0
+        options = []
+        for sign, option in ((1.0, math.remainder(heading, math.tau)), (-1.0, math.remainder(heading + math.pi, math.tau))):
+            steer = leg.steering(hip_yaw, option)
+            room = min(steer - limit.lower, limit.upper - steer)
+            options.append((room < STEER_ROOM, abs(math.remainder(option - current, math.tau)), sign, option))
+        _, _, sign, option = min(options)
+        self.headings[name] = option
+        return sign
 
 
 def twist_to_wheels(stance, vx, vy, wz):
