@@ -156,16 +156,14 @@ def swing_offsets(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, slack_m,
     return float(lift), float(lower)
 
 
-def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, y, geometry, slack_m, past_m=0.06):
-    """Reshape + step for each leg of ``pair``: the partner rolls under the pelvis and ``past_m``
-    beyond it towards the lifted wheel's side (the lifted leg's weight leans the body that way),
-    the leg steps from x ``x_from`` to ``x_to``, y +-``y``, height ``z_from`` to ``z_to``, the
-    partner rolls back. Returns False when a swing is out of reach."""
+def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, y, geometry, slack_m):
+    """Reshape + step for each leg of ``pair``: the partner rolls under the pelvis, the leg
+    steps from x ``x_from`` to ``x_to``, y +-``y``, height ``z_from`` to ``z_to``, the partner
+    rolls back. Returns False when a swing is out of reach."""
     for k, (leg, partner) in enumerate(((pair[0], pair[1]), (pair[1], pair[0]))):
         offsets = swing_offsets(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, slack_m)
         partner_x, partner_z = (x_from, z_from) if k == 0 else (x_to, z_to)
-        under = reshape_target(geometry, partner, partner_x, _side(partner, geometry) * y, partner_z, slack_m,
-                               goal_y=_side(leg, geometry) * past_m)
+        under = reshape_target(geometry, partner, partner_x, _side(partner, geometry) * y, partner_z, slack_m)
         if offsets is None or under is None:
             return False  # a swing, or the partner's Reshape roll under the pelvis, is out of reach
         plan.primitives += ["Reshape", primitive]
@@ -176,22 +174,22 @@ def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, y, ge
     return True
 
 
-def reshape_target(geometry, leg, x, y, z, slack_m, goal_y=0.0, free_m=0.08, max_inward_y_m=0.25):
-    """Where the Reshape rolls wheel ``leg`` from (x, y) (body frame): towards ``goal_y`` (under
-    the pelvis), along the straight roll that gets nearest to it with every point reachable (the
+def reshape_target(geometry, leg, x, y, z, slack_m, free_m=0.08, max_inward_y_m=0.25):
+    """Where the Reshape rolls wheel ``leg`` from (x, y) (body frame): towards under the pelvis
+    (y = 0), along the straight roll that gets nearest to it with every point reachable (the
     hip-yaw axis and the joint limits leave holes in the workspace), ending at most ``slack_m``
     forward or ``free_m`` back; None unless it gets within ``max_inward_y_m`` of y = 0."""
     best = None
     for dx in sorted(np.arange(-free_m, slack_m + 1e-9, 0.01), key=abs):
         reached = None
         for f in np.linspace(0.0, 1.0, 13):
-            point = (x + dx * f, y + (goal_y - y) * f, z)
+            point = (x + dx * f, y * (1 - f), z)
             if not geometry.reachable(leg, *point):
                 break
             reached = point
-        if reached is not None and (best is None or abs(reached[1] - goal_y) < abs(best[1] - goal_y) - 1e-9):
+        if reached is not None and (best is None or abs(reached[1]) < abs(best[1]) - 1e-9):
             best = reached
-        if best is not None and abs(best[1] - goal_y) < 1e-9:
+        if best is not None and abs(best[1]) < 1e-9:
             break
     if best is None or abs(best[1]) > max_inward_y_m:
         return None
