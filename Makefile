@@ -5,27 +5,29 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro
+.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet -e '.[test,learn,cluster,live]'
 	touch $@
 
-# check_urdf (liburdfdom-tools) validates every robot URDF in the tests.
+# check_urdf (liburdfdom-tools) validates every robot URDF in the tests; open3d needs libusb-1.0.
 system-deps:
 	@command -v check_urdf >/dev/null || { apt-get update -q && apt-get install -y -q liburdfdom-tools; }
+	@ldconfig -p | grep -q libusb-1.0.so.0 || { apt-get update -q && apt-get install -y -q libusb-1.0-0; }
 
-demo: $(STAMP)
+demo: $(STAMP) system-deps
 	$(BIN)/legbot run scenarios/demo.yaml --out logs/demo.mcap
 	$(BIN)/legbot analyze logs/demo.mcap --plot logs/demo.png
 
 test: $(STAMP) system-deps
 	$(BIN)/pytest -q
 
-bench: $(STAMP)
+bench: $(STAMP) system-deps
 	$(BIN)/python bench/bench_demo.py
 	$(BIN)/python bench/bench_ddgng.py
+	$(BIN)/python bench/bench_centauro.py
 
 # The tactile hexapod paper: 16 conditions x (method, blind) x 9 seeds, then the report.
 reproduce-hexapod: $(STAMP)
@@ -52,6 +54,13 @@ reproduce-aquro: $(STAMP)
 	mkdir -p logs/aquro
 	for e in $(AQURO); do $(BIN)/legbot run scenarios/aquro/$$e.yaml --quiet --out logs/aquro/$$e.mcap || exit 1; done
 	$(BIN)/legbot report aquro logs/aquro --out reports/aquro
+
+# The CENTAURO paper (sec. 3): obstacles A-D, A without StepOver and the three-obstacle course.
+CENTAURO := A B C D A-no-stepover course
+reproduce-centauro: $(STAMP) system-deps
+	mkdir -p logs/centauro
+	for s in $(CENTAURO); do $(BIN)/legbot run scenarios/centauro/$$s.yaml --quiet --out logs/centauro/$$s.mcap || exit 1; done
+	$(BIN)/legbot report centauro logs/centauro --out reports/centauro
 
 docs: $(STAMP)
 	$(BIN)/legbot schema > docs/scenario.md

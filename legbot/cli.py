@@ -277,13 +277,13 @@ def sweep(sweep_file, jobs, out, backend, address):
 
 
 @cli.command()
-@click.argument("paper", type=click.Choice(["hexapod", "titan8", "aquro"]))
+@click.argument("paper", type=click.Choice(["hexapod", "titan8", "aquro", "centauro"]))
 @click.argument("sweep_dir", type=click.Path(file_okay=False, path_type=pathlib.Path))
 @click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
               help="report directory (default reports/<paper>)")
 def report(paper, sweep_dir, out):
     """Write a paper's reproduction report (Markdown + PNG) from a sweep directory (hexapod) or
-    a directory of run logs (titan8, aquro).
+    a directory of run logs (titan8, aquro, centauro).
 
     \b
     Example:
@@ -291,11 +291,14 @@ def report(paper, sweep_dir, out):
       legbot report hexapod sweeps/hexapod --out reports/hexapod
       legbot report titan8 logs/titan8 --out reports/titan8
       legbot report aquro logs/aquro --out reports/aquro
+      legbot report centauro logs/centauro --out reports/centauro
     """
     if paper == "titan8":
         from legbot.reports.titan8 import write_report
     elif paper == "aquro":
         from legbot.reports.aquro import write_report
+    elif paper == "centauro":
+        from legbot.reports.centauro import write_report
     else:
         from legbot.reports.hexapod import write_report
 

@@ -51,7 +51,8 @@ def missing_meshes(urdf_path):
     return problems
 
 
-def _sensor_problems(scenario, links):
+def _sensor_problems(scenario, card, links):
+    """One line per sensor of ``scenario`` that robot ``card`` (link names ``links``) cannot carry."""
     import legbot.sensors  # noqa: F401  (registers every sensor type)
     from legbot.sensors.base import SENSORS
 
@@ -63,8 +64,8 @@ def _sensor_problems(scenario, links):
         if spec.name in links:
             problems.append(f"{where}.name: {spec.name!r} is a link of the robot; a sensor's name is its frame "
                             f"in /tf_static, so pick another")
-        problems += [f"{scenario.source}: {line}" for line in SENSORS.get(spec.type).check(spec.name, spec.params,
-                                                                                           links)]
+        found = SENSORS.get(spec.type).check(spec.name, spec.params, card.name, links)
+        problems += [f"{scenario.source}: {line}" for line in found]
     return problems
 
 
@@ -75,7 +76,7 @@ def check_runnable(scenario):
 
     card = load_robot(scenario.robot.name)
     links = robot_links(card.urdf_path)
-    problems = missing_meshes(card.urdf_path) + _sensor_problems(scenario, links)
+    problems = missing_meshes(card.urdf_path) + _sensor_problems(scenario, card, links)
     problems += CONTROLLERS.get(scenario.controller.name).check(scenario, card)
     if problems:
         raise UserError(problems)

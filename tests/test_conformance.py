@@ -34,8 +34,8 @@ def test_robot_and_controller_load_stand_step_and_log(robot, controller, tmp_pat
                                "sensors": sensors})
     try:
         result = run_scenario(scenario, tmp_path / "run.mcap")
-    except UserError as exc:  # a method that cannot drive this robot must say so in one clear line
-        assert robot in str(exc) and len(exc.problems) == 1
+    except UserError as exc:  # a method that cannot drive this robot must say why, a line a reason
+        assert exc.problems and all(robot in line and "\n" not in line for line in exc.problems)
         return
     assert result.status in ("timeout", "goal", "finished"), result.reason  # it did not fall
     log = open_log(tmp_path / "run.mcap")

@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from legbot.analysis import decisions as timeline
-from legbot.analysis import metrics
+from legbot.analysis import box_estimation, metrics
 from legbot.analysis.estimation import summarise as summarise_estimates
 from legbot.analysis.legged import legged_metrics
 from legbot.errors import UserError
@@ -71,6 +71,7 @@ class Analysis:
     warnings: list
     overrides: dict = dataclasses.field(default_factory=dict)
     legged: dict = dataclasses.field(default_factory=dict)
+    boxes: dict | None = None  # centauro runs: legbot.analysis.box_estimation (estimation, plans)
 
     def to_json(self):
         """A JSON-ready dict with the keys of `legbot analyze --json`."""
@@ -101,6 +102,7 @@ class Analysis:
             "warnings": self.warnings,
             "overrides": self.overrides,
             **self.legged,
+            **(self.boxes or {}),
         }
 
 
@@ -216,7 +218,8 @@ def _analyze(log_path):
         start={"x_m": float(start_xy[0]), "y_m": float(start_xy[1]),
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
-        overrides=json.loads(info.get("sweep_overrides", "{}")), legged=legged_metrics(log))
+        overrides=json.loads(info.get("sweep_overrides", "{}")), legged=legged_metrics(log),
+        boxes=box_estimation.estimation(log_path, obstacles))
 
 
 def _number(value, fmt, unit=""):

@@ -2,7 +2,7 @@
 
 A controller never calls PyBullet. The step loop calls ``step`` at the controller's rate with
 the latest reading of every sensor; the returned Command's joint targets are applied with
-position control until the next call.
+position control until the next call; wheel speeds (if the robot has wheels) with velocity control.
 """
 
 import abc
@@ -30,6 +30,8 @@ class Command:
     ``estimates``: obstacles the method estimated, dicts of the /perception/obstacle_estimates
     shape (docs/channels.md, "Obstacle estimates"); `legbot analyze` scores them against
     /scene as ``estimation``.
+    ``wheel_velocities``: wheel joint name -> target speed (rad/s) for the robot's velocity-
+    controlled wheels (legbot.sim.wheels); a wheel never named keeps its last target (0 at start).
     """
 
     joint_positions: dict
@@ -38,6 +40,7 @@ class Command:
     finished: bool = False
     perception: list = dataclasses.field(default_factory=list)
     estimates: list = dataclasses.field(default_factory=list)
+    wheel_velocities: dict = dataclasses.field(default_factory=dict)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -44,9 +44,10 @@ class Sensor(abc.ABC):
         self.rng = rng
 
     @classmethod
-    def check(cls, name, params, robot_links):
+    def check(cls, name, params, robot_name, robot_links):
         """Problems (one line each) that would stop sensor ``name`` with ``params`` from being
-        built on a robot with link names ``robot_links``; checked before any world exists."""
+        built on robot ``robot_name`` with link names ``robot_links``; checked before any world
+        exists."""
         return []
 
     @abc.abstractmethod

@@ -14,9 +14,9 @@ from legbot.sensors.base import Sensor, register
 from legbot.sensors.frames import check_link
 
 
-def resolve_links(robot_links, links, suffix, where):
-    """Robot link names to sense: ``links`` as given, or when empty every one of the robot's
-    ``robot_links`` whose name ends with ``suffix``; a UserError when a name is unknown or none
+def resolve_links(robot_name, robot_links, links, suffix, where):
+    """Robot link names to sense: ``links`` as given, or when empty every one of robot
+    ``robot_name``'s ``robot_links`` whose name ends with ``suffix``; a UserError when a name is unknown or none
     is found."""
     if links:
         for i, link in enumerate(links):
@@ -24,7 +24,8 @@ def resolve_links(robot_links, links, suffix, where):
         return tuple(links)
     found = tuple(name for name in robot_links if name.endswith(suffix))
     if not found:
-        raise UserError(f"{where}.links: the robot has no link whose name ends with {suffix!r};"
+        robot = f"robot {robot_name!r}" if robot_name else "the robot"
+        raise UserError(f"{where}.links: {robot} has no link whose name ends with {suffix!r};"
                         f" list the links explicitly")
     return found
 
@@ -50,14 +51,16 @@ class _LinkContactSensor(Sensor):
 
     def __init__(self, name, params, mount, world, rng):
         super().__init__(name, params, mount, world, rng)
-        self.links = resolve_links(world.links, params.links, params.suffix, f"sensors.{name}")
+        robot_name = world.card.name if world.card is not None else None
+        self.links = resolve_links(robot_name, world.links, params.links, params.suffix,
+                                   f"sensors.{name}")
         self._index_to_link = {world.links[link]: link for link in self.links}
 
     @classmethod
-    def check(cls, name, params, robot_links):
+    def check(cls, name, params, robot_name, robot_links):
         """The contact links must exist (named) or be found by the suffix."""
         try:
-            resolve_links(robot_links, params.links, params.suffix, f"sensors.{name}")
+            resolve_links(robot_name, robot_links, params.links, params.suffix, f"sensors.{name}")
         except UserError as exc:
             return list(exc.problems)
         return []
