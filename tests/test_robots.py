@@ -84,7 +84,9 @@ def test_fk_ik_round_trip_over_joint_space(name):
     for leg in card.legs:
         for _ in range(200):
             q = np.array([rng.uniform(lim.lower, lim.upper) for lim in leg.limits])
-            q[2] = rng.uniform(0.05, min(leg.limits[2].upper, 2.0))  # knee-up branch, as the IK returns
+            low, high = max(leg.limits[2].lower, 0.05), min(leg.limits[2].upper, 2.0)
+            if low < high:  # knee-up branch, as the IK returns, where the knee's limits have one
+                q[2] = rng.uniform(low, high)
             target = leg.fk(q)
             try:
                 solved = leg.ik(target)
