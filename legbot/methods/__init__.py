@@ -6,3 +6,4 @@ Importing this package imports every method module, so that all of them are regi
 from legbot.methods import walk  # noqa: F401  (registers "walk")
 from legbot.methods import tactile  # noqa: F401  (registers "tactile")
 from legbot.methods import titan8  # noqa: F401  (registers "titan8")
+from legbot.methods import hyq  # noqa: F401  (registers "hyq")

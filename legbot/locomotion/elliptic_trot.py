@@ -1,0 +1,109 @@
+"""Elliptical foot trajectories of a reactive trot whose origins shift by foothold corrections.
+
+The hyq paper's Reactive Controller Framework (sec. VI-A, after Barasuol et al. 2013) drives
+every foot with an oscillator that traces an ellipse around an origin: during swing the foot
+follows the upper half of the ellipse (semi-axes L/2 along the stroke, the step height h up),
+during stance it returns on the ground along the stroke. A foothold correction moves the
+ellipse's origin by Delta_O = (dx, dy, dz); the origin follows its target through a first-order
+filter whose time constant is one eighth of the swing time (sec. VI-D), so corrections never
+jump. Frames: the base frame (x forward, y left, z up), lengths in m, times in s.
+
+Each leg's stroke length is fixed at its lift-off from the commanded forward velocity
+(L = v T_stance), so a step never changes length mid-air; only the origin moves.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+
+@dataclasses.dataclass
+class _LegState:
+    neutral: np.ndarray
+    origin: np.ndarray  # the filtered Delta_O (m)
+    target: np.ndarray  # the Delta_O the filter moves towards (m)
+    length: float = 0.0
+    swinging: bool = False
+    step: int = 0
+
+
+class EllipticTrot:
+    """Foot targets of ``gait`` at step frequency ``frequency_hz`` around ``neutral_feet``.
+
+    ``neutral_feet``: leg -> neutral foot point (m, base frame). ``step_height_m``: h.
+    ``filter_speedup``: how many times faster than the swing the origin filter responds
+    (the paper: 8). The gait clock starts at ``start_t`` (s).
+    """
+
+    def __init__(self, gait, neutral_feet, frequency_hz, step_height_m, filter_speedup=8.0, start_t=0.0):
+        self.gait = gait
+        self.period_s = 1.0 / frequency_hz
+        self.step_height_m = step_height_m
+        self.swing_s = gait.swing_fraction * self.period_s
+        self.stance_s = gait.duty_factor * self.period_s
+        self.tau_s = self.swing_s / filter_speedup  # sec. VI-D: eight times faster than the swing
+        self.start_t = start_t
+        self.velocity_mps = 0.0
+        self._last_t = start_t
+        self.legs = {name: _LegState(np.asarray(xyz, dtype=float), np.zeros(3), np.zeros(3))
+                     for name, xyz in neutral_feet.items()}
+
+    def cycles(self, t):
+        """Gait cycles since the start at time ``t`` (s)."""
+        return (t - self.start_t) / self.period_s
+
+    def phase(self, leg, t):
+        """(in swing, progress in [0, 1) of the current swing or stance) of ``leg`` at ``t``."""
+        phase = self.gait.leg_phase(leg, self.cycles(t))
+        swing = self.gait.swing_fraction
+        if phase < swing:
+            return True, phase / swing
+        return False, (phase - swing) / (1.0 - swing)
+
+    def command(self, velocity_mps):
+        """Set the commanded forward velocity (m/s); each leg takes it up at its next lift-off."""
+        self.velocity_mps = float(velocity_mps)
+
+    def correct(self, leg, offset_xyz):
+        """Move ``leg``'s ellipse origin towards ``offset_xyz`` (m, base frame) through the filter."""
+        self.legs[leg].target = np.asarray(offset_xyz, dtype=float)
+
+    def stroke_m(self, velocity_mps):
+        """Stroke L (m) that moves the body at ``velocity_mps`` during one stance."""
+        return velocity_mps * self.stance_s
+
+    def touchdown_offset(self, leg):
+        """Where ``leg``'s current (or next) swing lands, from its neutral point, with no
+        correction (m, base frame): the front end of the stroke."""
+        return np.array([self.legs[leg].length / 2.0, 0.0, 0.0])
+
+    def update(self, t):
+        """Every leg's foot target (m, base frame) at time ``t`` (s); advance the filters."""
+        dt = max(0.0, t - self._last_t)
+        self._last_t = t
+        blend = 1.0 - math.exp(-dt / self.tau_s) if dt > 0 else 0.0
+        feet = {}
+        for name, leg in self.legs.items():
+            swinging, s = self.phase(name, t)
+            if swinging and not leg.swinging:
+                leg.length = self.stroke_m(self.velocity_mps)  # fixed for the whole step
+                leg.step += 1
+            leg.swinging = swinging
+            leg.origin = leg.origin + (leg.target - leg.origin) * blend  # first-order filter (sec. VI-D)
+            half = leg.length / 2.0
+            if swinging:  # upper half of the ellipse, rear to front end
+                offset = np.array([-half * math.cos(math.pi * s), 0.0, self.step_height_m * math.sin(math.pi * s)])
+            else:  # stance: back along the stroke on the ground
+                offset = np.array([half * (1.0 - 2.0 * s), 0.0, 0.0])
+            feet[name] = leg.neutral + leg.origin + offset
+        return feet
+
+    def status(self, t):
+        """leg -> {"swing", "progress", "step", "origin_m"} for the controller's state log."""
+        result = {}
+        for name, leg in self.legs.items():
+            swinging, s = self.phase(name, t)
+            result[name] = {"swing": swinging, "progress": round(s, 4), "step": leg.step,
+                            "origin_m": [round(float(v), 4) for v in leg.origin]}
+        return result

@@ -1,0 +1,109 @@
+"""The ``hyq`` controller: the hyq paper's reactive trot (sec. VI), blind or with foothold corrections.
+
+A trot (duty factor 0.5, 1.7 Hz, step height 0.12 m, sec. VII-A) with elliptical foot
+trajectories (legbot.locomotion.elliptic_trot) at a commanded forward velocity. The stroke is
+the commanded velocity times the stance time, plus a slow integral correction from the trunk
+velocity (moving average over 1 / (2 f_s), sec. VI-C2) so slipping feet do not leave the robot
+short of its command. The run ends when the trunk passes the goal.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from legbot.config import field
+from legbot.locomotion.elliptic_trot import EllipticTrot
+from legbot.locomotion.gaits import GAITS
+from legbot.methods.base import CONTROLLERS, Command, Controller
+from legbot.readings import first_of_kind
+
+
+@dataclasses.dataclass(frozen=True)
+class HyqParams:
+    """Parameters of the hyq controller."""
+
+    velocity_mps: float = field(0.25, doc="commanded forward velocity", unit="m/s", gt=0, max=0.8)
+    frequency_hz: float = field(1.7, doc="step frequency f_s (sec. VII-A)", unit="Hz", gt=0)
+    step_height_m: float = field(0.12, doc="swing height of the ellipse (sec. VII-A)", unit="m", gt=0, max=0.2)
+    ramp_s: float = field(1.5, doc="time over which the commanded velocity ramps up from zero", unit="s", min=0)
+    velocity_gain: float = field(0.5, doc="integral gain of the velocity correction (stroke velocity added "
+                                          "per metre of lag behind the command)", unit="1/s", min=0)
+
+
+class MovingAverage:
+    """Mean of the samples of the last ``window_s`` seconds (sec. VI-C2: t_w = 1 / (2 f_s))."""
+
+    def __init__(self, window_s):
+        self.window_s = window_s
+        self.samples = []
+
+    def add(self, t, value):
+        """Add ``value`` at time ``t`` (s) and return the mean over the window."""
+        self.samples.append((t, np.asarray(value, dtype=float)))
+        while self.samples[0][0] < t - self.window_s:
+            self.samples.pop(0)
+        return np.mean([v for _, v in self.samples], axis=0)
+
+
+@CONTROLLERS.register("hyq")
+class Hyq(Controller):
+    """The reactive trot of the hyq paper; see the module docstring."""
+
+    Params = HyqParams
+    required_sensors = ("body_pose",)
+
+    def __init__(self, params, robot, context):
+        super().__init__(params, robot, context)
+        gait = GAITS.get("trot")
+        gait.check_legs(robot.name, robot.leg_names)
+        feet = {leg.name: leg.neutral_foot_xyz for leg in robot.legs}
+        self.trot = EllipticTrot(gait, feet, params.frequency_hz, params.step_height_m)
+        self.trunk_velocity = MovingAverage(1.0 / (2.0 * params.frequency_hz))
+        self.started = None
+        self.lag_m = 0.0
+        self.last_t = None
+
+    def _heading_axes(self):
+        yaw = self.context.start_yaw
+        return np.array([math.cos(yaw), math.sin(yaw)]), np.array([-math.sin(yaw), math.cos(yaw)])
+
+    def _velocity(self, t, pose):
+        """Stroke velocity (m/s) and the filtered trunk velocity along the heading (m/s)."""
+        forward, _ = self._heading_axes()
+        v_avg = self.trunk_velocity.add(t, pose.values["linear_velocity"][:2])
+        along = float(v_avg @ forward)
+        ramp = 1.0 if self.params.ramp_s == 0 else min(1.0, (t - self.started) / self.params.ramp_s)
+        command = self.params.velocity_mps * ramp
+        dt = t - self.last_t if self.last_t is not None else 0.0
+        self.last_t = t
+        self.lag_m = max(0.0, self.lag_m + (command - along) * dt)  # distance behind the command (m)
+        return command + self.params.velocity_gain * self.lag_m, along, command
+
+    def step(self, t, readings):
+        """Joint targets from the IK of the trot's foot targets."""
+        pose = first_of_kind(readings, "body_pose")
+        if pose is None:
+            raise RuntimeError("hyq needs a body_pose reading at every control step")
+        decisions = []
+        if self.started is None:
+            self.started = t
+            self.trot.start_t = t
+            decisions.append({"kind": "gait_start", "gait": "trot", "frequency_hz": self.params.frequency_hz,
+                              "step_height_m": self.params.step_height_m, "velocity_mps": self.params.velocity_mps})
+        stroke_v, along, command = self._velocity(t, pose)
+        self.trot.command(stroke_v)
+        heading_error = math.remainder(pose.values["yaw"] - self.context.start_yaw, math.tau)
+        feet = self.trot.update(t)
+        targets = {}
+        for leg in self.robot.legs:
+            foot = feet[leg.name]
+            targets.update(zip(leg.joints, leg.ik(foot)))
+        x, y = pose.values["position"][:2]
+        forward, _ = self._heading_axes()
+        progress = float((np.array([x, y]) - self.context.start_xy) @ forward)
+        goal = float((np.array(self.context.goal_xy) - self.context.start_xy) @ forward)
+        state = {"cycle": round(self.trot.cycles(t), 4), "velocity_command_mps": command,
+                 "trunk_velocity_mps": along, "stroke_velocity_mps": stroke_v, "progress_m": progress,
+                 "heading_error_rad": heading_error, "legs": self.trot.status(t)}
+        return Command(joint_positions=targets, decisions=decisions, state=state, finished=progress >= goal)
