@@ -12,11 +12,12 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e '.[test,learn]'
 	touch $@
 
-# check_urdf (liburdfdom-tools) validates every robot URDF in the tests.
+# check_urdf (liburdfdom-tools) validates every robot URDF in the tests; open3d needs libusb-1.0.
 system-deps:
 	@command -v check_urdf >/dev/null || { apt-get update -q && apt-get install -y -q liburdfdom-tools; }
+	@ldconfig -p | grep -q libusb-1.0.so.0 || { apt-get update -q && apt-get install -y -q libusb-1.0-0; }
 
-demo: $(STAMP)
+demo: $(STAMP) system-deps
 	$(BIN)/legbot run scenarios/demo.yaml --out logs/demo.mcap
 	$(BIN)/legbot analyze logs/demo.mcap --plot logs/demo.png
 

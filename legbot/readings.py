@@ -12,7 +12,9 @@ class Reading:
     ``values`` holds JSON-friendly fields (numbers, lists, strings, bools) in SI units.
     ``image`` is an (H, W, 3) uint8 RGB array, ``depth`` an (H, W) float32 array of metres
     along the optical axis, ``points`` an (N, 3) float32 array in the sensor frame (x forward,
-    y left, z up); each is None when the sensor has none.
+    y left, z up); each is None when the sensor has none. ``grid`` is a GridMap (a 2-D map
+    such as a heightmap). ``frame_id`` names the frame of points and grid when it is not the
+    sensor's own (e.g. "world" for a map the controller built).
     """
 
     sensor: str
@@ -22,6 +24,20 @@ class Reading:
     image: np.ndarray | None = None
     depth: np.ndarray | None = None
     points: np.ndarray | None = None
+    grid: "GridMap | None" = None
+    frame_id: str | None = None
+
+
+@dataclasses.dataclass
+class GridMap:
+    """A 2-D grid of float values: ``cells`` (rows, cols), row i along the grid frame's x and
+    column j along its y, ``cell_m`` the cell size (m); the grid frame's origin (the corner of
+    cell (0, 0)) is at ``position`` (m) with ``orientation`` (x, y, z, w) in the reading's frame."""
+
+    cells: np.ndarray
+    cell_m: float
+    position: tuple
+    orientation: tuple = (0.0, 0.0, 0.0, 1.0)
 
 
 def first_of_kind(readings, kind):

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from legbot.errors import UserError
-from legbot.readings import Reading
+from legbot.readings import GridMap, Reading
 from legbot.recording import channels
 from legbot.recording.provenance import git_commit, library_versions
 from legbot.recording.reader import open_log
@@ -55,6 +55,8 @@ def write_every_channel(path):
         rec.transforms(0.25, [("world", "base", (0.1, 0.2, 0.3), (0, 0, 0, 1)),
                               ("base", "leg", (0.1, 0, 0), (0, 0, math.sin(0.5), math.cos(0.5)))])
         rec.reading(reading)
+        rec.reading(Reading("front", "heightmap", 0.5, {}, frame_id="world",
+                            grid=GridMap(np.arange(6, dtype=float).reshape(2, 3), 0.02, (1.0, 2.0, 0.0))))
         rec.json(channels.COMMANDS.topic, 0.5, {"joints": {"hip": np.float32(0.25)}})
         rec.json(channels.DECISIONS.topic, 0.5, {"t": 0.5, "kind": "climb"})
         rec.json(channels.STATE.topic, 0.5, {"phase": 0.5})
@@ -105,6 +107,11 @@ def test_round_trip_every_channel(tmp_path):
     assert cloud.frame_id == "front" and cloud.point_stride == 12
     assert [f.name for f in cloud.fields] == ["x", "y", "z"]
     np.testing.assert_array_equal(np.frombuffer(cloud.data, "<f4").reshape(-1, 3), reading.points)
+    (_, grid), = got["/sensors/front/grid"]
+    assert grid.frame_id == "world" and grid.column_count == 2 and grid.cell_size.x == pytest.approx(0.02)
+    assert (grid.pose.position.x, grid.pose.position.y) == (1.0, 2.0)
+    # foxglove.Grid columns run along x: cell (i along x, j along y) is at row j, column i
+    np.testing.assert_array_equal(np.frombuffer(grid.data, "<f4").reshape(3, 2), [[0, 3], [1, 4], [2, 5]])
 
     assert got["/controller/commands"][0][1] == {"joints": {"hip": 0.25}}
     assert [p["status"] for _, p in got["/run/status"]] == ["running", "goal"]

@@ -50,6 +50,9 @@ SENSOR_DEPTH = Channel("/sensors/{name}/depth", "foxglove.RawImage", PROTOBUF,
                        "Depth image, 32FC1, metres along the optical axis; frame_id = sensor name.")
 SENSOR_POINTS = Channel("/sensors/{name}/points", "foxglove.PointCloud", PROTOBUF,
                         "Point cloud, float32 x y z in the sensor frame (frame_id = sensor name).")
+SENSOR_GRID = Channel("/sensors/{name}/grid", "foxglove.Grid", PROTOBUF,
+                      "A 2-D map (e.g. a foothold heightmap), one float32 field; frame_id = the "
+                      "reading's frame.")
 COMMANDS = Channel("/controller/commands", "legbot.JointTargets", JSON,
                    "Joint position targets of each control step (rad).")
 DECISIONS = Channel("/controller/decisions", "legbot.Decision", JSON,
@@ -61,7 +64,7 @@ CONTACTS = Channel("/contacts", "legbot.ContactEvent", JSON,
 RUN_STATUS = Channel("/run/status", "legbot.RunStatus", JSON,
                      "\"running\" at the start; the final status, reason and pose at the end.")
 
-ALL = (TF, POSE, SCENE, LOG, SENSOR_VALUES, SENSOR_IMAGE, SENSOR_DEPTH, SENSOR_POINTS,
+ALL = (TF, POSE, SCENE, LOG, SENSOR_VALUES, SENSOR_IMAGE, SENSOR_DEPTH, SENSOR_POINTS, SENSOR_GRID,
        COMMANDS, DECISIONS, STATE, CONTACTS, RUN_STATUS)
 
 

@@ -6,6 +6,7 @@ import cv2
 import numpy as np
 from foxglove_schemas_protobuf.CompressedImage_pb2 import CompressedImage
 from foxglove_schemas_protobuf.FrameTransforms_pb2 import FrameTransforms
+from foxglove_schemas_protobuf.Grid_pb2 import Grid
 from foxglove_schemas_protobuf.Log_pb2 import Log
 from foxglove_schemas_protobuf.PackedElementField_pb2 import PackedElementField
 from foxglove_schemas_protobuf.PointCloud_pb2 import PointCloud
@@ -136,4 +137,20 @@ def point_cloud(ns, frame_id, points):
     message.pose.orientation.w = 1.0
     for offset, name in ((0, "x"), (4, "y"), (8, "z")):
         message.fields.add(name=name, offset=offset, type=PackedElementField.FLOAT32)
+    return message
+
+
+def grid(ns, frame_id, grid_map):
+    """foxglove.Grid of a legbot.readings.GridMap: one float32 field "value", rows along x."""
+    cells = np.ascontiguousarray(grid_map.cells, dtype="<f4")
+    rows, cols = cells.shape
+    # foxglove.Grid: columns run along the grid frame's x; our rows do, so send the transpose
+    data = np.ascontiguousarray(cells.T)
+    message = Grid(frame_id=frame_id, column_count=rows, row_stride=4 * rows, cell_stride=4, data=data.tobytes())
+    _stamp(message, ns)
+    message.cell_size.x = message.cell_size.y = float(grid_map.cell_m)
+    message.pose.position.x, message.pose.position.y, message.pose.position.z = (float(v) for v in grid_map.position)
+    (message.pose.orientation.x, message.pose.orientation.y, message.pose.orientation.z,
+     message.pose.orientation.w) = (float(v) for v in grid_map.orientation)
+    message.fields.add(name="value", offset=0, type=PackedElementField.FLOAT32)
     return message

@@ -110,8 +110,8 @@ class Recorder:
 
     def reading(self, reading):
         """Record a legbot.readings.Reading: values on /sensors/<name> (when not empty),
-        image on /sensors/<name>/image, depth on .../depth, points on .../points; the frame id
-        of image, depth and points is the sensor name."""
+        image on /sensors/<name>/image, depth on .../depth, points on .../points, a grid on
+        .../grid; the frame id is the sensor name unless the reading names one."""
         ns = _ns(reading.t)
         name = reading.sensor
         if reading.values:
@@ -126,9 +126,12 @@ class Recorder:
         if reading.depth is not None:
             self._write_proto(channels.SENSOR_DEPTH.topic_for(name), ns,
                               messages.depth_image(ns, name, reading.depth))
+        frame = reading.frame_id or name
         if reading.points is not None:
             self._write_proto(channels.SENSOR_POINTS.topic_for(name), ns,
-                              messages.point_cloud(ns, name, reading.points))
+                              messages.point_cloud(ns, frame, reading.points))
+        if reading.grid is not None:
+            self._write_proto(channels.SENSOR_GRID.topic_for(name), ns, messages.grid(ns, frame, reading.grid))
 
     def pose(self, t, position, quaternion_xyzw):
         """Record the body pose in the world frame (m; quaternion x, y, z, w) on /robot/pose."""

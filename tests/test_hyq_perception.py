@@ -1,0 +1,87 @@
+"""HyQ perception on synthetic inputs with known answers: depth -> cloud, the Alg. 1 mapper,
+15 x 15 heightmaps in the horizontal frame."""
+
+import math
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from legbot.perception.cloud_mapper import CloudMapper
+from legbot.perception.depth_cloud import camera_points, world_points
+from legbot.perception.heightmap import heightmap, to_horizontal
+from legbot.readings import Reading
+from legbot.sensors.camera import linear_depth, projection_matrix
+
+
+def test_camera_points_of_a_wall_facing_the_camera_lie_on_it():
+    depth = np.full((30, 40), 2.0)
+    points = camera_points(depth, fx=20.0, fy=20.0, cx=20.0, cy=15.0)
+    assert points[:, 0] == pytest.approx(2.0)
+    assert points[:, 1].max() == pytest.approx(-points[:, 1].min()) == pytest.approx(19.5 / 20 * 2)
+    assert points[0, 1] > 0 and points[0, 2] > 0  # top-left pixel: left of and above the axis
+
+
+def test_world_points_of_a_pybullet_render_of_the_ground_have_zero_height():
+    client = p.connect(p.DIRECT)
+    try:
+        p.createMultiBody(0, p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client),
+                          p.createVisualShape(p.GEOM_BOX, halfExtents=[5, 5, 0.0005], visualFramePosition=[0, 0, -0.0005],
+                                              physicsClientId=client), physicsClientId=client)
+        box = p.createMultiBody(0, p.createCollisionShape(p.GEOM_BOX, halfExtents=[0.1, 1, 0.05], physicsClientId=client),
+                                p.createVisualShape(p.GEOM_BOX, halfExtents=[0.1, 1, 0.05], physicsClientId=client),
+                                basePosition=[1.0, 0, 0.05], physicsClientId=client)
+        assert box >= 0
+        pitch = math.radians(50)
+        position = np.array([0.0, 0.0, 0.8])
+        quaternion = p.getQuaternionFromEuler([0, pitch, 0])
+        rotation = np.array(p.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
+        w, h, hfov, vfov = 80, 60, math.radians(58), math.radians(45)
+        view = p.computeViewMatrix(position.tolist(), (position + rotation[:, 0]).tolist(), rotation[:, 2].tolist(),
+                                   physicsClientId=client)
+        _, _, _, z_buffer, _ = p.getCameraImage(w, h, view, projection_matrix(hfov, vfov, 0.05, 5.0),
+                                                renderer=p.ER_TINY_RENDERER, physicsClientId=client)
+        depth = linear_depth(np.asarray(z_buffer, float).reshape(h, w), 0.05, 5.0)
+        values = {"fx": w / 2 / math.tan(hfov / 2), "fy": h / 2 / math.tan(vfov / 2), "cx": w / 2, "cy": h / 2,
+                  "position": position.tolist(), "orientation": list(quaternion)}
+        points = world_points(Reading("cam", "camera", 0.0, values, depth=depth.astype(np.float32)))
+    finally:
+        p.disconnect(client)
+    on_box = (np.abs(points[:, 0] - 1.0) < 0.08) & (np.abs(points[:, 1]) < 0.9)
+    ground = (np.abs(points[:, 0] - 1.0) > 0.15)
+    assert on_box.sum() > 20 and ground.sum() > 500
+    assert points[on_box, 2] == pytest.approx(0.10, abs=0.01)  # the box top
+    assert points[ground, 2] == pytest.approx(0.0, abs=0.01)
+
+
+def test_mapper_replaces_what_the_new_cloud_covers_and_keeps_what_lies_behind():
+    mapper = CloudMapper()
+    grid = np.stack(np.meshgrid(np.arange(0.0, 1.0, 0.01), np.arange(-0.3, 0.3, 0.01)), -1).reshape(-1, 2)
+    first = np.column_stack([grid, np.zeros(len(grid))])  # ground seen from x = 0
+    mapper.update(first, [0, 0, 0.6], np.eye(3))
+    assert 50 * 30 <= len(mapper.points) <= 51 * 31  # one point per 2 cm voxel of the 1 m x 0.6 m patch
+    # the robot moved 0.5 m: the new cloud (x 0.5..1.5) shows a 5 cm step; the old ground there goes
+    second = np.column_stack([grid + [0.5, 0], np.full(len(grid), 0.05)])
+    points = mapper.update(second, [0.5, 0, 0.6], np.eye(3))
+    old = points[:, 0] < 0.5
+    assert points[old, 2] == pytest.approx(0.0) and points[~old, 2] == pytest.approx(0.05)
+    # map box: 1.5 m behind the base; points farther back are cut
+    points = mapper.update(second + [3.0, 0, 0], [3.5, 0, 0.6], np.eye(3))
+    assert points[:, 0].min() >= 3.5 - 1.5 - 1e-9
+
+
+def test_heightmap_has_mean_heights_a_default_where_empty_and_the_foothold_in_the_middle():
+    xy = np.stack(np.meshgrid(np.arange(-0.2, 0.2, 0.005), np.arange(-0.2, 0.2, 0.005)), -1).reshape(-1, 2)
+    z = np.where(xy[:, 0] > 0.05, 0.1, 0.0)  # a 10 cm step up 5 cm ahead of the foothold
+    z[(xy[:, 1] > 0.1)] = np.nan  # nothing seen on the far left
+    points = np.column_stack([xy, z])[~np.isnan(z)]
+    points_hf = to_horizontal(points + [1.0, 2.0, 0.0], [1.0, 2.0, 0.6], 0.0)
+    hm = heightmap(points_hf, (0.0, 0.0), default_z=-0.6)
+    assert hm.shape == (15, 15)
+    assert hm[0:5, 3:7] == pytest.approx(-0.6)  # rows back, columns right: all on the ground, shifted by -0.6
+    assert hm[12:, 3:7] == pytest.approx(-0.5)  # the step's top, ahead
+    assert hm[7, 7] == pytest.approx(-0.6)  # the foothold pixel
+    assert hm[:, 14] == pytest.approx(-0.6)  # empty pixels get the default (here equal to the ground)
+    # yaw: the same step seen by a base turned 90 deg left lies along -y of its horizontal frame
+    turned = to_horizontal(points, [0.0, 0.0, 0.0], math.pi / 2)
+    assert turned[:, 1] == pytest.approx(-points[:, 0])
