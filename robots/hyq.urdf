@@ -412,7 +412,7 @@
   <joint name="ptu_fixed" type="fixed">
     <parent link="base"/>
     <child link="ptu_link"/>
-    <origin xyz="0.45 0 0.15" rpy="0 0 0"/>
+    <origin xyz="0.47 0 0.15" rpy="0 0 0"/>
   </joint>
   <link name="camera_link">
     <inertial>
@@ -429,6 +429,6 @@
   <joint name="camera_fixed" type="fixed">
     <parent link="ptu_link"/>
     <child link="camera_link"/>
-    <origin xyz="0 0 0.06" rpy="0 0 0"/>
+    <origin xyz="0.05 0 0.06" rpy="0 0 0"/>
   </joint>
 </robot>

@@ -58,11 +58,12 @@ HOME = {"F": (0.2, 0.75, -1.5), "H": (0.2, -0.75, 1.5)}
 LEGS = {"LF": (HIP_X, HIP_Y), "RF": (HIP_X, -HIP_Y), "LH": (-HIP_X, HIP_Y), "RH": (-HIP_X, -HIP_Y)}
 # --- camera head [A]: a pan-tilt unit on the trunk's front top, the RGB-D camera on the tilt link.
 # Its tilt is set in the scenario (sensor rpy_deg) like the paper's PTU setting (sec. III-A).
-PTU_XYZ = (0.45, 0.0, TRUNK_SIZE[2] / 2 + 0.06)  # m
+PTU_XYZ = (0.47, 0.0, TRUNK_SIZE[2] / 2 + 0.06)  # m: at the front top edge, so the camera sees past the trunk
 PTU_SIZE = (0.06, 0.06, 0.12)  # m, FLIR PTU-D46-17 class [A]
 PTU_MASS = 1.4  # kg [A]
 CAMERA_SIZE = (0.04, 0.18, 0.03)  # m, ASUS Xtion PRO LIVE class [A]
 CAMERA_MASS = 0.2  # kg [A]
+CAMERA_XYZ = (0.05, 0.0, PTU_SIZE[2] / 2)  # m from the PTU: ahead of it on the tilt bracket [A]
 
 
 def joint(*args, **kwargs):
@@ -118,7 +119,7 @@ def urdf():
     text += urdf_writer.joint("ptu_fixed", "fixed", "base", "ptu_link", PTU_XYZ)
     text += link("camera_link", CAMERA_MASS, box_inertia(CAMERA_MASS, *CAMERA_SIZE), box(CAMERA_SIZE),
                  color="white", collision=False)
-    text += urdf_writer.joint("camera_fixed", "fixed", "ptu_link", "camera_link", (0.0, 0.0, PTU_SIZE[2] / 2))
+    text += urdf_writer.joint("camera_fixed", "fixed", "ptu_link", "camera_link", CAMERA_XYZ)
     return text + "</robot>\n"
 
 

@@ -65,6 +65,8 @@ def test_fk_matches_pybullet_and_the_shin_is_its_own_collision_link(hyq):
             state = p.getLinkState(robot, links[leg.foot_link], computeForwardKinematics=True, physicsClientId=client)
             assert np.array(state[4]) == pytest.approx(leg.fk([angles[j] for j in leg.joints]), abs=1e-6)
             shin = next(name for name, role in leg.link_roles.items() if role == "shin")
+            knee = p.getLinkState(robot, links[shin], computeForwardKinematics=True, physicsClientId=client)[4]
+            assert np.array(knee) == pytest.approx(leg.knee_xyz([angles[j] for j in leg.joints]), abs=1e-6)
             assert p.getCollisionShapeData(robot, links[shin], physicsClientId=client)
             assert p.getCollisionShapeData(robot, links[leg.foot_link], physicsClientId=client)
     finally:

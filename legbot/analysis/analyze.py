@@ -3,7 +3,8 @@
 Where each input comes from: the trajectory from /robot/pose; the start (position and heading)
 from its first message; goal, goal tolerance and obstacles from /scene, i.e. the geometry the
 simulator built, in SI units; the final status from /run/status; contact events from
-/contacts; decisions from /controller/decisions; scenario name and seed from the "legbot"
+/contacts (and collisions from them, legbot.analysis.collisions); decisions from
+/controller/decisions; the trunk velocity against distance from the trajectory; scenario name and seed from the "legbot"
 metadata record.
 """
 
@@ -14,6 +15,8 @@ import math
 import numpy as np
 
 from legbot.analysis import metrics
+from legbot.analysis.collisions import count_collisions
+from legbot.analysis.velocity_profile import velocity_profile
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -61,6 +64,8 @@ class Analysis:
     trajectory: Trajectory
     warnings: list
     overrides: dict = dataclasses.field(default_factory=dict)
+    collisions: dict | None = None
+    velocity_profile: dict | None = None
 
     def to_json(self):
         """A JSON-ready dict with the keys of `legbot analyze --json`."""
@@ -86,6 +91,8 @@ class Analysis:
             "goal": self.goal,
             "warnings": self.warnings,
             "overrides": self.overrides,
+            "collisions": self.collisions,
+            "velocity_profile": self.velocity_profile,
         }
 
 
@@ -169,7 +176,9 @@ def analyze(log_path):
         start={"x_m": float(start_xy[0]), "y_m": float(start_xy[1]),
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
-        overrides=json.loads(info.get("sweep_overrides", "{}")))
+        overrides=json.loads(info.get("sweep_overrides", "{}")),
+        collisions=count_collisions(log_path, obstacles),
+        velocity_profile=velocity_profile(trajectory.t, trajectory.xy, start_yaw))
 
 
 def _number(value, fmt, unit=""):

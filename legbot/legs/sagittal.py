@@ -56,6 +56,16 @@ class SagittalLeg:
         hx, hy, hz = self.hip_xyz
         return np.array([hx + x, hy + c * oy - s * z, hz + s * oy + c * z])
 
+    def knee_xyz(self, q):
+        """Knee (kfe joint) point (m, base frame) for joint angles ``q`` = (haa, hfe, kfe) in rad."""
+        q_haa, q_hfe, _ = q
+        ox, oy, oz = self.hfe_offset
+        x = ox - self.lengths[0] * math.sin(q_hfe)
+        z = oz - self.lengths[0] * math.cos(q_hfe)
+        c, s = math.cos(q_haa), math.sin(q_haa)
+        hx, hy, hz = self.hip_xyz
+        return np.array([hx + x, hy + c * oy - s * z, hz + s * oy + c * z])
+
     def ik(self, foot_xyz):
         """Joint angles (haa, hfe, kfe) in rad putting the foot point at ``foot_xyz`` (m, base frame).
 

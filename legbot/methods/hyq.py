@@ -1,6 +1,8 @@
 """The ``hyq`` controller: the hyq paper's reactive trot (sec. VI), blind or with foothold corrections.
 
-A trot (duty factor 0.5, 1.7 Hz, step height 0.12 m, sec. VII-A) with elliptical foot
+With ``vision`` (the default) the controller maps the terrain from its RGB-D camera and
+corrects each leg's foothold from a heightmap classifier (legbot.methods.hyq_footholds);
+``vision: false`` is the blind trot, the same gait with no corrections. A trot (duty factor 0.5, 1.7 Hz, step height 0.12 m, sec. VII-A) with elliptical foot
 trajectories (legbot.locomotion.elliptic_trot) at a commanded forward velocity. The stroke is
 the commanded velocity times the stance time, plus a slow integral correction from the trunk
 velocity (moving average over 1 / (2 f_s), sec. VI-C2) so slipping feet do not leave the robot
@@ -26,6 +28,8 @@ class HyqParams:
     velocity_mps: float = field(0.25, doc="commanded forward velocity", unit="m/s", gt=0, max=0.8)
     frequency_hz: float = field(1.7, doc="step frequency f_s (sec. VII-A)", unit="Hz", gt=0)
     step_height_m: float = field(0.12, doc="swing height of the ellipse (sec. VII-A)", unit="m", gt=0, max=0.2)
+    vision: bool = field(True, doc="map the terrain with the camera and correct the footholds (false: the "
+                                   "blind trot)")
     ramp_s: float = field(1.5, doc="time over which the commanded velocity ramps up from zero", unit="s", min=0)
     velocity_gain: float = field(0.5, doc="integral gain of the velocity correction (stroke velocity added "
                                           "per metre of lag behind the command)", unit="1/s", min=0)
@@ -60,7 +64,13 @@ class Hyq(Controller):
         feet = {leg.name: leg.neutral_foot_xyz for leg in robot.legs}
         self.trot = EllipticTrot(gait, feet, params.frequency_hz, params.step_height_m)
         self.trunk_velocity = MovingAverage(1.0 / (2.0 * params.frequency_hz))
+        self.vision = None
+        if params.vision:
+            from legbot.methods.hyq_footholds import FootholdVision
+            self.vision = FootholdVision(robot)
+        self.joint_angles = robot.neutral_joint_positions()
         self.started = None
+        self.velocity_avg = np.zeros(2)
         self.lag_m = 0.0
         self.last_t = None
 
@@ -71,7 +81,7 @@ class Hyq(Controller):
     def _velocity(self, t, pose):
         """Stroke velocity (m/s) and the filtered trunk velocity along the heading (m/s)."""
         forward, _ = self._heading_axes()
-        v_avg = self.trunk_velocity.add(t, pose.values["linear_velocity"][:2])
+        v_avg = self.velocity_avg = self.trunk_velocity.add(t, pose.values["linear_velocity"][:2])
         along = float(v_avg @ forward)
         ramp = 1.0 if self.params.ramp_s == 0 else min(1.0, (t - self.started) / self.params.ramp_s)
         command = self.params.velocity_mps * ramp
@@ -95,10 +105,11 @@ class Hyq(Controller):
         self.trot.command(stroke_v)
         heading_error = math.remainder(pose.values["yaw"] - self.context.start_yaw, math.tau)
         feet = self.trot.update(t)
+        perception = self._perceive(t, readings, pose, decisions) if self.vision else []
         targets = {}
         for leg in self.robot.legs:
-            foot = feet[leg.name]
-            targets.update(zip(leg.joints, leg.ik(foot)))
+            targets.update(zip(leg.joints, leg.ik(feet[leg.name])))
+        self.joint_angles = targets
         x, y = pose.values["position"][:2]
         forward, _ = self._heading_axes()
         progress = float((np.array([x, y]) - self.context.start_xy) @ forward)
@@ -106,4 +117,26 @@ class Hyq(Controller):
         state = {"cycle": round(self.trot.cycles(t), 4), "velocity_command_mps": command,
                  "trunk_velocity_mps": along, "stroke_velocity_mps": stroke_v, "progress_m": progress,
                  "heading_error_rad": heading_error, "legs": self.trot.status(t)}
-        return Command(joint_positions=targets, decisions=decisions, state=state, finished=progress >= goal)
+        if self.vision:
+            state["foothold_classes"] = dict(self.vision.current)
+        return Command(joint_positions=targets, decisions=decisions, state=state, finished=progress >= goal,
+                       perception=perception)
+
+    def _perceive(self, t, readings, pose, decisions):
+        """Update the map from a new camera frame and decide the footholds that are due."""
+        camera = first_of_kind(readings, "camera")
+        if camera is None:
+            raise RuntimeError("hyq with vision needs a camera sensor (or set controller.params.vision: false)")
+        recorded = []
+        terrain = self.vision.update_map(camera, pose, self.joint_angles)
+        if terrain is not None:
+            recorded.append(terrain)
+        yaw = pose.values["yaw"]
+        vx, vy = self.velocity_avg
+        velocity_hf = (math.cos(yaw) * vx + math.sin(yaw) * vy, -math.sin(yaw) * vx + math.cos(yaw) * vy)
+        for leg in self.robot.legs:
+            decision, grid = self.vision.decide(t, leg, self.trot, pose, velocity_hf)
+            if decision is not None:
+                decisions.append(decision)
+                recorded.append(grid)
+        return recorded
