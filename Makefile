@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8
+.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-hyq
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -24,8 +24,9 @@ demo: $(STAMP) system-deps
 test: $(STAMP) system-deps
 	$(BIN)/pytest -q
 
-bench: $(STAMP)
+bench: $(STAMP) system-deps
 	$(BIN)/python bench/bench_demo.py
+	$(BIN)/python bench/bench_hyq_footholds.py
 
 # The tactile hexapod paper: 16 conditions x (method, blind) x 9 seeds, then the report.
 reproduce-hexapod: $(STAMP)
@@ -45,6 +46,13 @@ reproduce-titan8: $(STAMP)
 	mkdir -p logs/titan8
 	for e in $(TITAN8); do $(BIN)/legbot run scenarios/titan8/$$e.yaml --quiet --out logs/titan8/$$e.mcap || exit 1; done
 	$(BIN)/legbot report titan8 logs/titan8 --out reports/titan8
+
+# The HyQ paper (sec. VII): pallet, four bars and a single bar, with vision and blind, 3 seeds
+# each, then the report. The foothold classifier ships in the repository; regenerate it with
+# `legbot train-foothold-classifier`.
+reproduce-hyq: $(STAMP) system-deps
+	$(BIN)/legbot sweep scenarios/hyq/sweep.yaml --jobs 2 --out sweeps/hyq
+	$(BIN)/legbot report hyq sweeps/hyq --out reports/hyq
 
 docs: $(STAMP)
 	$(BIN)/legbot schema > docs/scenario.md

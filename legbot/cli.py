@@ -204,22 +204,25 @@ def sweep(sweep_file, jobs, out):
 
 
 @cli.command()
-@click.argument("paper", type=click.Choice(["hexapod", "titan8"]))
+@click.argument("paper", type=click.Choice(["hexapod", "titan8", "hyq"]))
 @click.argument("sweep_dir", type=click.Path(file_okay=False, path_type=pathlib.Path))
 @click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
               help="report directory (default reports/<paper>)")
 def report(paper, sweep_dir, out):
-    """Write a paper's reproduction report (Markdown + PNG) from a sweep directory (hexapod) or
-    a directory of run logs (titan8).
+    """Write a paper's reproduction report (Markdown + PNG) from a sweep directory (hexapod, hyq)
+    or a directory of run logs (titan8).
 
     \b
     Example:
       legbot sweep scenarios/hexapod/sweep.yaml --out sweeps/hexapod
       legbot report hexapod sweeps/hexapod --out reports/hexapod
       legbot report titan8 logs/titan8 --out reports/titan8
+      legbot report hyq sweeps/hyq --out reports/hyq
     """
     if paper == "titan8":
         from legbot.reports.titan8 import write_report
+    elif paper == "hyq":
+        from legbot.reports.hyq import write_report
     else:
         from legbot.reports.hexapod import write_report
 
@@ -250,6 +253,39 @@ def train_error_model(sweep_dir, out, epochs, seed):
     text = format_report(trained)
     (out / "report.md").write_text(text)
     click.echo(text)
+
+
+@cli.command(name="train-foothold-classifier")
+@click.option("--robot", default="hyq", show_default=True, help="robot card whose legs get a classifier")
+@click.option("--out", type=click.Path(dir_okay=False, path_type=pathlib.Path),
+              help="weights file (default: the shipped legbot/perception/foothold_weights.npz)")
+@click.option("--patterns", "n_train", type=int, default=33, show_default=True,
+              help="training patterns (the paper: 33)")
+@click.option("--holdout", "n_holdout", type=int, default=11, show_default=True,
+              help="further, unseen patterns for the held-out accuracy")
+@click.option("--samples", type=int, default=100, show_default=True, help="noisy samples per pattern (the paper: 100)")
+@click.option("--seed", type=int, default=0, show_default=True, help="seed of the patterns and the sensor noise")
+def train_foothold_classifier(robot, out, n_train, n_holdout, samples, seed):
+    """Train the hyq paper's per-leg foothold classifiers and print the held-out accuracy.
+
+    Renders terrain patterns (stairs, bars, logs, stones, ...) with the robot's RGB-D camera,
+    labels them per leg, fits one-vs-all logistic regressions (scikit-learn) and saves the
+    weights as plain arrays (.npz) plus a .json of the accuracies beside them.
+
+    \b
+    Example:
+      legbot train-foothold-classifier --patterns 33 --samples 100
+    """
+    from legbot.learning.foothold_train import format_report, train_foothold_classifier as train
+    from legbot.perception.foothold import WEIGHTS_PATH
+    from legbot.robots import load_robot
+
+    for name, value in (("--patterns", n_train), ("--holdout", n_holdout), ("--samples", samples)):
+        if value < 1:
+            raise UserError(f"{name}: expected a positive number, found {value}")
+    out = out or WEIGHTS_PATH
+    trained = train(load_robot(robot), out, n_train=n_train, n_holdout=n_holdout, samples=samples, seed=seed)
+    click.echo(format_report(trained), nl=False)
 
 
 @cli.command()

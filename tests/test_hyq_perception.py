@@ -85,3 +85,15 @@ def test_heightmap_has_mean_heights_a_default_where_empty_and_the_foothold_in_th
     # yaw: the same step seen by a base turned 90 deg left lies along -y of its horizontal frame
     turned = to_horizontal(points, [0.0, 0.0, 0.0], math.pi / 2)
     assert turned[:, 1] == pytest.approx(-points[:, 0])
+
+
+def test_the_map_index_cuts_the_same_heightmap_as_the_whole_map():
+    from legbot.perception.heightmap import MapIndex
+
+    rng = np.random.default_rng(3)
+    points = np.column_stack([rng.uniform(-2, 2, 20000), rng.uniform(-1, 1, 20000), rng.uniform(0, 0.1, 20000)])
+    base, yaw = np.array([0.3, -0.2, 0.6]), 0.4
+    index = MapIndex(points)
+    for center in ((0.45, 0.3), (-0.3, -0.32), (1.2, 0.0)):
+        expected = heightmap(to_horizontal(points, base, yaw), center, default_z=-0.6)
+        assert index.heightmap(base, yaw, center, default_z=-0.6) == pytest.approx(expected, abs=1e-12)

@@ -4,7 +4,8 @@ As in the hyq paper (sec. V-A), every pattern (legbot.learning.foothold_labels) 
 PyBullet and sampled 100 times by the depth sensor; each sample is a short approach (three
 frames 15 cm apart, merged by the Alg. 1 mapper as on the robot) from a camera pose drawn
 around the robot's (height, tilt, heading, lateral place), with 2 cm depth noise and the
-heightmap centre off the foothold by up to 1.5 cm (foothold prediction error). Heights are
+heightmap centre off the foothold by up to 3 cm (foothold prediction error; each sample is
+labelled at its own centre). Heights are
 relative to the ground the foot expects (z = 0). Frames: the foothold frame of foothold_labels.
 """
 
@@ -25,6 +26,7 @@ CAMERA = {"width": 160, "height": 120, "hfov_deg": 58.0, "vfov_deg": 45.0, "near
 CAMERA_HEIGHT_M = 0.81
 CAMERA_PITCH_DEG = 60.0
 DEPTH_NOISE_M = 0.02  # the issue: 2 cm depth noise
+CENTRE_JITTER_M = 0.03  # foothold prediction error: sec. VI-C2
 
 
 def random_pattern(family, rng):
@@ -135,7 +137,8 @@ def _approach(rng):
 
 
 def sample_heightmaps(pattern, n, rng, poses=20):
-    """(n, 15, 15) heightmaps of ``pattern`` as the robot's camera and mapper would see it.
+    """(n, 15, 15) heightmaps of ``pattern`` as the robot's camera and mapper would see it, and
+    their (n, 2) centres (m) in the pattern's frame.
 
     ``poses`` approaches are rendered (rendering dominates the cost); sample i uses approach
     i mod poses with its own depth noise and foothold error.
@@ -148,7 +151,7 @@ def sample_heightmaps(pattern, n, rng, poses=20):
             approaches.append([(position, *renderer.depth(position, rpy)) for position in positions])
     finally:
         renderer.close()
-    maps = []
+    maps, centres = [], []
     for i in range(n):
         frames = approaches[i % len(approaches)]
         last = frames[-1][0]
@@ -157,6 +160,7 @@ def sample_heightmaps(pattern, n, rng, poses=20):
                              half_width_m=0.35 + abs(last[1]))
         for position, depth, rotation in frames:
             mapper.update(renderer.points(depth, rotation, position, rng), position, np.eye(3))
-        centre = rng.uniform(-0.015, 0.015, 2)
+        centre = rng.uniform(-CENTRE_JITTER_M, CENTRE_JITTER_M, 2)
         maps.append(heightmap(mapper.points, centre, default_z=0.0))
-    return np.array(maps)
+        centres.append(centre)
+    return np.array(maps), np.array(centres)

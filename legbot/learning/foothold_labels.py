@@ -60,6 +60,17 @@ class Pattern:
     ground_z: float = 0.0
 
 
+def shifted(pattern, dx, dy):
+    """``pattern`` seen from a foothold at (dx, dy) (m): every part moved by (-dx, -dy)."""
+    parts = []
+    for part in pattern.parts:
+        if isinstance(part, Box):
+            parts.append(Box((part.x[0] - dx, part.x[1] - dx), (part.y[0] - dy, part.y[1] - dy), part.z))
+        else:
+            parts.append(Log(part.x - dx, part.radius, part.base_z))
+    return Pattern(pattern.family, tuple(parts), pattern.ground_z)
+
+
 def height_grid(pattern, half=HALF_EXTENT_M, step=GRID_M):
     """(xs, ys, heights): the terrain height (m) on a square grid around the foothold."""
     xs = np.arange(-half, half + 1e-9, step)

@@ -2,7 +2,7 @@
 
 Training set: ``n_train`` patterns (the paper: 33) x ``samples`` heightmaps (the paper: 100),
 replicated and labelled independently for each leg of the robot (legbot.learning.foothold_labels:
-the leg's shin side and body side change its labels). Held out: ``n_holdout`` further patterns
+the leg's shin side and body side change its labels), each sample at its own heightmap centre. Held out: ``n_holdout`` further patterns
 drawn after them, never trained on: the accuracy is split by pattern instance, not by sample.
 Model: one binary logistic regression per class (one-vs-all, scikit-learn) minimising eq. 2,
 (1/k) sum of the log losses + lambda sum theta_j^2 with lambda = 0.001 and the bias not
@@ -12,13 +12,15 @@ predicted). Saved: Theta_leg as plain arrays in a .npz (legbot.perception.footho
 """
 
 import dataclasses
+import json
 import math
+import pathlib
 
 import numpy as np
 
 from legbot.learning.foothold_data import patterns, sample_heightmaps
-from legbot.learning.foothold_labels import label
-from legbot.perception.foothold import CLASSES, FootholdClassifier, features, save_weights
+from legbot.learning.foothold_labels import label, shifted
+from legbot.perception.foothold import CLASSES, features, save_weights
 
 LAMBDA = 0.001  # eq. 2
 ABSENT_BIAS = -30.0
@@ -54,12 +56,15 @@ def leg_sides(robot):
 
 
 def _dataset(pattern_list, samples, rng):
-    maps = [sample_heightmaps(pattern, samples, rng) for pattern in pattern_list]
-    x = np.array([features(hm) for block in maps for hm in block])
-    return x, [len(block) for block in maps]
+    """Heightmap features and, per leg side, a labelling function of every sample."""
+    blocks = [sample_heightmaps(pattern, samples, rng) for pattern in pattern_list]
+    x = np.array([features(hm) for maps, _ in blocks for hm in maps])
+    placed = [(pattern, centre) for pattern, (_, centres) in zip(pattern_list, blocks) for centre in centres]
+    return x, placed
 
 
 def _fit(x, y):
+    """Theta (classes x features): one binary logistic regression per class (eqs. 1-3)."""
     from sklearn.linear_model import LogisticRegression
 
     theta = np.zeros((len(CLASSES), x.shape[1]))
@@ -76,28 +81,32 @@ def _fit(x, y):
     return theta
 
 
+def _labels(placed, shin, left):
+    """Each sample's class, labelled at its own (jittered) heightmap centre."""
+    return np.array([label(shifted(pattern, *centre), shin, left) for pattern, centre in placed])
+
+
 def train_foothold_classifier(robot, out_path, n_train=33, n_holdout=11, samples=100, seed=0):
     """Generate the data, fit Theta for every leg of ``robot`` (a RobotCard), save them to
-    ``out_path`` (.npz) and return a FootholdTrainReport."""
+    ``out_path`` (.npz, plus the report as .json beside it) and return a FootholdTrainReport."""
     rng = np.random.default_rng(seed)
     all_patterns = patterns(n_train + n_holdout, rng)
     train_patterns, holdout_patterns = all_patterns[:n_train], all_patterns[n_train:]
-    x_train, train_sizes = _dataset(train_patterns, samples, rng)
-    x_hold, hold_sizes = _dataset(holdout_patterns, samples, rng)
+    x_train, train_placed = _dataset(train_patterns, samples, rng)
+    x_hold, hold_placed = _dataset(holdout_patterns, samples, rng)
     weights, held, trained, counts = {}, {}, {}, {}
     for name, (shin, left) in leg_sides(robot).items():
-        y_train = np.repeat([label(pt, shin, left) for pt in train_patterns], train_sizes)
-        y_hold = np.repeat([label(pt, shin, left) for pt in holdout_patterns], hold_sizes)
+        y_train, y_hold = _labels(train_placed, shin, left), _labels(hold_placed, shin, left)
         weights[name] = _fit(x_train, y_train)
-        classifier = FootholdClassifier({name: weights[name]})
-        predict = lambda x: np.argmax(classifier.weights[name] @ x.T, axis=0)  # noqa: E731 (eq. 4)
-        trained[name] = float(np.mean(predict(x_train) == y_train))
-        held[name] = float(np.mean(predict(x_hold) == y_hold))
+        trained[name] = float(np.mean(np.argmax(x_train @ weights[name].T, axis=1) == y_train))  # eq. 4
+        held[name] = float(np.mean(np.argmax(x_hold @ weights[name].T, axis=1) == y_hold))
         counts[name] = {CLASSES[c][0]: int(n) for c, n in zip(*np.unique(y_hold, return_counts=True))}
     save_weights(out_path, weights)
-    return FootholdTrainReport(holdout_accuracy=held, train_accuracy=trained, holdout_labels=counts,
-                               n_train_patterns=n_train, n_holdout_patterns=n_holdout, samples=samples,
-                               families=sorted({pt.family for pt in all_patterns}))
+    report = FootholdTrainReport(holdout_accuracy=held, train_accuracy=trained, holdout_labels=counts,
+                                 n_train_patterns=n_train, n_holdout_patterns=n_holdout, samples=samples,
+                                 families=sorted({pt.family for pt in all_patterns}))
+    pathlib.Path(out_path).with_suffix(".json").write_text(json.dumps(dataclasses.asdict(report), indent=1) + "\n")
+    return report
 
 
 def format_report(report):

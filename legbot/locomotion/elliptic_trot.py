@@ -45,6 +45,7 @@ class EllipticTrot:
         self.tau_s = self.swing_s / filter_speedup  # sec. VI-D: eight times faster than the swing
         self.start_t = start_t
         self.velocity_mps = 0.0
+        self.height_scale = 1.0  # the controller may ramp the step height up at the start
         self._last_t = start_t
         self.legs = {name: _LegState(np.asarray(xyz, dtype=float), np.zeros(3), np.zeros(3))
                      for name, xyz in neutral_feet.items()}
@@ -93,7 +94,8 @@ class EllipticTrot:
             leg.origin = leg.origin + (leg.target - leg.origin) * blend  # first-order filter (sec. VI-D)
             half = leg.length / 2.0
             if swinging:  # upper half of the ellipse, rear to front end
-                offset = np.array([-half * math.cos(math.pi * s), 0.0, self.step_height_m * math.sin(math.pi * s)])
+                lift = self.height_scale * self.step_height_m * math.sin(math.pi * s)
+                offset = np.array([-half * math.cos(math.pi * s), 0.0, lift])
             else:  # stance: back along the stroke on the ground
                 offset = np.array([half * (1.0 - 2.0 * s), 0.0, 0.0])
             feet[name] = leg.neutral + leg.origin + offset

@@ -19,6 +19,7 @@ from legbot.locomotion.elliptic_trot import EllipticTrot
 from legbot.locomotion.gaits import GAITS
 from legbot.methods.base import CONTROLLERS, Command, Controller
 from legbot.readings import first_of_kind
+from legbot.robots import UnreachableError
 
 
 @dataclasses.dataclass(frozen=True)
@@ -30,9 +31,24 @@ class HyqParams:
     step_height_m: float = field(0.12, doc="swing height of the ellipse (sec. VII-A)", unit="m", gt=0, max=0.2)
     vision: bool = field(True, doc="map the terrain with the camera and correct the footholds (false: the "
                                    "blind trot)")
-    ramp_s: float = field(1.5, doc="time over which the commanded velocity ramps up from zero", unit="s", min=0)
+    ramp_s: float = field(1.5, doc="time over which the commanded velocity and the step height ramp up from zero",
+                          unit="s", min=0)
+    random_start_phase: bool = field(True, doc="start the gait clock at a phase drawn from the seed, so trials "
+                                               "meet an obstacle at different phases of the step cycle")
     velocity_gain: float = field(0.5, doc="integral gain of the velocity correction (stroke velocity added "
                                           "per metre of lag behind the command)", unit="1/s", min=0)
+
+
+def reachable_ik(leg, target):
+    """Joint angles for ``target`` (m, base frame), or for the nearest point towards the neutral
+    foot point that the leg reaches (a correction plus the swing may leave the workspace)."""
+    neutral = np.asarray(leg.neutral_foot_xyz)
+    for fraction in np.linspace(1.0, 0.0, 11):
+        try:
+            return leg.ik(neutral + fraction * (np.asarray(target) - neutral))
+        except UnreachableError:
+            continue
+    return leg.ik(neutral)
 
 
 class MovingAverage:
@@ -84,6 +100,7 @@ class Hyq(Controller):
         v_avg = self.velocity_avg = self.trunk_velocity.add(t, pose.values["linear_velocity"][:2])
         along = float(v_avg @ forward)
         ramp = 1.0 if self.params.ramp_s == 0 else min(1.0, (t - self.started) / self.params.ramp_s)
+        self.trot.height_scale = ramp
         command = self.params.velocity_mps * ramp
         dt = t - self.last_t if self.last_t is not None else 0.0
         self.last_t = t
@@ -98,9 +115,11 @@ class Hyq(Controller):
         decisions = []
         if self.started is None:
             self.started = t
-            self.trot.start_t = t
+            phase = np.random.default_rng([self.context.seed, 8]).uniform() if self.params.random_start_phase else 0.0
+            self.trot.start_t = t - phase * self.trot.period_s
             decisions.append({"kind": "gait_start", "gait": "trot", "frequency_hz": self.params.frequency_hz,
-                              "step_height_m": self.params.step_height_m, "velocity_mps": self.params.velocity_mps})
+                              "step_height_m": self.params.step_height_m, "velocity_mps": self.params.velocity_mps,
+                              "start_phase": round(phase, 4), "vision": self.params.vision})
         stroke_v, along, command = self._velocity(t, pose)
         self.trot.command(stroke_v)
         heading_error = math.remainder(pose.values["yaw"] - self.context.start_yaw, math.tau)
@@ -108,7 +127,7 @@ class Hyq(Controller):
         perception = self._perceive(t, readings, pose, decisions) if self.vision else []
         targets = {}
         for leg in self.robot.legs:
-            targets.update(zip(leg.joints, leg.ik(feet[leg.name])))
+            targets.update(zip(leg.joints, reachable_ik(leg, feet[leg.name])))
         self.joint_angles = targets
         x, y = pose.values["position"][:2]
         forward, _ = self._heading_axes()

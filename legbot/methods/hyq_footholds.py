@@ -18,11 +18,12 @@ import numpy as np
 from legbot.perception.cloud_mapper import CloudMapper
 from legbot.perception.depth_cloud import world_points
 from legbot.perception.foothold import FootholdClassifier, cell_heights, CLASSES, CELL_M
-from legbot.perception.heightmap import PIXEL_M, SIDE_PX, heightmap, to_horizontal
+from legbot.perception.heightmap import PIXEL_M, SIDE_PX, MapIndex
 from legbot.perception.self_filter import keep_mask
 from legbot.readings import GridMap, Reading
 from legbot.sensors.frames import rotation_matrix
 
+DZ_DEADBAND_M = 0.03
 SELF_RADIUS_M = 0.08  # shin/thigh radius + position tracking error (sec. VI-C3: up to 4 cm)
 
 
@@ -43,6 +44,7 @@ class FootholdVision:
             raise ValueError(f"the foothold weights have no classifier for leg(s) {', '.join(missing)}")
         self.last_frame_t = None
         self.map_version = 0
+        self.index = None
         self.decided = {leg: (None, -1) for leg in robot.leg_names}  # leg -> (step, map version)
         self.current = {leg: 0 for leg in robot.leg_names}
         self.map_log_every = map_log_every
@@ -67,7 +69,7 @@ class FootholdVision:
         cloud = world_points(camera)
         cloud_b = (cloud - base) @ rotation
         keep = keep_mask(cloud_b, self._segments(joint_angles), self.trunk_half, SELF_RADIUS_M)
-        self.mapper.update(cloud[keep], base, rotation)
+        self.index = MapIndex(self.mapper.update(cloud[keep], base, rotation))
         self.map_version += 1
         if self.map_version % self.map_log_every == 1:
             return Reading("terrain_map", "terrain_map", camera.t, {"n_points": len(self.mapper.points)},
@@ -91,13 +93,14 @@ class FootholdVision:
         nominal_b = np.asarray(leg.neutral_foot_xyz) + trot.touchdown_offset(leg.name)
         remaining = (1.0 - progress) * trot.swing_s
         foothold = level @ rotation @ nominal_b + np.array([*velocity_hf, 0.0]) * remaining  # sec. VI-C2
-        foot_radius = self.robot.standing_height_m + leg.neutral_foot_xyz[2]
-        ground = foothold[2] - foot_radius
-        points_hf = to_horizontal(self.mapper.points, base, yaw)
-        hm = heightmap(points_hf, foothold[:2], default_z=ground) - ground  # relative to the expected ground
+        # the ground the foot expects, in the horizontal frame: the trunk stands standing_height_m
+        # above its support (the stance legs' tracking errors make the commanded feet a poor guide)
+        ground = -self.robot.standing_height_m
+        hm = self.index.heightmap(base, yaw, foothold[:2], default_z=ground) - ground  # relative to the expected ground
         label, probabilities = self.classifier.classify(leg.name, hm)
         dx, dy = CLASSES[label][1]
         dz = float(cell_heights(hm)[1 + dx, 1 + dy])
+        dz = dz if abs(dz) > DZ_DEADBAND_M else 0.0  # the map's noise is no step (2 cm depth noise)
         trot.correct(leg.name, (dx * CELL_M, dy * CELL_M, dz))
         self.current[leg.name] = label
         decision = {"kind": "foothold", "leg": leg.name, "class": CLASSES[label][0],

@@ -18,6 +18,7 @@ CELL_M = 0.10  # m: 5 pixels of 2 cm
 CLASSES = (("null", (0, 0)), ("forward", (1, 0)), ("forward_left", (1, 1)), ("left", (0, 1)),
            ("back_left", (-1, 1)), ("back", (-1, 0)), ("back_right", (-1, -1)), ("right", (0, -1)),
            ("forward_right", (1, -1)))
+FEATURE_SCALE = 100.0  # m -> cm
 WEIGHTS_PATH = pathlib.Path(__file__).resolve().parent / "foothold_weights.npz"
 
 
@@ -33,8 +34,9 @@ def cell_heights(hm):
 
 
 def features(hm):
-    """x = [1, x_1 .. x_n] (sec. V): the bias term and the heightmap pixels row by row."""
-    return np.concatenate([[1.0], np.asarray(hm, dtype=float).ravel()])
+    """x = [1, x_1 .. x_n] (sec. V): the bias term and the heightmap pixels row by row, in cm
+    (the paper gives no unit; in cm the weights of eq. 2 with lambda = 0.001 fit the patterns)."""
+    return np.concatenate([[1.0], np.asarray(hm, dtype=float).ravel() * FEATURE_SCALE])
 
 
 def sigmoid(z):

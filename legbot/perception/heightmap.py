@@ -36,3 +36,27 @@ def heightmap(points_hf, center_xy, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M)
     seen = counts > 0
     grid[seen] = sums[seen] / counts[seen]  # mean z per pixel, default where empty
     return cv2.GaussianBlur(grid.reshape(side_px, side_px), (3, 3), 0)
+
+
+class MapIndex:
+    """World map points sorted by x, so a heightmap reads only the points near its foothold.
+
+    Build it once per map update; ``heightmap`` then gives exactly what ``heightmap`` of the
+    whole map in the horizontal frame gives, at a fraction of the cost.
+    """
+
+    def __init__(self, points_w):
+        points_w = np.asarray(points_w, dtype=float).reshape(-1, 3)
+        self.points = points_w[np.argsort(points_w[:, 0], kind="stable")]
+
+    def heightmap(self, base_position, yaw, center_hf, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M):
+        """The heightmap around ``center_hf`` (m, horizontal frame of the base at
+        ``base_position`` with ``yaw``), as ``heightmap(to_horizontal(all points), ...)``."""
+        c, s = math.cos(yaw), math.sin(yaw)
+        cx = base_position[0] + c * center_hf[0] - s * center_hf[1]
+        cy = base_position[1] + s * center_hf[0] + c * center_hf[1]
+        reach = side_px * pixel_m / 2.0 * math.sqrt(2.0) + 1e-6  # the square's half diagonal
+        lo, hi = np.searchsorted(self.points[:, 0], [cx - reach, cx + reach])
+        near = self.points[lo:hi]
+        near = near[np.abs(near[:, 1] - cy) <= reach]
+        return heightmap(to_horizontal(near, base_position, yaw), center_hf, default_z, side_px, pixel_m)
