@@ -1,6 +1,6 @@
 """The ``hyq`` controller: the hyq paper's reactive trot (sec. VI), blind or with foothold corrections.
 
-With ``vision`` (the default) the controller maps the terrain from its RGB-D camera and
+With ``vision`` (scenarios/hyq set it) the controller maps the terrain from its RGB-D camera and
 corrects each leg's foothold from a heightmap classifier (legbot.methods.hyq_footholds);
 ``vision: false`` is the blind trot, the same gait with no corrections. A trot (duty factor 0.5, 1.7 Hz, step height 0.12 m, sec. VII-A) with elliptical foot
 trajectories (legbot.locomotion.elliptic_trot) at a commanded forward velocity. The stroke is
@@ -29,7 +29,7 @@ class HyqParams:
     velocity_mps: float = field(0.25, doc="commanded forward velocity", unit="m/s", gt=0, max=0.8)
     frequency_hz: float = field(1.7, doc="step frequency f_s (sec. VII-A)", unit="Hz", gt=0)
     step_height_m: float = field(0.12, doc="swing height of the ellipse (sec. VII-A)", unit="m", gt=0, max=0.2)
-    vision: bool = field(True, doc="map the terrain with the camera and correct the footholds (false: the "
+    vision: bool = field(False, doc="map the terrain with a camera sensor and correct the footholds (false: the "
                                    "blind trot)")
     ramp_s: float = field(1.5, doc="time over which the commanded velocity and the step height ramp up from zero",
                           unit="s", min=0)

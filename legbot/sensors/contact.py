@@ -25,7 +25,7 @@ def resolve_links(world, links, suffix, where):
         return tuple(links)
     found = tuple(name for name in world.links if name.endswith(suffix))
     if not found:
-        raise UserError(f"{where}.links: the robot has no link whose name ends with {suffix!r};"
+        raise UserError(f"{where}.links: robot {world.card.name!r} has no link whose name ends with {suffix!r};"
                         f" list the links explicitly")
     return found
 
