@@ -24,6 +24,7 @@ class _LegState:
     origin: np.ndarray  # the filtered Delta_O (m)
     target: np.ndarray  # the Delta_O the filter moves towards (m)
     length: float = 0.0
+    lateral: float = 0.0  # the stroke's y component (m), from the turn
     swinging: bool = False
     step: int = 0
 
@@ -45,6 +46,7 @@ class EllipticTrot:
         self.tau_s = self.swing_s / filter_speedup  # sec. VI-D: eight times faster than the swing
         self.start_t = start_t
         self.velocity_mps = 0.0
+        self.turn_rad = 0.0  # body yaw per stance
         self.height_scale = 1.0  # the controller may ramp the step height up at the start
         self._last_t = start_t
         self.legs = {name: _LegState(np.asarray(xyz, dtype=float), np.zeros(3), np.zeros(3))
@@ -62,9 +64,11 @@ class EllipticTrot:
             return True, phase / swing
         return False, (phase - swing) / (1.0 - swing)
 
-    def command(self, velocity_mps):
-        """Set the commanded forward velocity (m/s); each leg takes it up at its next lift-off."""
+    def command(self, velocity_mps, turn_rad=0.0):
+        """Set the commanded forward velocity (m/s) and body yaw per stance (rad, counter-clockwise);
+        each leg takes them up at its next lift-off."""
         self.velocity_mps = float(velocity_mps)
+        self.turn_rad = float(turn_rad)
 
     def correct(self, leg, offset_xyz):
         """Move ``leg``'s ellipse origin towards ``offset_xyz`` (m, base frame) through the filter."""
@@ -77,7 +81,7 @@ class EllipticTrot:
     def touchdown_offset(self, leg):
         """Where ``leg``'s current (or next) swing lands, from its neutral point, with no
         correction (m, base frame): the front end of the stroke."""
-        return np.array([self.legs[leg].length / 2.0, 0.0, 0.0])
+        return np.array([self.legs[leg].length / 2.0, self.legs[leg].lateral / 2.0, 0.0])
 
     def update(self, t):
         """Every leg's foot target (m, base frame) at time ``t`` (s); advance the filters."""
@@ -87,17 +91,19 @@ class EllipticTrot:
         feet = {}
         for name, leg in self.legs.items():
             swinging, s = self.phase(name, t)
-            if swinging and not leg.swinging:
-                leg.length = self.stroke_m(self.velocity_mps)  # fixed for the whole step
+            if swinging and not leg.swinging:  # the stroke is fixed for the whole step
+                # turning by theta moves a stance foot at (x, y) by (theta y, -theta x) in the body
+                leg.length = self.stroke_m(self.velocity_mps) - self.turn_rad * leg.neutral[1]
+                leg.lateral = self.turn_rad * leg.neutral[0]
                 leg.step += 1
             leg.swinging = swinging
             leg.origin = leg.origin + (leg.target - leg.origin) * blend  # first-order filter (sec. VI-D)
-            half = leg.length / 2.0
+            half = np.array([leg.length, leg.lateral]) / 2.0
             if swinging:  # upper half of the ellipse, rear to front end
                 lift = self.height_scale * self.step_height_m * math.sin(math.pi * s)
-                offset = np.array([-half * math.cos(math.pi * s), 0.0, lift])
+                offset = np.array([*(-half * math.cos(math.pi * s)), lift])
             else:  # stance: back along the stroke on the ground
-                offset = np.array([half * (1.0 - 2.0 * s), 0.0, 0.0])
+                offset = np.array([*(half * (1.0 - 2.0 * s)), 0.0])
             feet[name] = leg.neutral + leg.origin + offset
         return feet
 

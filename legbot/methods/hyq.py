@@ -33,6 +33,8 @@ class HyqParams:
                                    "blind trot)")
     ramp_s: float = field(1.5, doc="time over which the commanded velocity and the step height ramp up from zero",
                           unit="s", min=0)
+    heading_gain: float = field(0.5, doc="body turn per stance per rad of heading error (keeps the start "
+                                         "heading when collisions and corrections turn the robot; 0: none)", min=0)
     random_start_phase: bool = field(True, doc="start the gait clock at a phase drawn from the seed, so trials "
                                                "meet an obstacle at different phases of the step cycle")
     velocity_gain: float = field(0.5, doc="integral gain of the velocity correction (stroke velocity added "
@@ -49,6 +51,9 @@ def reachable_ik(leg, target):
         except UnreachableError:
             continue
     return leg.ik(neutral)
+
+
+MAX_TURN_RAD = 0.1  # largest body turn per stance
 
 
 class MovingAverage:
@@ -121,8 +126,9 @@ class Hyq(Controller):
                               "step_height_m": self.params.step_height_m, "velocity_mps": self.params.velocity_mps,
                               "start_phase": round(phase, 4), "vision": self.params.vision})
         stroke_v, along, command = self._velocity(t, pose)
-        self.trot.command(stroke_v)
         heading_error = math.remainder(pose.values["yaw"] - self.context.start_yaw, math.tau)
+        turn = float(np.clip(-self.params.heading_gain * heading_error, -MAX_TURN_RAD, MAX_TURN_RAD))
+        self.trot.command(stroke_v, turn)
         feet = self.trot.update(t)
         perception = self._perceive(t, readings, pose, decisions) if self.vision else []
         targets = {}

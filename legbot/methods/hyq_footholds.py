@@ -8,7 +8,7 @@ touch-down point and the trunk's moving-average velocity over the rest of the sw
 VI-C2), a 15 x 15 heightmap is cut around it in the horizontal frame, the leg's classifier
 picks one of 9 corrections (sec. V-B), and the decision maker turns the class into the origin
 shift (dx, dy) of its cell and dz, the chosen cell's surface height above the expected ground
-(sec. VI-A). Lengths in m, times in s.
+(sec. VI-A); a foot never steps back on two steps running (its workspace). Lengths in m, times in s.
 """
 
 import math
@@ -47,6 +47,8 @@ class FootholdVision:
         self.index = None
         self.decided = {leg: (None, -1) for leg in robot.leg_names}  # leg -> (step, map version)
         self.current = {leg: 0 for leg in robot.leg_names}
+        self.final = {}  # leg -> (step, class) of its latest decision
+        self.last_back = {}  # leg -> whether its previous step ended with a backward correction
         self.map_log_every = map_log_every
         self.trunk_half = np.asarray(robot.base_box_m) / 2.0 if robot.base_box_m else np.zeros(3)
 
@@ -98,6 +100,7 @@ class FootholdVision:
         ground = -self.robot.standing_height_m
         hm = self.index.heightmap(base, yaw, foothold[:2], default_z=ground) - ground  # relative to the expected ground
         label, probabilities = self.classifier.classify(leg.name, hm)
+        label = self._within_workspace(leg.name, state.step, label, probabilities)
         dx, dy = CLASSES[label][1]
         dz = float(cell_heights(hm)[1 + dx, 1 + dy])
         dz = dz if abs(dz) > DZ_DEADBAND_M else 0.0  # the map's noise is no step (2 cm depth noise)
@@ -109,6 +112,20 @@ class FootholdVision:
                     "foothold_hf_m": [round(float(v), 4) for v in foothold], "step": state.step,
                     "swing_progress": round(progress, 3)}
         return decision, self._grid_reading(t, leg.name, hm, foothold, base, yaw)
+
+    def _within_workspace(self, leg, step, label, probabilities):
+        """The class to act on: a foot that stepped back on its previous step may not step back
+        again (each backward correction leaves it further behind its hip, sec. VI-B: the leg's
+        workspace), so it takes the best-scored class that does not move it back."""
+        previous = self.final.get(leg)
+        if previous is not None and previous[0] != step:
+            self.last_back[leg] = CLASSES[previous[1]][1][0] < 0
+        self.final[leg] = (step, label)
+        if CLASSES[label][1][0] < 0 and self.last_back.get(leg):
+            allowed = [c for c in range(len(CLASSES)) if CLASSES[c][1][0] >= 0]
+            label = max(allowed, key=lambda c: probabilities[c])
+            self.final[leg] = (step, label)
+        return label
 
     def _grid_reading(self, t, leg, hm, foothold_hf, base, yaw):
         half = SIDE_PX * PIXEL_M / 2.0

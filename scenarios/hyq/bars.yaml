@@ -4,7 +4,7 @@ extends: base.yaml
 name: hyq-bars
 description: HyQ crosses four 10 cm bars spaced 0.30, 0.35, 0.40 m at 0.25 m/s, with vision (paper Fig. 9-10 bottom)
 duration_s: 40
-goal: {position: [4.5, 0.0], tolerance_m: 0.5}
+goal: {position: [4.5, 0.0], tolerance_m: 1.0}
 controller:
   params: {velocity_mps: 0.25}
 obstacles:

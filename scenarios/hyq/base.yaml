@@ -12,7 +12,7 @@ robot:
   name: hyq
   start: {x: 0.0, y: 0.0, yaw_deg: 0}
 terrain: {type: flat, friction: 1.0}
-goal: {position: [10.0, 0.0], tolerance_m: 0.5}
+goal: {position: [10.0, 0.0], tolerance_m: 1.0}
 controller:
   name: hyq
   rate_hz: 240

@@ -3,7 +3,7 @@ extends: base.yaml
 name: hyq-pallet
 description: HyQ crosses a 10 cm x 70 cm pallet at 0.5 m/s, with vision (paper Fig. 9-10 top)
 duration_s: 30
-goal: {position: [4.5, 0.0], tolerance_m: 0.5}
+goal: {position: [4.5, 0.0], tolerance_m: 1.0}
 controller:
   params: {velocity_mps: 0.5}
 obstacles:

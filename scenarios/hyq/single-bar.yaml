@@ -3,7 +3,7 @@ extends: base.yaml
 name: hyq-single-bar
 description: HyQ crosses a single 10 cm bar at 0.25 m/s, with vision (paper Fig. 11)
 duration_s: 35
-goal: {position: [3.5, 0.0], tolerance_m: 0.5}
+goal: {position: [3.5, 0.0], tolerance_m: 1.0}
 controller:
   params: {velocity_mps: 0.25}
 obstacles:

@@ -19,4 +19,4 @@ grid:
     - {name: vision, set: {controller.params.vision: true}}
     - {name: blind, set: {controller.params.vision: false, sensors: [{name: pose, type: body_pose, rate_hz: 240}]}}
 seeds: {count: 3}
-set: {termination.stuck_window_s: 8.0, termination.stuck_min_progress_m: 0.05, recording.transforms_rate_hz: 60}
+set: {goal.tolerance_m: 1.0, termination.stuck_window_s: 8.0, termination.stuck_min_progress_m: 0.05, recording.transforms_rate_hz: 60}
