@@ -38,3 +38,14 @@ def test_vision_trot_crosses_a_bar_with_logged_foothold_decisions(tmp_path):
     assert flat and np.mean([d["class"] == "null" for d in flat]) > 0.9
     # at the bar some foot moves
     assert any(d["class"] != "null" for d in decisions)
+
+
+def test_a_vision_run_is_deterministic(tmp_path):
+    def run(name):
+        log = tmp_path / name
+        run_scenario(load_scenario(SCENARIOS / "hyq" / "single-bar.yaml", ["duration_s=7"]), log)
+        decisions = [m for topic, _, m in open_log(log).messages(["/controller/decisions"])]
+        return decisions, analyze(log).trajectory.xy[-1].tolist()
+
+    first, second = run("a.mcap"), run("b.mcap")
+    assert len(first[0]) > 10 and first == second
