@@ -6,6 +6,7 @@ import numpy as np
 
 from legbot.analysis.analyze import analyze
 from legbot.recording.reader import open_log
+from legbot.reports.hyq import write_report
 from legbot.scenario import load_scenario
 from legbot.sim.loop import run_scenario
 
@@ -38,6 +39,10 @@ def test_vision_trot_crosses_a_bar_with_logged_foothold_decisions(tmp_path):
     assert flat and np.mean([d["class"] == "null" for d in flat]) > 0.9
     # at the bar some foot moves
     assert any(d["class"] != "null" for d in decisions)
+    # and the report reads the log: the single-bar table, its velocity plot and the reactions
+    report = write_report(tmp_path, tmp_path / "report").read_text()
+    assert "## single-bar" in report and "| vision | 1 | 1 |" in report and "Reactions of vision seed 0" in report
+    assert (tmp_path / "report" / "velocity-single-bar.png").exists()
 
 
 def test_a_vision_run_is_deterministic(tmp_path):

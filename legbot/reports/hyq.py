@@ -47,9 +47,11 @@ def load_trial(path):
         if decision.get("kind") == "foothold":
             reactions.append((t, decision["leg"], decision["class"], decision["offset_xy_m"][0]))
     profile = run.velocity_profile or {}
+    yaw = float(run.trajectory.yaw[0])
+    progress = float((run.trajectory.xy[-1] - run.trajectory.xy[0]) @ [np.cos(yaw), np.sin(yaw)])
     return {"path": str(path), "experiment": _experiment(run.scenario), "vision": bool(params.get("vision", True)),
             "command_mps": params.get("velocity_mps"), "seed": run.seed, "status": run.status,
-            "mean_speed_mps": run.mean_speed_mps, "min_velocity_mps": profile.get("min_velocity_mps"),
+            "mean_speed_mps": progress / run.duration_s if run.duration_s > 0 else None, "min_velocity_mps": profile.get("min_velocity_mps"),
             "profile": profile, "collisions": (run.collisions or {}).get("counts", {}), "reactions": reactions}
 
 
@@ -127,7 +129,7 @@ def write_report(log_dir, out):
     for experiment in sorted({t["experiment"] for t in trials}):
         group = [t for t in trials if t["experiment"] == experiment]
         lines += [f"## {experiment}", "", f"Paper: {PAPER.get(experiment, '-')}", "",
-                  "| mode | trials | reached goal | stuck/fell | mean velocity (m/s) | lowest velocity (m/s) "
+                  "| mode | trials | reached goal | stuck/fell | mean forward velocity (m/s) | lowest velocity (m/s) "
                   "| frontal foot | shin | body |", "|---|---|---|---|---|---|---|---|---|"]
         for vision in (True, False):
             runs = [t for t in group if t["vision"] == vision]
