@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro
+.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro reproduce-hyq
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,6 +28,7 @@ bench: $(STAMP) system-deps
 	$(BIN)/python bench/bench_demo.py
 	$(BIN)/python bench/bench_ddgng.py
 	$(BIN)/python bench/bench_centauro.py
+	$(BIN)/python bench/bench_hyq_footholds.py
 
 # The tactile hexapod paper: 16 conditions x (method, blind) x 9 seeds, then the report.
 reproduce-hexapod: $(STAMP)
@@ -61,6 +62,13 @@ reproduce-centauro: $(STAMP) system-deps
 	mkdir -p logs/centauro
 	for s in $(CENTAURO); do $(BIN)/legbot run scenarios/centauro/$$s.yaml --quiet --out logs/centauro/$$s.mcap || exit 1; done
 	$(BIN)/legbot report centauro logs/centauro --out reports/centauro
+
+# The HyQ paper (sec. VII): pallet, four bars and a single bar, with vision and blind, 3 seeds
+# each, then the report. The foothold classifier ships in the repository; regenerate it with
+# `legbot train-foothold-classifier`.
+reproduce-hyq: $(STAMP) system-deps
+	$(BIN)/legbot sweep scenarios/hyq/sweep.yaml --jobs 2 --out sweeps/hyq
+	$(BIN)/legbot report hyq sweeps/hyq --out reports/hyq
 
 docs: $(STAMP)
 	$(BIN)/legbot schema > docs/scenario.md

@@ -14,8 +14,10 @@ class Reading:
     along the optical axis, ``points`` an (N, 3) float32 array in the sensor frame (x forward,
     y left, z up); each is None when the sensor has none. ``frame_id``: the frame of image,
     depth and points in the log, None for the sensor's own frame (named after the sensor); a
-    reading derived from another sensor's data names that sensor's frame. ``markers``: a topological map to
-    draw, {"nodes": (N, 3) world m, "edges": (E, 2) node indices, "colors": (N, 4) rgba}.
+    reading derived from another sensor's data names that sensor's frame (and "world" a map
+    the controller built). ``markers``: a topological map to draw, {"nodes": (N, 3) world m,
+    "edges": (E, 2) node indices, "colors": (N, 4) rgba}. ``grid``: a GridMap (a 2-D map such
+    as a heightmap), in the frame ``frame_id`` names.
     """
 
     sensor: str
@@ -27,6 +29,19 @@ class Reading:
     points: np.ndarray | None = None
     frame_id: str | None = None
     markers: dict | None = None
+    grid: "GridMap | None" = None
+
+
+@dataclasses.dataclass
+class GridMap:
+    """A 2-D grid of float values: ``cells`` (rows, cols), row i along the grid frame's x and
+    column j along its y, ``cell_m`` the cell size (m); the grid frame's origin (the corner of
+    cell (0, 0)) is at ``position`` (m) with ``orientation`` (x, y, z, w) in the reading's frame."""
+
+    cells: np.ndarray
+    cell_m: float
+    position: tuple
+    orientation: tuple = (0.0, 0.0, 0.0, 1.0)
 
 
 def first_of_kind(readings, kind):

@@ -3,7 +3,8 @@
 Where each input comes from: the trajectory from /robot/pose; the start (position and heading)
 from its first message; goal, goal tolerance and obstacles from /scene, i.e. the geometry the
 simulator built, in SI units; the final status from /run/status; contact events from
-/contacts; decisions from /controller/decisions; scenario name and seed from the "legbot"
+/contacts (and collisions from them, legbot.analysis.collisions); decisions from
+/controller/decisions; the trunk velocity against distance from the trajectory; scenario name and seed from the "legbot"
 metadata record.
 """
 
@@ -17,6 +18,8 @@ from legbot.analysis import decisions as timeline
 from legbot.analysis import box_estimation, metrics
 from legbot.analysis.estimation import summarise as summarise_estimates
 from legbot.analysis.legged import legged_metrics
+from legbot.analysis.collisions import count_collisions
+from legbot.analysis.velocity_profile import velocity_profile
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -72,6 +75,8 @@ class Analysis:
     overrides: dict = dataclasses.field(default_factory=dict)
     legged: dict = dataclasses.field(default_factory=dict)
     boxes: dict | None = None  # centauro runs: legbot.analysis.box_estimation (estimation, plans)
+    collisions: dict | None = None
+    velocity_profile: dict | None = None
 
     def to_json(self):
         """A JSON-ready dict with the keys of `legbot analyze --json`."""
@@ -101,6 +106,8 @@ class Analysis:
             "goal": self.goal,
             "warnings": self.warnings,
             "overrides": self.overrides,
+            "collisions": self.collisions,
+            "velocity_profile": self.velocity_profile,
             **self.legged,
             **(self.boxes or {}),
         }
@@ -219,7 +226,9 @@ def _analyze(log_path):
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
         overrides=json.loads(info.get("sweep_overrides", "{}")), legged=legged_metrics(log),
-        boxes=box_estimation.estimation(log_path, obstacles))
+        boxes=box_estimation.estimation(log_path, obstacles),
+        collisions=count_collisions(log_path, obstacles),
+        velocity_profile=velocity_profile(trajectory.t, trajectory.xy, start_yaw))
 
 
 def _number(value, fmt, unit=""):

@@ -59,6 +59,9 @@ SENSOR_POINTS = Channel("/sensors/{name}/points", "foxglove.PointCloud", PROTOBU
                         "Point cloud, float32 x y z in the sensor frame (frame_id = sensor name).")
 SENSOR_SCENE = Channel("/sensors/{name}/scene", "foxglove.SceneUpdate", PROTOBUF,
                        "A topological map (DD-GNG): nodes as spheres coloured by affordance, edges as lines, world frame.")
+SENSOR_GRID = Channel("/sensors/{name}/grid", "foxglove.Grid", PROTOBUF,
+                      "A 2-D map (e.g. a foothold heightmap), one float32 field; frame_id = the "
+                      "reading's frame.")
 COMMANDS = Channel("/controller/commands", "legbot.JointTargets", JSON,
                    "Joint position targets of each control step (rad).")
 DECISIONS = Channel("/controller/decisions", "legbot.Decision", JSON,
@@ -74,7 +77,7 @@ RUN_STATUS = Channel("/run/status", "legbot.RunStatus", JSON,
                      "\"running\" at the start; the final status, reason and pose at the end.")
 
 ALL = (TF, TF_STATIC, ROBOT_MODEL, POSE, SCENE, LOG, SENSOR_VALUES, SENSOR_IMAGE, SENSOR_DEPTH, SENSOR_POINTS,
-       SENSOR_SCENE, COMMANDS, DECISIONS, STATE, ESTIMATES, CONTACTS, RUN_STATUS)
+       SENSOR_SCENE, SENSOR_GRID, COMMANDS, DECISIONS, STATE, ESTIMATES, CONTACTS, RUN_STATUS)
 
 
 def _object_schema(title, properties, required=()):
