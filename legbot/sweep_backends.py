@@ -55,6 +55,8 @@ def _child(sweep, run, conn):
     except KeyboardInterrupt:
         conn.send(None)  # stopped before it started stepping; its log (if any) is not done
     finally:
+        for signum in STOP_SIGNALS:  # a late stop signal must not break the process's exit
+            signal.signal(signum, signal.SIG_IGN)
         conn.close()
 
 

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from legbot.analysis.analyze import analyze
+from legbot.analysis.frames import frame_positions
 from legbot.recording.reader import open_log
 from legbot.scenario import load_scenario
 from legbot.sim.loop import run_scenario
@@ -13,13 +14,10 @@ from conftest import SCENARIOS
 
 
 def _foot_heights(log_path, foot):
-    """World z (m) of a foot link frame over the run, from /tf."""
-    heights = []
-    for _, _, message in open_log(log_path).messages(["/tf"]):
-        for tf in message.transforms:
-            if tf.child_frame_id == foot:
-                heights.append(tf.translation.z)
-    return np.array(heights)
+    """World z (m) of a foot link frame over the run, through the /tf_static + /tf tree."""
+    messages = open_log(log_path).messages(["/tf_static", "/tf"])
+    _, positions = frame_positions(messages, [foot])[foot]
+    return positions[:, 2]
 
 
 @pytest.mark.parametrize("velocity", [0.25, 0.5])

@@ -18,7 +18,7 @@ from conftest import SCENARIOS
 pytest.importorskip("foxglove", reason="the optional extra `live` (foxglove-sdk) is not installed")
 client = pytest.importorskip("websockets.sync.client", reason="the websockets client is not installed")
 
-RUN = ["run", str(SCENARIOS / "demo.yaml"), "--set", "duration_s=8"]
+RUN = ["run", str(SCENARIOS / "demo.yaml"), "--set", "duration_s=30"]  # still running when the client connects
 
 
 def _listen(port, proc, seconds=30.0):
