@@ -64,9 +64,10 @@ def test_obstacle_d_is_driven_around_without_touching_it(d_log):
 
 def test_analyze_scores_the_box_estimate_against_the_scene(d_log):
     report = analyze(d_log[1]).to_json()
-    (scored,) = report["estimation"]
-    assert scored["true_size"] == pytest.approx([0.15, 0.45, 0.19])
-    assert scored["height_error_m"] < 0.02 and scored["depth_error_m"] < 0.05 and scored["center_error_m"] < 0.05
+    scored = report["estimation"]
+    assert scored["n_estimates"] == scored["n_matched"] == 1 and scored["sources"] == ["lidar"]
+    errors = {key: q["mean_abs_error_m"] for key, q in scored["quantities"].items()}
+    assert errors["size_z_m"] < 0.02 and errors["size_x_m"] < 0.05 and errors["center_m"] < 0.05
     assert report["plans"][0]["primitives"] == ["DriveAround"] and report["plans"][0]["planning_ms"] > 0
 
 

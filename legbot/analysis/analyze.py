@@ -15,7 +15,8 @@ import math
 import numpy as np
 
 from legbot.analysis import decisions as timeline
-from legbot.analysis import box_estimation, metrics
+from legbot.analysis import metrics
+from legbot.analysis.plans import plans as plan_decisions
 from legbot.analysis.estimation import summarise as summarise_estimates
 from legbot.analysis.legged import legged_metrics
 from legbot.analysis.collisions import count_collisions
@@ -74,7 +75,7 @@ class Analysis:
     warnings: list
     overrides: dict = dataclasses.field(default_factory=dict)
     legged: dict = dataclasses.field(default_factory=dict)
-    boxes: dict | None = None  # centauro runs: legbot.analysis.box_estimation (estimation, plans)
+    plans: list | None = None  # a primitive planner's plan decisions (legbot.analysis.plans)
     collisions: dict | None = None
     velocity_profile: dict | None = None
 
@@ -109,7 +110,7 @@ class Analysis:
             "collisions": self.collisions,
             "velocity_profile": self.velocity_profile,
             **self.legged,
-            **(self.boxes or {}),
+            **({"plans": self.plans} if self.plans else {}),
         }
 
 
@@ -226,7 +227,7 @@ def _analyze(log_path):
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
         overrides=json.loads(info.get("sweep_overrides", "{}")), legged=legged_metrics(log),
-        boxes=box_estimation.estimation(log_path, obstacles),
+        plans=plan_decisions(log),
         collisions=count_collisions(log_path, obstacles),
         velocity_profile=velocity_profile(trajectory.t, trajectory.xy, start_yaw))
 

@@ -7,8 +7,8 @@ crossing with the finite-state planner (legbot.methods.centauro_plan), execute t
 quasi-statically (legbot.locomotion.wheeled_motion), reset the map and scan again; with no
 obstacle ahead, drive to the goal (stopping to plan when an obstacle comes within
 ``plan_distance_m``). Every plan is a decision {"kind": "plan", "primitives", "obstacle",
-"planning_ms"}; the estimate it used is logged on /sensors/centauro_obstacles as
-{"obstacles": [...]}, the segmented cloud (world frame) on /sensors/centauro_segmented/points.
+"planning_ms"}; the box estimate it used goes to /perception/obstacle_estimates (box form,
+scored by `legbot analyze` as ``estimation``), the segmented cloud (world frame) on /sensors/centauro_segmented/points.
 The support margin of the centre of mass is in the state of every control step.
 """
 
@@ -79,7 +79,7 @@ class Centauro(Controller):
         self.mission = None
         self.finished = False
         self.phase = "scan"
-        self.outbox, self.perception = [], []
+        self.outbox, self.perception, self.estimates = [], [], []
         self.segmentation = None
         self.detour = None
 
@@ -109,13 +109,14 @@ class Centauro(Controller):
             joints = self.stance.joint_targets()
         except motion.PlanError as exc:
             raise UserError(f"controller centauro: the plan cannot be executed: {exc}") from None
-        decisions, perception = self.outbox, self.perception
-        self.outbox, self.perception = [], []
+        decisions, perception, estimates = self.outbox, self.perception, self.estimates
+        self.outbox, self.perception, self.estimates = [], [], []
         state = {"phase": self.phase, "support_margin_m": round(self.stance.margin(), 4),
                  "grounded": sorted(self.stance.grounded),
                  "feet_body": {n: [round(float(v), 4) for v in f] for n, f in self.stance.feet.items()}}
         return Command(joint_positions=joints, decisions=decisions, state=state, finished=self.finished,
-                       perception=perception, wheel_velocities=self.stance.wheel_velocities())
+                       perception=perception, estimates=estimates,
+                       wheel_velocities=self.stance.wheel_velocities())
 
     # --- the mission -------------------------------------------------------------------
 
@@ -198,8 +199,7 @@ class Centauro(Controller):
         self.outbox.append({"kind": "plan", "primitives": plan.primitives, "obstacle": box.to_values(),
                             "planning_ms": planning_ms})
         self.outbox.append({"kind": "plan_reason", "reason": plan.reason})
-        self.perception.append(Reading("centauro_obstacles", "obstacle_estimate", self.t,
-                                       {"obstacles": [box.to_values()]}))
+        self.estimates.append(box.to_estimate(self.t, self.params.lidar))
         seg = self.segmentation
         self.perception.append(Reading("centauro_segmented", "segmented_cloud", self.t,
                                        {"ground_z": seg.ground_z, "n_points": int(len(seg.points)),

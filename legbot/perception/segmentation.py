@@ -36,6 +36,11 @@ class Box:
         return {"depth_m": self.depth_m, "width_m": self.width_m, "height_m": self.height_m,
                 "center_xy": list(self.center_xy), "yaw_deg": self.yaw_deg}
 
+    def to_estimate(self, t, source):
+        """The box as a /perception/obstacle_estimates entry (box form: size along ``yaw``)."""
+        return {"t": t, "source": source, "center": list(self.center_xy),
+                "size": [self.depth_m, self.width_m, self.height_m], "yaw": math.radians(self.yaw_deg)}
+
     def corners(self):
         """The four x-y corners (m, world) of the footprint, (4, 2)."""
         c, s = math.cos(math.radians(self.yaw_deg)), math.sin(math.radians(self.yaw_deg))

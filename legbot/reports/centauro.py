@@ -11,8 +11,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from legbot.analysis import estimation  # noqa: E402
 from legbot.analysis.analyze import analyze  # noqa: E402
 from legbot.errors import UserError  # noqa: E402
+from legbot.recording import channels  # noqa: E402
 from legbot.recording.reader import open_log  # noqa: E402
 
 # Table 1 of the paper (simulation column), m
@@ -27,6 +29,15 @@ def _stats(values):
         return None
     return {"min": min(values), "max": max(values), "avg": statistics.fmean(values),
             "std": statistics.pstdev(values) if len(values) > 1 else 0.0}
+
+
+def _box_errors(log_path, obstacles):
+    """legbot.analysis.estimation errors of every box estimate in the log that matched an obstacle."""
+    boxes = [o for o in obstacles if o["type"] == "box"]
+    for _, _, estimate in open_log(log_path).messages((channels.ESTIMATES.topic,)):
+        found = estimation.errors(estimate, boxes) if "center" in estimate else None
+        if found is not None:
+            yield found
 
 
 def terrain_height(obstacles, x, y):
@@ -81,10 +92,10 @@ def write_report(log_dir, out_dir):
     for path in paths:
         report = analyze(path)
         data = report.to_json()
-        for scored in data.get("estimation", []):
-            errors["depth"].append(scored["depth_error_m"])
-            errors["height"].append(scored["height_error_m"])
-            errors["center"].append(scored["center_error_m"])
+        for found in _box_errors(path, report.obstacles):  # Table 1: absolute errors per estimate
+            errors["depth"].append(abs(found["size_x_m"][0]))
+            errors["height"].append(abs(found["size_z_m"][0]))
+            errors["center"].append(found["center_m"][0])
         plans = data.get("plans", [])
         png = out_dir / f"{path.stem}-wheels.png"
         plot_wheels(path, report.obstacles, png)
