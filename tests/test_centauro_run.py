@@ -71,6 +71,17 @@ def test_analyze_scores_the_box_estimate_against_the_scene(d_log):
     assert report["plans"][0]["primitives"] == ["DriveAround"] and report["plans"][0]["planning_ms"] > 0
 
 
+def test_report_puts_table_1_from_the_log_beside_the_paper(d_log, tmp_path):
+    from legbot.reports.centauro import write_report
+
+    result, log = d_log
+    report = write_report(log.parent, tmp_path / "report").read_text()
+    height = next(line for line in report.splitlines() if line.startswith("| height |"))
+    ours_max = float(height.split("|")[3])
+    assert ours_max < 0.02  # the D estimate's height error, m, from /perception/obstacle_estimates
+    assert "DriveAround" in report and "1 estimates scored" in report
+
+
 def test_a_scenario_without_lidar_fails_with_one_line(tmp_path):
     text = (CENTAURO / "D.yaml").read_text()
     path = tmp_path / "nolidar.yaml"
