@@ -31,6 +31,9 @@ class ObstacleField:
     obstacle_width_m: tuple[float, float] = field((0.03, 0.10), doc="range of obstacle width W", unit="m",
                                                   gt=0)
     attempts: int = field(4000, doc="random placement attempts (more fills the field more densely)", min=1)
+    obstacle_mass_kg: float = field(0.0, doc="mass of each obstacle; 0 fixes them to the ground (the paper does "
+                                             "not say whether its obstacles were loose)", unit="kg", min=0)
+    obstacle_friction: float = field(0.8, doc="lateral friction coefficient of each obstacle", min=0)
 
 
 def place_centres(spacing, length, width, attempts, rng):
@@ -64,7 +67,8 @@ def generate(spec, start_xy, start_yaw, seed):
         size = [float(rng.uniform(*spec.obstacle_length_m)), float(rng.uniform(*spec.obstacle_width_m)),
                 float(rng.uniform(h_low, h_high))]
         obstacles.append({"type": "ellipsoid", "position": [round(float(x), 5), round(float(y), 5)],
-                          "size": [round(s, 5) for s in size], "yaw_deg": round(math.degrees(start_yaw), 5)})
+                          "size": [round(s, 5) for s in size], "yaw_deg": round(math.degrees(start_yaw), 5),
+                          "mass_kg": spec.obstacle_mass_kg, "friction": spec.obstacle_friction})
     return obstacles
 
 
