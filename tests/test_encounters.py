@@ -77,3 +77,25 @@ def test_a_blind_run_breakdown_adds_up_to_its_shortfall(tmp_path):
     assert sum(result["by_category_m"].values()) == pytest.approx(result["deficit_m"], abs=1e-6)
     (encounter,) = result["encounters"]
     assert encounter["obstacle"] == 0 and encounter["lost_m"] > 0.01  # the left front leg is held back
+
+
+def test_sensitivity_tables_from_rows():
+    """The calibration-cell tables of legbot.reports.hexapod_sensitivity on hand-made summary rows."""
+    from legbot.reports import hexapod_sensitivity as report
+
+    rows = []
+    for variant, blind_dx in (("shipped", 0.50), ("plate-mu-0.2", 0.25)):
+        for gait, height in report.CELLS:
+            for enabled, dx in ((False, blind_dx), (True, 0.1)):
+                rows.append({"variant": variant, report.GAIT: gait, report.HEIGHT: height, report.ENABLED: enabled,
+                             "final_error.dx_m": -dx, "final_error.dy_m": 0.0, "final_error.dyaw_deg": 5.0,
+                             "final_error.distance_m": dx})
+    cells = report.cell_errors(rows)
+    summary = report.variant_summary(cells, "plate-mu-0.2")
+    assert summary["blind"] == pytest.approx(25.0) and summary["method"] == pytest.approx(10.0)
+    assert summary["ratio"] == pytest.approx(0.4) and summary["runs"] == 8
+    assert summary["worst_dx_ratio"] == pytest.approx(25.0 / 22.0)  # tripod large: paper |dx| 22 cm
+    table = report.sensitivity_table(cells)
+    assert "| plate-mu-0.2 | 8 | 25.0 | 25.0 | 10.0 | -25.0 | +0.0 | 0.40 | 1.14 |" in table
+    assert "| wave | small | 1 | 50.0, 0.0, 5.0 | 25.2, 11.4, 17.4 | 1.98 | 10.0 (n=1) |" in report.calibration_table(
+        cells, "shipped")

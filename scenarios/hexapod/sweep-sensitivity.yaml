@@ -11,17 +11,17 @@ grid:
     - {name: obstacle-mass-0.08, set: {obstacle_field.obstacle_mass_kg: 0.08}}
     - {name: plate-mu-0.2, set: {robot.name: ../../sweeps/hexapod-variants/plate-mu-0.2/hexapod.yaml}}
     - {name: plate-mu-1.0, set: {robot.name: ../../sweeps/hexapod-variants/plate-mu-1.0/hexapod.yaml}}
-    - {name: h_i-0.01, set: {controller.params.step_height_m: 0.01}}
-    - {name: h_i-0.03, set: {controller.params.step_height_m: 0.03}}
-    - {name: obstacle-mu-0.4, set: {obstacle_field.obstacle_friction: 0.4}}
-    - {name: obstacle-mu-1.2, set: {obstacle_field.obstacle_friction: 1.2}}
-    - {name: foot-mu-0.6, set: {robot.name: ../../sweeps/hexapod-variants/foot-mu-0.6/hexapod.yaml}}
-    - {name: foot-r-0.015, set: {robot.name: ../../sweeps/hexapod-variants/foot-r-0.015/hexapod.yaml}}
-    - {name: foot-r-0.007, set: {robot.name: ../../sweeps/hexapod-variants/foot-r-0.007/hexapod.yaml}}
-    - {name: plate-short, set: {robot.name: ../../sweeps/hexapod-variants/plate-short/hexapod.yaml}}
     - {name: servo-kp-0.15, set: {robot.name: ../../sweeps/hexapod-variants/servo-kp-0.15/hexapod.yaml}}
+    - {name: obstacle-mu-0.4, set: {obstacle_field.obstacle_friction: 0.4}}
+    - {name: h_i-0.03, set: {controller.params.step_height_m: 0.03}}
     - {name: dt-1_480, set: {physics.timestep_s: 0.0020833333333333333}}
+    - {name: foot-r-0.015, set: {robot.name: ../../sweeps/hexapod-variants/foot-r-0.015/hexapod.yaml}}
+    - {name: plate-short, set: {robot.name: ../../sweeps/hexapod-variants/plate-short/hexapod.yaml}}
+    - {name: h_i-0.01, set: {controller.params.step_height_m: 0.01}}
+    - {name: foot-mu-0.6, set: {robot.name: ../../sweeps/hexapod-variants/foot-mu-0.6/hexapod.yaml}}
+    - {name: obstacle-mu-1.2, set: {obstacle_field.obstacle_friction: 1.2}}
     - {name: solver-100, set: {physics.solver_iterations: 100}}
+    - {name: foot-r-0.007, set: {robot.name: ../../sweeps/hexapod-variants/foot-r-0.007/hexapod.yaml}}
   controller.params.gait: [wave, tripod]
   obstacle_field.density: [low]
   height:
@@ -30,4 +30,4 @@ grid:
   distance:
     - {name: 1m, set: {goal.position: [1.0, 0.0], obstacle_field.length_m: 0.75}}
   controller.params.enabled: [false, true]
-seeds: {count: 2}
+seeds: [0]  # one seed (obstacle layout) per cell, the same for every variant: CPU is shared
