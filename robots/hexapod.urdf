@@ -101,6 +101,7 @@
       <origin xyz="0.009 -0.0155884573 -0.07" rpy="0 0 -1.04719755"/>
       <geometry><box size="0.004 0.03 0.09"/></geometry>
     </collision>
+    <contact><lateral_friction value="0.2"/><spinning_friction value="0.001"/><rolling_friction value="0.0"/></contact>
   </link>
   <joint name="LF_coxa" type="revolute">
     <parent link="base"/>
@@ -216,6 +217,7 @@
       <origin xyz="1.10218212e-18 -0.018 -0.07" rpy="0 0 -1.57079633"/>
       <geometry><box size="0.004 0.03 0.09"/></geometry>
     </collision>
+    <contact><lateral_friction value="0.2"/><spinning_friction value="0.001"/><rolling_friction value="0.0"/></contact>
   </link>
   <joint name="LM_coxa" type="revolute">
     <parent link="base"/>
@@ -331,6 +333,7 @@
       <origin xyz="-0.009 -0.0155884573 -0.07" rpy="0 0 -2.0943951"/>
       <geometry><box size="0.004 0.03 0.09"/></geometry>
     </collision>
+    <contact><lateral_friction value="0.2"/><spinning_friction value="0.001"/><rolling_friction value="0.0"/></contact>
   </link>
   <joint name="LH_coxa" type="revolute">
     <parent link="base"/>
@@ -446,6 +449,7 @@
       <origin xyz="0.009 0.0155884573 -0.07" rpy="0 0 1.04719755"/>
       <geometry><box size="0.004 0.03 0.09"/></geometry>
     </collision>
+    <contact><lateral_friction value="0.2"/><spinning_friction value="0.001"/><rolling_friction value="0.0"/></contact>
   </link>
   <joint name="RF_coxa" type="revolute">
     <parent link="base"/>
@@ -561,6 +565,7 @@
       <origin xyz="1.10218212e-18 0.018 -0.07" rpy="0 0 1.57079633"/>
       <geometry><box size="0.004 0.03 0.09"/></geometry>
     </collision>
+    <contact><lateral_friction value="0.2"/><spinning_friction value="0.001"/><rolling_friction value="0.0"/></contact>
   </link>
   <joint name="RM_coxa" type="revolute">
     <parent link="base"/>
@@ -676,6 +681,7 @@
       <origin xyz="-0.009 0.0155884573 -0.07" rpy="0 0 2.0943951"/>
       <geometry><box size="0.004 0.03 0.09"/></geometry>
     </collision>
+    <contact><lateral_friction value="0.2"/><spinning_friction value="0.001"/><rolling_friction value="0.0"/></contact>
   </link>
   <joint name="RH_coxa" type="revolute">
     <parent link="base"/>

@@ -5,7 +5,10 @@ name: hexapod
 urdf: hexapod.urdf
 base_link: base
 standing_height_m: 0.095  # body bottom 8 cm above ground + half the 3 cm body
-position_gain: 0.3
+# Calibrated (issue 13, docs/results/hexapod/sensitivity.md; 0.3 before): the AX-12 with its default
+# compliance slope is a soft proportional servo, so a leg held against an obstacle gives way rather
+# than shoving the body back at full stiffness. Flat-ground 1 m walks stay within 1 cm in x.
+position_gain: 0.15
 velocity_gain: 1.0
 legs:
   - {name: LF, coxa: LF_coxa, femur: LF_femur, tibia: LF_tibia, foot_link: LF_foot, tactile_link: LF_tactile,

@@ -54,7 +54,12 @@ class Tuning:
 
     foot_radius: float = 0.01  # m; the real foot is a small rubber-capped tip
     foot_friction: float = 1.0  # rubber tip on the lab floor
-    plate_friction: float | None = None  # None: no <contact> block, PyBullet's default 0.5
+    # Calibrated (issue 13, docs/results/hexapod/sensitivity.md): the final sensor's face is the 2 mm
+    # polypropylene plate with its silicone "minimized", and the paper says the leg then slides off
+    # the obstacle (sec. 2.3); polypropylene on hard plastic is about 0.2-0.3. None would leave
+    # PyBullet's default 0.5 (the value before the calibration). PyBullet multiplies the two
+    # bodies' coefficients: 0.2 x obstacle 0.8 = 0.16.
+    plate_friction: float | None = 0.2
     plate_width: float = 0.03  # m, across the tibia
     plate_length: float = 0.09  # m along the tibia
     plate_center_z: float = -0.07  # m along the tibia: covers 2.5-11.5 cm below the knee (foot centre at 12)
