@@ -150,7 +150,8 @@ def write_variant(out_dir, changes):
 if __name__ == "__main__":
     if sys.argv[1:2] == ["--variant"]:
         pairs = dict(arg.split("=", 1) for arg in sys.argv[3:])
-        print(f"wrote {write_variant(sys.argv[2], {k: float(v) for k, v in pairs.items()})}")
+        values = {k: None if v == "none" else float(v) for k, v in pairs.items()}  # none: no <contact> block
+        print(f"wrote {write_variant(sys.argv[2], values)}")
     else:
         out = pathlib.Path(__file__).resolve().parent / "hexapod.urdf"
         out.write_text(urdf())
