@@ -98,8 +98,9 @@ def calibration_table(cells, variant):
 def breakdown_table(rows, variant):
     """Markdown: lost distance per run by cause (cm) and per-encounter numbers, blind and method."""
     lines = ["| runs | n | lost per run (cm) | " + " | ".join(CATEGORIES) + " | encounters per run | "
-             "lost per encounter (cm) | abs dyaw per encounter (deg) | encounters mainly on top / blocked |",
-             "|---|---|---|" + "---|" * len(CATEGORIES) + "---|---|---|---|"]
+             "lost per encounter (cm) | abs dyaw per encounter (deg) | encounter duration (s) | "
+             "encounters mainly on top / blocked |",
+             "|---|---|---|" + "---|" * len(CATEGORIES) + "---|---|---|---|---|"]
     for enabled in (False, True):
         chosen = [r for r in rows if r.get("variant", "shipped") == variant and bool(r[ENABLED]) == enabled]
         results = [encounter_breakdown(r["log"]) for r in chosen]
@@ -113,6 +114,7 @@ def breakdown_table(rows, variant):
                      + " | ".join(f"{v:.1f}" for v in by)
                      + f" | {len(encounters) / len(results):.1f} | {_mean([e['lost_m'] * 100 for e in encounters]):.1f} | "
                        f"{_mean([abs(e['dyaw_deg']) for e in encounters]):.1f} | "
+                       f"{_mean([e['t1'] - e['t0'] for e in encounters]):.1f} | "
                        f"{main.count('foot_on_top')} / {main.count('leg_blocked')} |")
     return "\n".join(lines)
 
