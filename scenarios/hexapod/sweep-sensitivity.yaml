@@ -26,9 +26,9 @@ grid:
   controller.params.gait: [wave, tripod]
   obstacle_field.density: [low]
   height:
-    - {name: small, set: {robot.name: ../../sweeps/hexapod-variants/shipped/hexapod.yaml, obstacle_field.height: small, controller.params.max_obstacle_height_m: 0.05}}
-    - {name: large, set: {robot.name: ../../sweeps/hexapod-variants/shipped/hexapod.yaml, obstacle_field.height: large, controller.params.max_obstacle_height_m: 0.08}}
+    - {name: small, set: {obstacle_field.height: small, controller.params.max_obstacle_height_m: 0.05}}
+    - {name: large, set: {obstacle_field.height: large, controller.params.max_obstacle_height_m: 0.08}}
   distance:
-    - {name: 1m, set: {robot.name: ../../sweeps/hexapod-variants/shipped/hexapod.yaml, goal.position: [1.0, 0.0], obstacle_field.length_m: 0.75}}
+    - {name: 1m, set: {goal.position: [1.0, 0.0], obstacle_field.length_m: 0.75}}
   controller.params.enabled: [false, true]
 seeds: [0]  # one seed (obstacle layout) per cell, the same for every variant: CPU is shared
