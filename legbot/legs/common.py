@@ -129,6 +129,17 @@ def foot_offset(spec, where, urdf, last_link, problems):
     return urdf.origin(joint)[0]
 
 
+def foot_below(spec, where, urdf, last_link, problems):
+    """The xyz offset of the foot link fixed straight below ``last_link`` (along its z), or
+    None after recording a problem."""
+    foot_xyz = foot_offset(spec, where, urdf, last_link, problems)
+    if foot_xyz is not None and not close(foot_xyz[:2], (0, 0)):
+        problems.append(f"{where}.foot_link: expected a link fixed straight below {last_link!r} in "
+                        f"{urdf.path}, found {spec.foot_link!r} at {foot_xyz}")
+        return None
+    return foot_xyz
+
+
 def check_tactile(spec, where, urdf, problems):
     """Record a problem when the card names a tactile link the URDF lacks; True when fine."""
     if spec.tactile_link is not None and spec.tactile_link not in urdf.links:

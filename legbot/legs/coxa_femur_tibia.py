@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from legbot.legs.common import (UnreachableError, check_limits, check_tactile, chain, close, foot_offset,
+from legbot.legs.common import (UnreachableError, check_limits, check_tactile, chain, close, foot_below,
                                 link_roles)
 
 ROLES = ("coxa", "femur", "tibia")
@@ -110,14 +110,8 @@ def build(spec, where, urdf, base_link, problems):
             problems.append(f"{where}.{role}: joint {joint.get('name')!r} must have axis {AXES[role]}, "
                             f"offset along x only; found axis {urdf.axis(joint)}, origin {xyz} rpy {rpy}")
             return None
-    foot_xyz = foot_offset(spec, where, urdf, urdf.child(joints[-1]), problems)
-    if foot_xyz is None:
-        return None
-    if not close(foot_xyz[:2], (0, 0)):
-        problems.append(f"{where}.foot_link: expected a link fixed straight below "
-                        f"{urdf.child(joints[-1])!r} in {urdf.path}, found {spec.foot_link!r} at {foot_xyz}")
-        return None
-    if not check_tactile(spec, where, urdf, problems):
+    foot_xyz = foot_below(spec, where, urdf, urdf.child(joints[-1]), problems)
+    if foot_xyz is None or not check_tactile(spec, where, urdf, problems):
         return None
     hip_xyz, hip_rpy = urdf.origin(joints[0])
     return CoxaFemurTibiaLeg(

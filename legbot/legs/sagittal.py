@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from legbot.legs.common import UnreachableError, check_limits, check_tactile, chain, close, foot_offset, link_roles
+from legbot.legs.common import UnreachableError, check_limits, check_tactile, chain, close, foot_below, link_roles
 
 ROLES = ("haa", "hfe", "kfe")
 AXES = {"haa": (1.0, 0.0, 0.0), "hfe": (0.0, 1.0, 0.0), "kfe": (0.0, 1.0, 0.0)}
@@ -116,14 +116,8 @@ def build(spec, where, urdf, base_link, problems):
                             f"rotation{', offset along -z only' if role == 'kfe' else ''}; found axis "
                             f"{urdf.axis(joint)}, origin {xyz} rpy {rpy}")
             return None
-    foot_xyz = foot_offset(spec, where, urdf, urdf.child(joints[-1]), problems)
-    if foot_xyz is None:
-        return None
-    if not close(foot_xyz[:2], (0, 0)):
-        problems.append(f"{where}.foot_link: expected a link fixed straight below "
-                        f"{urdf.child(joints[-1])!r} in {urdf.path}, found {spec.foot_link!r} at {foot_xyz}")
-        return None
-    if not check_tactile(spec, where, urdf, problems):
+    foot_xyz = foot_below(spec, where, urdf, urdf.child(joints[-1]), problems)
+    if foot_xyz is None or not check_tactile(spec, where, urdf, problems):
         return None
     return SagittalLeg(
         name=spec.name, joints=tuple(getattr(spec, role) for role in ROLES), foot_link=spec.foot_link,
