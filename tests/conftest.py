@@ -1,5 +1,6 @@
-"""Shared test helpers: paths and a small scenario writer."""
+"""Shared test helpers: paths, a small scenario writer and a robot loaded bare in PyBullet."""
 
+import contextlib
 import json
 import pathlib
 import shutil
@@ -11,6 +12,39 @@ import yaml
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SCENARIOS = ROOT / "scenarios"
 JS_DIR = ROOT / "tests" / "js"
+
+
+@contextlib.contextmanager
+def fixed_base_robot(urdf_path):
+    """A URDF loaded with a fixed base in a fresh PyBullet DIRECT client:
+    (client, body id, link name -> index, joint name -> index); disconnected afterwards."""
+    import pybullet as p
+
+    client = p.connect(p.DIRECT)
+    try:
+        body = p.loadURDF(str(urdf_path), [0, 0, 0], useFixedBase=True, physicsClientId=client)
+        links, joints = {}, {}
+        for i in range(p.getNumJoints(body, physicsClientId=client)):
+            info = p.getJointInfo(body, i, physicsClientId=client)
+            links[info[12].decode()], joints[info[1].decode()] = i, i
+        yield client, body, links, joints
+    finally:
+        p.disconnect(client)
+
+
+def posed_feet(card, robot, rng, spread):
+    """Put ``robot`` (from fixed_base_robot) in the card's neutral stance plus uniform noise of
+    +-``spread`` rad per joint; yields (leg, joint angles by name, PyBullet foot position)."""
+    import numpy as np
+    import pybullet as p
+
+    client, body, links, joints = robot
+    angles = {n: a + rng.uniform(-spread, spread) for n, a in card.neutral_joint_positions().items()}
+    for name, angle in angles.items():
+        p.resetJointState(body, joints[name], angle, physicsClientId=client)
+    for leg in card.legs:
+        state = p.getLinkState(body, links[leg.foot_link], computeForwardKinematics=True, physicsClientId=client)
+        yield leg, angles, np.array(state[4])
 
 
 @pytest.fixture

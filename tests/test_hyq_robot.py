@@ -8,6 +8,8 @@ import pytest
 
 from legbot.robots import ROBOTS_DIR, load_robot
 
+from conftest import fixed_base_robot, posed_feet
+
 
 @pytest.fixture(scope="module")
 def hyq():
@@ -49,25 +51,12 @@ def test_knees_point_as_hyqs_and_home_pose_is_the_manuals(hyq):
 
 
 def test_fk_matches_pybullet_and_the_shin_is_its_own_collision_link(hyq):
-    client = p.connect(p.DIRECT)
-    try:
-        robot = p.loadURDF(str(hyq.urdf_path), [0, 0, 0], useFixedBase=True, physicsClientId=client)
-        links, joints = {}, {}
-        for i in range(p.getNumJoints(robot, physicsClientId=client)):
-            info = p.getJointInfo(robot, i, physicsClientId=client)
-            links[info[12].decode()] = i
-            joints[info[1].decode()] = i
-        rng = np.random.default_rng(2)
-        angles = {n: a + rng.uniform(-0.2, 0.2) for n, a in hyq.neutral_joint_positions().items()}
-        for name, angle in angles.items():
-            p.resetJointState(robot, joints[name], angle, physicsClientId=client)
-        for leg in hyq.legs:
-            state = p.getLinkState(robot, links[leg.foot_link], computeForwardKinematics=True, physicsClientId=client)
-            assert np.array(state[4]) == pytest.approx(leg.fk([angles[j] for j in leg.joints]), abs=1e-6)
+    with fixed_base_robot(hyq.urdf_path) as robot:
+        client, robot_id, links, _ = robot
+        for leg, angles, foot in posed_feet(hyq, robot, np.random.default_rng(2), 0.2):
+            assert foot == pytest.approx(leg.fk([angles[j] for j in leg.joints]), abs=1e-6)
             shin = next(name for name, role in leg.link_roles.items() if role == "shin")
-            knee = p.getLinkState(robot, links[shin], computeForwardKinematics=True, physicsClientId=client)[4]
+            knee = p.getLinkState(robot_id, links[shin], computeForwardKinematics=True, physicsClientId=client)[4]
             assert np.array(knee) == pytest.approx(leg.knee_xyz([angles[j] for j in leg.joints]), abs=1e-6)
-            assert p.getCollisionShapeData(robot, links[shin], physicsClientId=client)
-            assert p.getCollisionShapeData(robot, links[leg.foot_link], physicsClientId=client)
-    finally:
-        p.disconnect(client)
+            assert p.getCollisionShapeData(robot_id, links[shin], physicsClientId=client)
+            assert p.getCollisionShapeData(robot_id, links[leg.foot_link], physicsClientId=client)

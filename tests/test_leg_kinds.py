@@ -8,6 +8,8 @@ from legbot.errors import UserError
 from legbot.robots import UnreachableError, load_robot
 from legbot.urdf_writer import box, box_inertia, joint, link, sphere_inertia
 
+from conftest import fixed_base_robot, posed_feet
+
 THIGH, SHIN, HFE_OFFSET_Y = 0.35, 0.346, 0.08
 # front knee bends backwards (kfe < 0), hind knee forwards (kfe > 0), as HyQ's "><" legs
 KNEE_LIMITS = {"F": (-2.4, -0.35), "H": (0.35, 2.4)}
@@ -92,25 +94,11 @@ def test_out_of_reach_targets_raise(card):
 
 
 def test_fk_matches_pybullet(card):
-    p = pytest.importorskip("pybullet")
-    client = p.connect(p.DIRECT)
-    try:
-        robot = p.loadURDF(str(card.urdf_path), [0, 0, 0], useFixedBase=True, physicsClientId=client)
-        links, joints = {}, {}
-        for i in range(p.getNumJoints(robot, physicsClientId=client)):
-            info = p.getJointInfo(robot, i, physicsClientId=client)
-            links[info[12].decode()], joints[info[1].decode()] = i, i
-        rng = np.random.default_rng(2)
+    rng = np.random.default_rng(2)
+    with fixed_base_robot(card.urdf_path) as robot:
         for _ in range(5):
-            angles = {n: a + rng.uniform(-0.3, 0.3) for n, a in card.neutral_joint_positions().items()}
-            for name, angle in angles.items():
-                p.resetJointState(robot, joints[name], angle, physicsClientId=client)
-            for leg in card.legs:
-                state = p.getLinkState(robot, links[leg.foot_link], computeForwardKinematics=True,
-                                       physicsClientId=client)
-                assert np.array(state[4]) == pytest.approx(leg.fk([angles[j] for j in leg.joints]), abs=1e-6)
-    finally:
-        p.disconnect(client)
+            for leg, angles, foot in posed_feet(card, robot, rng, 0.3):
+                assert foot == pytest.approx(leg.fk([angles[j] for j in leg.joints]), abs=1e-6)
 
 
 @pytest.mark.parametrize("old, new, field, expected", [

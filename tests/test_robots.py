@@ -12,6 +12,8 @@ import pytest
 from legbot.errors import UserError
 from legbot.robots import ROBOTS, ROBOTS_DIR, UnreachableError, load_robot
 
+from conftest import fixed_base_robot, posed_feet
+
 CARDS = ROBOTS.names()
 
 
@@ -169,36 +171,23 @@ def test_generated_hexapod_urdf_is_up_to_date():
 
 def test_fk_matches_pybullet_and_tactile_plates_face_forward(hexapod):
     p = pytest.importorskip("pybullet")
-    client = p.connect(p.DIRECT)
-    try:
-        robot = p.loadURDF(str(hexapod.urdf_path), [0, 0, 0], useFixedBase=True, physicsClientId=client)
-        links, joints = {}, {}
-        for i in range(p.getNumJoints(robot, physicsClientId=client)):
-            info = p.getJointInfo(robot, i, physicsClientId=client)
-            links[info[12].decode()] = i
-            joints[info[1].decode()] = i
+    with fixed_base_robot(hexapod.urdf_path) as robot:
+        client, robot_id, links, joints = robot
         rng = np.random.default_rng(1)
         for _ in range(3):
-            angles = {n: a + rng.uniform(-0.2, 0.2) for n, a in hexapod.neutral_joint_positions().items()}
-            for name, angle in angles.items():
-                p.resetJointState(robot, joints[name], angle, physicsClientId=client)
-            for leg in hexapod.legs:
-                state = p.getLinkState(robot, links[leg.foot_link], computeForwardKinematics=True,
-                                       physicsClientId=client)
-                assert np.array(state[4]) == pytest.approx(leg.fk([angles[j] for j in leg.joints]), abs=1e-6)
+            for leg, angles, foot in posed_feet(hexapod, robot, rng, 0.2):
+                assert foot == pytest.approx(leg.fk([angles[j] for j in leg.joints]), abs=1e-6)
         for name, angle in hexapod.neutral_joint_positions().items():
-            p.resetJointState(robot, joints[name], angle, physicsClientId=client)
+            p.resetJointState(robot_id, joints[name], angle, physicsClientId=client)
         for leg in hexapod.legs:
             plate = links[leg.tactile_link]
-            assert p.getCollisionShapeData(robot, plate, physicsClientId=client)
-            low, high = (np.array(v) for v in p.getAABB(robot, plate, physicsClientId=client))
-            origin, orientation = p.getLinkState(robot, plate, physicsClientId=client)[4:6]
+            assert p.getCollisionShapeData(robot_id, plate, physicsClientId=client)
+            low, high = (np.array(v) for v in p.getAABB(robot_id, plate, physicsClientId=client))
+            origin, orientation = p.getLinkState(robot_id, plate, physicsClientId=client)[4:6]
             axis = np.array(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)[:, 2]  # the tibia's z
             from_axis = (low + high) / 2 - np.array(origin)
             out = from_axis - axis * (from_axis @ axis)  # from the tibia axis to the plate centre
             assert out / np.linalg.norm(out) @ [1, 0, 0] > 0.95  # the plate faces forward
             assert np.linalg.norm(out) > 0.01  # proud of the 8 mm tibia
-            foot_low = p.getAABB(robot, links[leg.foot_link], physicsClientId=client)[0]
+            foot_low = p.getAABB(robot_id, links[leg.foot_link], physicsClientId=client)[0]
             assert low[2] > foot_low[2] + 0.005  # and stays off the ground
-    finally:
-        p.disconnect(client)
