@@ -16,8 +16,10 @@ class Reading:
     depth and points in the log, None for the sensor's own frame (named after the sensor); a
     reading derived from another sensor's data names that sensor's frame (and "world" a map
     the controller built). ``markers``: a topological map to draw, {"nodes": (N, 3) world m,
-    "edges": (E, 2) node indices, "colors": (N, 4) rgba}. ``grid``: a GridMap (a 2-D map such
-    as a heightmap), in the frame ``frame_id`` names.
+    "edges": (E, 2) node indices, "colors": (N, 4) rgba}. ``boxes``: oriented boxes to draw in
+    the frame ``frame_id`` names, dicts {position [x, y, z] centre (m), yaw (rad), size [sx, sy,
+    sz] full extents (m), color [r, g, b, a] 0..1}. ``grid``: a GridMap (a 2-D map such as a
+    heightmap), in the frame ``frame_id`` names.
     """
 
     sensor: str
@@ -29,6 +31,7 @@ class Reading:
     points: np.ndarray | None = None
     frame_id: str | None = None
     markers: dict | None = None
+    boxes: list | None = None
     grid: "GridMap | None" = None
 
 

@@ -3,8 +3,10 @@ obstacle D driven around, the box estimate scored from the log, repeatability an
 one-line error. (Obstacle A is not here: its rear-pair StepOver still tips the robot in some
 runs, see the README.)"""
 
+import math
 import pathlib
 
+import numpy as np
 import pytest
 
 from legbot.analysis.analyze import analyze
@@ -69,6 +71,41 @@ def test_analyze_scores_the_box_estimate_against_the_scene(d_log):
     errors = {key: q["mean_abs_error_m"] for key, q in scored["quantities"].items()}
     assert errors["size_z_m"] < 0.02 and errors["size_x_m"] < 0.05 and errors["center_m"] < 0.05
     assert report["plans"][0]["primitives"] == ["DriveAround"] and report["plans"][0]["planning_ms"] > 0
+
+
+def test_each_plan_logs_planes_boxes_and_the_inflated_grid_in_the_world_frame(d_log):
+    log = open_log(d_log[1])
+    got = {topic: [] for topic in ("points", "scene", "grid")}
+    for topic, t, message in log.messages([f"/sensors/centauro_segmented/{k}" for k in got]):
+        got[topic.rsplit("/", 1)[1]].append(message)
+    (cloud,), (scene,), (grid,) = got["points"], got["scene"], got["grid"]  # one plan: D driven around
+    # the schemas the log declares
+    assert (scene.DESCRIPTOR.full_name, grid.DESCRIPTOR.full_name) == ("foxglove.SceneUpdate", "foxglove.Grid")
+    assert cloud.frame_id == grid.frame_id == "world"
+    entity, = scene.entities
+    assert entity.frame_id == "world" and entity.id == "centauro_segmented"
+    plan, = _decisions(d_log[1], "plan")
+    planes = [c for c in entity.cubes if c.size.z < 0.01]
+    boxes = [c for c in entity.cubes if c.size.z >= 0.01]
+    values, = [p for topic, t, p in open_log(d_log[1]).messages(["/sensors/centauro_segmented"])]
+    assert len(planes) == len(values["planes_z"]) >= 1 and len(boxes) == values["n_boxes"] >= 1
+    assert [c.pose.position.z for c in planes] == pytest.approx(values["planes_z"])
+    obstacle = plan["obstacle"]
+    drawn = min(boxes, key=lambda c: math.dist((c.pose.position.x, c.pose.position.y), obstacle["center_xy"]))
+    assert (drawn.size.x, drawn.size.y, drawn.size.z) == pytest.approx(
+        (obstacle["depth_m"], obstacle["width_m"], obstacle["height_m"]))
+    assert 2 * math.degrees(math.atan2(drawn.pose.orientation.z, drawn.pose.orientation.w)) == pytest.approx(
+        obstacle["yaw_deg"])
+    ground = planes[0]
+    assert ground.size.x > 1.0 and ground.size.y > 1.0  # the ground spans the crop ahead
+    assert drawn.pose.position.z - drawn.size.z / 2 == pytest.approx(ground.pose.position.z, abs=1e-6)
+    cells = np.frombuffer(grid.data, "<f4").reshape(-1, grid.column_count)  # rows along y, columns along x
+    assert grid.cell_size.x == pytest.approx(0.08) and cells.shape[0] * grid.column_count * 4 == len(grid.data)
+    assert set(np.unique(cells)) <= {0.0, 0.5, 1.0} and (cells == 1.0).any() and (cells == 0.5).sum() > (cells == 1.0).sum()
+    ox, oy = grid.pose.position.x, grid.pose.position.y
+    i = int((obstacle["center_xy"][0] - ox) / grid.cell_size.x)
+    j = int((obstacle["center_xy"][1] - oy) / grid.cell_size.y)
+    assert cells[j, i] > 0  # the obstacle's centre is blocked on the grid
 
 
 def test_report_puts_table_1_from_the_log_beside_the_paper(d_log, tmp_path):

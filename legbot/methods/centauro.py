@@ -8,7 +8,9 @@ quasi-statically (legbot.locomotion.wheeled_motion), reset the map and scan agai
 obstacle ahead, drive to the goal (stopping to plan when an obstacle comes within
 ``plan_distance_m``). Every plan is a decision {"kind": "plan", "primitives", "obstacle",
 "planning_ms"}; the box estimate it used goes to /perception/obstacle_estimates (box form,
-scored by `legbot analyze` as ``estimation``), the segmented cloud (world frame) on /sensors/centauro_segmented/points.
+scored by `legbot analyze` as ``estimation``); sensor ``centauro_segmented`` (frame ``world``)
+carries the segmented cloud (.../points), the planes and obstacle boxes (.../scene) and the
+inflated occupancy grid (.../grid) of every plan.
 The support margin of the centre of mass is in the state of every control step.
 """
 
@@ -26,7 +28,7 @@ from legbot.methods.centauro_plan import Geometry, PlannerParams, check_disabled
 from legbot.perception.cloud_map import CloudMap
 from legbot.perception.segmentation_params import SegmentationParams
 from legbot.planning.occupancy import astar, build_grid, thin_path
-from legbot.readings import Reading, first_of_kind
+from legbot.readings import GridMap, Reading, first_of_kind
 
 
 @dataclasses.dataclass(frozen=True)
@@ -82,6 +84,7 @@ class Centauro(Controller):
         self.outbox, self.perception, self.estimates = [], [], []
         self.segmentation = None
         self.detour = None
+        self.grid = None
 
     def step(self, t, readings):
         """Advance the mission by one control step."""
@@ -193,9 +196,10 @@ class Centauro(Controller):
     def _cross(self, box):
         """Plan the crossing of ``box``, log it, and execute its actions."""
         started = time.perf_counter()
-        self.detour = None
+        self.detour = self.grid = None
         plan = plan_crossing(box, self.geometry, self.params.planner, self.disabled, self._around_possible)
         planning_ms = (time.perf_counter() - started) * 1e3
+        grid = self._occupancy_grid() if self.grid is None else self.grid  # logged at every plan, also when no detour was asked
         self.outbox.append({"kind": "plan", "primitives": plan.primitives, "obstacle": box.to_values(),
                             "planning_ms": planning_ms})
         self.outbox.append({"kind": "plan_reason", "reason": plan.reason})
@@ -204,8 +208,9 @@ class Centauro(Controller):
         self.perception.append(Reading("centauro_segmented", "segmented_cloud", self.t,
                                        {"ground_z": seg.ground_z, "n_points": int(len(seg.points)),
                                         "labels": np.bincount(seg.labels + 2).tolist(), "gaps_m": list(seg.gaps_m),
-                                        "planes_z": [p.z for p in seg.planes]},
-                                       points=seg.points.astype(np.float32)))
+                                        "planes_z": [p.z for p in seg.planes], "n_boxes": len(seg.boxes)},
+                                       points=seg.points.astype(np.float32), frame_id="world",
+                                       boxes=seg.scene_boxes(), grid=_inflated_map(grid, seg.ground_z)))
         self.phase = "cross"
         for action in plan.actions:
             if action.primitive:
@@ -254,6 +259,17 @@ class Centauro(Controller):
 
     def _around_possible(self):
         """Whether A* finds a detour past the obstacles on the inflated grid; caches the path."""
+        x, y, _ = self.pose_xyyaw
+        self.grid = self._occupancy_grid()
+        path = astar(self.grid, (x, y), self.context.goal_xy)
+        if path is None:
+            return False
+        self.detour = thin_path(path, 0.25)
+        return True
+
+    def _occupancy_grid(self):
+        """The occupancy grid of the segmented obstacles around robot and goal, inflated by the
+        wheel footprint plus the margin."""
         seg = self.segmentation
         x, y, _ = self.pose_xyyaw
         goal = np.asarray(self.context.goal_xy, float)
@@ -264,10 +280,10 @@ class Centauro(Controller):
         half_y = max(abs(f[1]) for f in self.geometry.home.values()) + 0.055 + self.params.inflation_margin_m
         lo = np.minimum(here, goal) - 2.0
         hi = np.maximum(here, goal) + 2.0
-        grid = build_grid(cells, lo, hi, self.params.grid_cell_m, (half_x, half_y))
-        self.grid = grid
-        path = astar(grid, here, goal)
-        if path is None:
-            return False
-        self.detour = thin_path(path, 0.25)
-        return True
+        return build_grid(cells, lo, hi, self.params.grid_cell_m, (half_x, half_y))
+
+
+def _inflated_map(grid, z):
+    """The occupancy grid as a GridMap at height ``z``: 1 occupied, 0.5 inflated only, 0 free."""
+    cells = np.where(grid.occupied, 1.0, np.where(grid.inflated, 0.5, 0.0)).astype(np.float32)
+    return GridMap(cells, grid.cell_m, (grid.origin[0], grid.origin[1], z))

@@ -53,19 +53,21 @@ class Box:
 @dataclasses.dataclass(frozen=True)
 class Plane:
     """A horizontal planar region: world z of its RANSAC plane at its centroid, centroid x-y,
-    and its x-y extent along the robot's heading (near, far) in m."""
+    its x-y extent along the robot's heading (near, far) and across it (right, left), in m
+    (world x-y projected on the heading and on its left normal)."""
 
     z: float
     centroid_xy: tuple
     near_far_m: tuple
     n_points: int
+    side_m: tuple
 
 
 @dataclasses.dataclass(frozen=True)
 class Segmentation:
     """The pipeline's result: the filtered cloud with a label per point (-1 ground, -2 other
     non-obstacle, k >= 0 obstacle k), the ground z, horizontal planes, the gaps between them
-    along the heading (m) and the obstacle boxes (nearest first)."""
+    along the heading (m) and the obstacle boxes (nearest first), seen facing ``heading`` (rad)."""
 
     points: np.ndarray
     labels: np.ndarray
@@ -74,6 +76,28 @@ class Segmentation:
     gaps_m: tuple
     boxes: tuple
     obstacle_cells: np.ndarray
+    heading: float
+
+    def scene_boxes(self):
+        """Planes and obstacle boxes to draw (legbot.readings.Reading.boxes, world frame): each
+        plane a PLANE_THICKNESS_M thin box over its extent along and across the heading, each
+        obstacle its oriented box from the ground to its top."""
+        c, s = math.cos(self.heading), math.sin(self.heading)
+        drawn = []
+        for k, plane in enumerate(self.planes):
+            along, side = sum(plane.near_far_m) / 2, sum(plane.side_m) / 2
+            drawn.append({"position": [along * c - side * s, along * s + side * c, plane.z], "yaw": self.heading,
+                          "size": [plane.near_far_m[1] - plane.near_far_m[0], plane.side_m[1] - plane.side_m[0],
+                                   PLANE_THICKNESS_M], "color": GROUND_RGBA if k == 0 else PLANE_RGBA})
+        for box in self.boxes:
+            drawn.append({"position": [*box.center_xy, box.top_z - box.height_m / 2],
+                          "yaw": math.radians(box.yaw_deg), "size": [box.depth_m, box.width_m, box.height_m],
+                          "color": BOX_RGBA})
+        return drawn
+
+
+PLANE_THICKNESS_M = 0.004
+GROUND_RGBA, PLANE_RGBA, BOX_RGBA = (0.5, 0.5, 0.5, 0.3), (0.2, 0.4, 0.9, 0.5), (0.9, 0.4, 0.1, 0.6)
 
 
 EDGE_QUANTILE = 0.05  # box extents from the 5th-95th percentile of the top points (see oriented_box)
@@ -116,7 +140,6 @@ def horizontal_planes(points, heading, params):
     if len(points) < params.cluster_min_points:
         return []
     labels = np.asarray(_cloud(points).cluster_dbscan(params.cluster_eps_m, params.cluster_min_points))
-    direction = np.array([math.cos(heading), math.sin(heading)])
     planes = []
     for k in range(labels.max() + 1 if len(labels) else 0):
         members = points[labels == k]
@@ -127,10 +150,17 @@ def horizontal_planes(points, heading, params):
         if abs(c) < 1e-6:
             continue
         centroid = members[inliers].mean(axis=0)
-        along = members[inliers, :2] @ direction
         z = -(a * centroid[0] + b * centroid[1] + d) / c
-        planes.append(Plane(float(z), tuple(centroid[:2]), (float(along.min()), float(along.max())), len(inliers)))
+        planes.append(_plane(float(z), members[inliers], heading))
     return sorted(planes, key=lambda plane: -plane.n_points)
+
+
+def _plane(z, points, heading):
+    """The Plane at world height ``z`` spanned by the x-y of ``points``."""
+    along = points[:, :2] @ [math.cos(heading), math.sin(heading)]
+    side = points[:, :2] @ [-math.sin(heading), math.cos(heading)]
+    return Plane(z, tuple(points[:, :2].mean(axis=0)), (float(along.min()), float(along.max())), len(points),
+                 (float(side.min()), float(side.max())))
 
 
 def plane_gaps(planes):
@@ -187,7 +217,7 @@ def segment(points, robot_xy, heading, params):
     """
     o3d.utility.random.seed(params.ransac_seed)  # Open3D's RANSAC samples at random: same cloud, same boxes
     cropped = filter_cloud(crop_ahead(points, robot_xy, heading, params), params)
-    empty = Segmentation(cropped, np.full(len(cropped), -2), 0.0, (), (), (), np.zeros((0, 3)))
+    empty = Segmentation(cropped, np.full(len(cropped), -2), 0.0, (), (), (), np.zeros((0, 3)), heading)
     if len(cropped) < params.cluster_min_points:
         return empty
     model, inliers = _cloud(cropped).segment_plane(params.plane_distance_m, 3, 200)
@@ -199,9 +229,7 @@ def segment(points, robot_xy, heading, params):
     above = cropped[:, 2] - ground_z
     labels[above < params.min_obstacle_height_m] = -1
     raised = cropped[above >= params.min_obstacle_height_m]
-    ground_along = ground_pts[:, :2] @ [math.cos(heading), math.sin(heading)]
-    planes = [Plane(ground_z, tuple(ground_pts[:, :2].mean(axis=0)),
-                    (float(ground_along.min()), float(ground_along.max())), len(ground_pts))]
+    planes = [_plane(ground_z, ground_pts, heading)]
     flat = horizontal_mask(raised, params) if len(raised) >= params.cluster_min_points else np.zeros(0, bool)
     if len(raised) >= params.cluster_min_points:
         planes += horizontal_planes(raised[flat], heading, params)
@@ -219,7 +247,7 @@ def segment(points, robot_xy, heading, params):
     for k, box in enumerate(boxes):
         labels[_inside(cropped, box) & (above >= params.min_obstacle_height_m)] = k
     return Segmentation(cropped, labels, ground_z, tuple(planes), plane_gaps(planes[1:]), tuple(boxes),
-                        cells[box_labels >= 0] if len(cells) else cells)
+                        cells[box_labels >= 0] if len(cells) else cells, heading)
 
 
 def _cluster_box(cells, raised, ground_z, heading, params):

@@ -58,7 +58,8 @@ SENSOR_DEPTH = Channel("/sensors/{name}/depth", "foxglove.RawImage", PROTOBUF,
 SENSOR_POINTS = Channel("/sensors/{name}/points", "foxglove.PointCloud", PROTOBUF,
                         "Point cloud, float32 x y z in the sensor frame (frame_id = sensor name).")
 SENSOR_SCENE = Channel("/sensors/{name}/scene", "foxglove.SceneUpdate", PROTOBUF,
-                       "A topological map (DD-GNG): nodes as spheres coloured by affordance, edges as lines, world frame.")
+                       "A topological map (DD-GNG: nodes as spheres, edges as lines) or oriented boxes "
+                       "(cubes, e.g. centauro's planes and obstacles); frame_id = the reading's frame.")
 SENSOR_GRID = Channel("/sensors/{name}/grid", "foxglove.Grid", PROTOBUF,
                       "A 2-D map (e.g. a foothold heightmap), one float32 field; frame_id = the "
                       "reading's frame.")

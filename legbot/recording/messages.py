@@ -175,6 +175,21 @@ def topology_scene(ns, name, markers):
     return message
 
 
+def box_scene(ns, frame_id, name, boxes):
+    """SceneUpdate with one entity ``<name>`` in frame ``frame_id`` holding a cube per box
+    (dicts {position centre m, yaw rad, size full extents m, color rgba}, see Reading.boxes);
+    it replaces the entity's previous boxes."""
+    message = SceneUpdate()
+    entity = message.entities.add(frame_id=frame_id, id=name)
+    _stamp(entity, ns)
+    for box in boxes:
+        cube = entity.cubes.add()
+        _set_pose(cube.pose, box["position"], yaw_quaternion(box["yaw"]))
+        cube.size.x, cube.size.y, cube.size.z = (float(v) for v in box["size"])
+        _set_color(cube.color, tuple(float(c) for c in box["color"]))
+    return message
+
+
 def grid(ns, frame_id, grid_map):
     """foxglove.Grid of a legbot.readings.GridMap: one float32 field "value", rows along x."""
     cells = np.ascontiguousarray(grid_map.cells, dtype="<f4")

@@ -111,8 +111,8 @@ class Recorder:
 
     def reading(self, reading):
         """Record a legbot.readings.Reading: values on /sensors/<name> (when not empty),
-        image on /sensors/<name>/image, depth on .../depth, points on .../points, a grid on
-        .../grid; the frame id
+        image on /sensors/<name>/image, depth on .../depth, points on .../points, markers or
+        boxes on .../scene, a grid on .../grid; the frame id
         of image, depth and points is ``reading.frame_id``, by default the sensor name."""
         ns = _ns(reading.t)
         name = reading.sensor
@@ -137,6 +137,9 @@ class Recorder:
         if reading.markers is not None:
             self._write_proto(channels.SENSOR_SCENE.topic_for(name), ns,
                               messages.topology_scene(ns, frame, reading.markers))
+        if reading.boxes is not None:
+            self._write_proto(channels.SENSOR_SCENE.topic_for(name), ns,
+                              messages.box_scene(ns, frame, name, reading.boxes))
         if reading.grid is not None:
             self._write_proto(channels.SENSOR_GRID.topic_for(name), ns, messages.grid(ns, frame, reading.grid))
 
