@@ -270,3 +270,19 @@ def test_a_topological_map_is_a_scene_update_of_nodes_and_edges(tmp_path):
     assert entity.frame_id == "world" and len(entity.spheres) == 3
     assert entity.spheres[0].color.g == pytest.approx(0.8)
     assert len(entity.lines[0].points) == 4  # two edges, two points each
+
+
+def test_boxes_of_a_reading_are_cubes_of_one_scene_entity(tmp_path):
+    path = tmp_path / "run.mcap"
+    boxes = [{"position": [1.0, 2.0, 0.1], "yaw": math.pi / 2, "size": [0.4, 0.2, 0.2], "color": [1, 0, 0, 0.5]},
+             {"position": [0.0, 0.0, 0.0], "yaw": 0.0, "size": [2.0, 1.0, 0.004], "color": [0, 0, 1, 1]}]
+    with Recorder(path, metadata()) as rec:
+        rec.reading(Reading("seg", "segmented_cloud", 0.5, {}, frame_id="world", boxes=boxes))
+    (topic, t, scene), = [m for m in open_log(path).messages() if m[0].startswith("/sensors/")]
+    entity, = scene.entities
+    assert topic == "/sensors/seg/scene" and entity.frame_id == "world" and entity.id == "seg"
+    first, second = entity.cubes
+    assert (first.size.x, first.size.y, first.size.z) == pytest.approx((0.4, 0.2, 0.2))
+    assert (first.pose.orientation.z, first.pose.orientation.w) == pytest.approx((math.sqrt(0.5), math.sqrt(0.5)))
+    assert (first.pose.position.x, first.color.r, first.color.a) == pytest.approx((1.0, 1.0, 0.5))
+    assert second.size.z == pytest.approx(0.004)
