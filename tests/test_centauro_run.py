@@ -119,6 +119,15 @@ def test_report_puts_table_1_from_the_log_beside_the_paper(d_log, tmp_path):
     assert "DriveAround" in report and "1 estimates scored" in report
 
 
+def test_wheel_traces_follow_the_ground_while_driving_around(d_log):
+    from legbot.reports.centauro import WHEEL_LINKS, wheel_traces
+
+    traces = wheel_traces(d_log[1])
+    for name in WHEEL_LINKS:
+        z = np.array([row[3] for row in traces[name]])
+        assert len(z) > 10 and np.median(np.abs(z)) < 0.02, name  # world z of the contact point, m
+
+
 def test_a_scenario_without_lidar_fails_with_one_line(tmp_path):
     text = (CENTAURO / "D.yaml").read_text()
     path = tmp_path / "nolidar.yaml"

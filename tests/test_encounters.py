@@ -77,6 +77,10 @@ def test_a_blind_run_breakdown_adds_up_to_its_shortfall(tmp_path):
     assert sum(result["by_category_m"].values()) == pytest.approx(result["deficit_m"], abs=1e-6)
     (encounter,) = result["encounters"]
     assert encounter["obstacle"] == 0 and encounter["lost_m"] > 0.01  # the left front leg is held back
+    from legbot.recording.reader import open_log
+
+    heights = encounters._foot_heights(open_log(log))  # world z through the /tf_static + /tf tree
+    assert len(heights) == 6 and all(np.median(z) < 0.03 for _, z in heights.values())
 
 
 def test_sensitivity_tables_from_rows():

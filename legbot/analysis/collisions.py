@@ -19,6 +19,7 @@ import dataclasses
 import numpy as np
 import yaml
 
+from legbot.analysis.frames import frame_positions
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -85,18 +86,16 @@ def count_collisions(log_path, obstacles, merge_s=0.25):
         return None
     roles = link_categories(card)
     feet = {link for link, (_, role) in roles.items() if role == "foot"}
-    foot_z = {link: ([], []) for link in feet}
+    tree = log.messages((channels.TF_STATIC.topic, channels.TF.topic))
+    foot_z = {link: ([], []) for link in feet}  # world positions through the frame tree
+    foot_z.update({link: (list(times), [tuple(p) for p in xyz])
+                   for link, (times, xyz) in frame_positions(tree, sorted(feet)).items()})
     swing_t, swing = [], []
     contacts = []
-    topics = (channels.CONTACTS.topic, channels.TF.topic, channels.STATE.topic)
+    topics = (channels.CONTACTS.topic, channels.STATE.topic)
     for topic, t, payload in log.messages(topics):
         if topic == channels.CONTACTS.topic:
             contacts.append(payload)
-        elif topic == channels.TF.topic:
-            for tf in payload.transforms:
-                if tf.child_frame_id in foot_z:
-                    foot_z[tf.child_frame_id][0].append(t)
-                    foot_z[tf.child_frame_id][1].append((tf.translation.x, tf.translation.y, tf.translation.z))
         elif isinstance(payload.get("legs"), dict):
             swing_t.append(t)
             swing.append({leg: bool(s.get("swing")) for leg, s in payload["legs"].items() if isinstance(s, dict)})

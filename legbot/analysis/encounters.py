@@ -29,6 +29,7 @@ import numpy as np
 
 from legbot.analysis import metrics
 from legbot.analysis.analyze import _obstacles_and_goal
+from legbot.analysis.frames import frame_positions
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -128,15 +129,11 @@ def breakdown(t, progress, yaw_rel, rate, walk_window, contacts):
 
 
 def _foot_heights(reader):
-    """{foot link: (times s, z m)} from /tf."""
-    heights = {}
-    for _, t, message in reader.messages([channels.TF.topic]):
-        for tf in message.transforms:
-            if tf.child_frame_id.endswith("_foot"):
-                times, zs = heights.setdefault(tf.child_frame_id, ([], []))
-                times.append(t)
-                zs.append(tf.translation.z)
-    return {link: (np.array(ts), np.array(zs)) for link, (ts, zs) in heights.items()}
+    """{foot link: (times s, world z m)} through the /tf_static + /tf frame tree."""
+    messages = list(reader.messages([channels.TF_STATIC.topic, channels.TF.topic]))
+    feet = sorted({tf.child_frame_id for _, _, message in messages for tf in message.transforms
+                   if tf.child_frame_id.endswith("_foot")})
+    return {link: (times, xyz[:, 2]) for link, (times, xyz) in frame_positions(messages, feet).items()}
 
 
 def _top_z(heights, link, t0, t1):

@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from legbot.analysis import estimation  # noqa: E402
 from legbot.analysis.analyze import analyze  # noqa: E402
+from legbot.analysis.frames import frame_positions  # noqa: E402
 from legbot.errors import UserError  # noqa: E402
 from legbot.recording import channels  # noqa: E402
 from legbot.recording.reader import open_log  # noqa: E402
@@ -54,12 +55,12 @@ def terrain_height(obstacles, x, y):
 
 
 def wheel_traces(log_path):
-    """Wheel-contact link -> [(t, x, y, z)] from the log's /tf."""
+    """Wheel-contact link -> [(t, x, y, z)] in the world, through the log's /tf_static + /tf tree."""
+    messages = open_log(log_path).messages([channels.TF_STATIC.topic, channels.TF.topic])
+    positions = frame_positions(messages, WHEEL_LINKS)
     traces = {name: [] for name in WHEEL_LINKS}
-    for topic, t, message in open_log(log_path).messages(["/tf"]):
-        for tf in message.transforms:
-            if tf.child_frame_id in traces:
-                traces[tf.child_frame_id].append((t, tf.translation.x, tf.translation.y, tf.translation.z))
+    for name, (times, xyz) in positions.items():
+        traces[name] = [(float(t), *map(float, p)) for t, p in zip(times, xyz)]
     return traces
 
 
