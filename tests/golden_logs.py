@@ -7,20 +7,28 @@ round trip (so only number spelling and whitespace may differ between encoders, 
 or a key order), protobuf and binary payloads byte for byte. Metadata (git commit, library
 versions) is left out: it names the checkout, not the run.
 
-Regenerate tests/data/golden_logs.json (only when a change is MEANT to alter the runs, e.g. new
-physics, a new robot card or IK): PYTHONPATH=. python tests/golden_logs.py --write
-The digests hold for this kind of machine: PyBullet and numpy's OpenBLAS kernels (picked per
-CPU) may round differently on another CPU, so a new kind of machine needs them made anew there
-with a checkout whose runs are known good.
+Runs are bit for bit the same on the same kind of machine only: numpy picks its SIMD loops and
+OpenBLAS its kernels per CPU, and they round differently (an AVX-512 machine and an AVX2 one
+differ in the last bit of the IMU, and a titan8 run then takes another path). So
+tests/data/golden_logs.json holds digests per machine kind (`machine_kind()`), and a kind with
+no digests is skipped by the test, which says so.
+
+Regenerate (only when a change is MEANT to alter the runs, e.g. new physics, a new robot card or
+IK): PYTHONPATH=. python tests/golden_logs.py --write. That keeps only this machine kind's digests,
+since the other kinds' ones were made with the old runs. To add a machine kind for code whose
+runs have NOT changed, use --add on a checkout whose runs are known good.
 """
 
 import argparse
 import hashlib
 import json
 import pathlib
+import platform
 import tempfile
 
+import threadpoolctl
 from mcap.reader import make_reader
+from numpy._core._multiarray_umath import __cpu_features__
 
 from legbot.scenario import load_scenario
 from legbot.sim.loop import run_scenario
@@ -36,6 +44,16 @@ RUNS = {
     "demo-8-sensors": ("scenarios/demo.yaml", ["duration_s=1.5"]),
     "titan8-detour": ("scenarios/titan8/6.3-detour.yaml", ["duration_s=1.5"]),
 }
+
+
+def machine_kind():
+    """The CPU architecture, the kernel of numpy's OpenBLAS and numpy's widest SIMD level, e.g.
+    "x86_64/Haswell/AVX2": what decides how this machine rounds legbot's floats."""
+    blas = [info.get("architecture") or info["internal_api"] for info in threadpoolctl.threadpool_info()
+            if info["user_api"] == "blas" and "numpy" in pathlib.Path(info["filepath"]).parent.name]
+    simd = next((level for level in ("AVX512_SKX", "AVX512F", "AVX2", "SSE42", "ASIMD")
+                 if __cpu_features__.get(level)), "baseline")
+    return f"{platform.machine()}/{'+'.join(blas) or 'no-blas'}/{simd}"
 
 
 def _canonical(channel, data):
@@ -79,12 +97,19 @@ def run_digest(name, out_dir):
 def main():
     """Print the digests of every reference run, or write them to GOLDEN with --write."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--write", action="store_true", help=f"write {GOLDEN.relative_to(ROOT)}")
+    action = parser.add_mutually_exclusive_group()
+    action.add_argument("--write", action="store_true",
+                        help=f"make {GOLDEN.relative_to(ROOT)} this machine kind's digests only")
+    action.add_argument("--add", action="store_true",
+                        help="add (or replace) this machine kind's digests, keeping the other kinds'")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         digests = {name: run_digest(name, tmp) for name in RUNS}
-    text = json.dumps(digests, indent=1, sort_keys=True) + "\n"
-    if args.write:
+    kinds = json.loads(GOLDEN.read_text()) if args.add else {}
+    kinds[machine_kind()] = digests
+    text = json.dumps(kinds if (args.write or args.add) else {machine_kind(): digests},
+                      indent=1, sort_keys=True) + "\n"
+    if args.write or args.add:
         GOLDEN.write_text(text)
     print(text, end="")
 

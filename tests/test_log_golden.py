@@ -1,21 +1,25 @@
 """The step loop and recorder changes keep every run bit for bit: short reference runs must
 reproduce the digests in tests/data/golden_logs.json.
 
-Those digests were produced with the code of commit d436765 (before the step-loop speed-up of
-issue 10) by `PYTHONPATH=. python tests/golden_logs.py --write`; see tests/golden_logs.py for
-what a digest covers.
+The digests are kept per machine kind (numpy's SIMD level and OpenBLAS kernel decide the last
+bit of a float); a machine kind without digests is skipped, saying so. See tests/golden_logs.py
+for what a digest covers and how the digests are made.
 """
 
 import json
 
 import pytest
 
-from golden_logs import GOLDEN, RUNS, run_digest
+from golden_logs import GOLDEN, RUNS, machine_kind, run_digest
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))
 def test_run_reproduces_its_golden_log(name, tmp_path):
-    expected = json.loads(GOLDEN.read_text())[name]
+    kinds = json.loads(GOLDEN.read_text())
+    if machine_kind() not in kinds:
+        pytest.skip(f"no golden digests for machine kind {machine_kind()} (have: {', '.join(sorted(kinds))}); "
+                    "see tests/golden_logs.py to add them")
+    expected = kinds[machine_kind()][name]
     actual = run_digest(name, tmp_path)
     assert actual["status"] == expected["status"]
     assert actual["messages"] == expected["messages"]
