@@ -76,14 +76,29 @@ class MountFrame:
     def pose_and_velocity(self):
         """(pose(), *velocity(pose().position)) with the base queried once when the mount is
         on the base link (same numbers, a third fewer PyBullet calls)."""
-        if not self._on_base:
-            pose = self.pose()
-            return (pose, *self.velocity(pose.position))
+        position, quaternion, matrix, linear, angular = self.state()
+        return (Pose(np.array(position), quaternion, np.array(matrix).reshape(3, 3)),
+                np.array(linear), np.array(angular))
+
+    def state(self):
+        """The numbers of pose_and_velocity() as plain tuples, for per-step sensors that need
+        no arrays: (position (3) m, quaternion (x, y, z, w), rotation matrix (9) row-major as
+        p.getMatrixFromQuaternion gives it, mount-point linear velocity (3) m/s, angular
+        velocity (3) rad/s), all in the world frame."""
         world = self.world
-        com, com_quat = p.getBasePositionAndOrientation(world.robot_id, physicsClientId=world.client)
-        pose = self._pose_from_link(*p.multiplyTransforms(com, com_quat, *self._com_to_base))
-        linear, angular = p.getBaseVelocity(world.robot_id, physicsClientId=world.client)
-        return (pose, *_point_velocity(linear, angular, com, pose.position))
+        if self._on_base:
+            com, com_quat = p.getBasePositionAndOrientation(world.robot_id, physicsClientId=world.client)
+            position, quaternion = p.multiplyTransforms(*p.multiplyTransforms(com, com_quat, *self._com_to_base),
+                                                        self.offset_xyz, self.offset_quaternion)
+            linear, angular = p.getBaseVelocity(world.robot_id, physicsClientId=world.client)
+        else:
+            state = p.getLinkState(world.robot_id, world.links[self.link], computeLinkVelocity=1,
+                                   computeForwardKinematics=True, physicsClientId=world.client)
+            com, linear, angular = state[0], state[6], state[7]
+            position, quaternion = p.multiplyTransforms(state[4], state[5], self.offset_xyz,
+                                                        self.offset_quaternion)
+        return (position, quaternion, p.getMatrixFromQuaternion(quaternion),
+                point_velocity(linear, angular, com, position), tuple(angular))
 
     def velocity(self, position):
         """World linear velocity (m/s) of the mount point at world ``position`` (m), and the
@@ -101,15 +116,23 @@ class MountFrame:
             state = p.getLinkState(world.robot_id, index, computeLinkVelocity=1,
                                    computeForwardKinematics=True, physicsClientId=world.client)
             com, linear, angular = state[0], state[6], state[7]
-        return _point_velocity(linear, angular, com, position)
+        return np.array(point_velocity(linear, angular, com, position)), np.array(angular)
 
 
-def _point_velocity(linear, angular, com, position):
-    """v_com + w x (position - com) and w as (3,) arrays, in scalar maths (np.cross of two
-    3-vectors costs ~10x more and gives the same bits)."""
+def point_velocity(linear, angular, com, position):
+    """v_com + w x (position - com) (3-tuple), in scalar maths (np.cross of two 3-vectors costs
+    ~10x more and gives the same bits)."""
     wx, wy, wz = angular
     px, py, pz = map(float, position)
     rx, ry, rz = px - com[0], py - com[1], pz - com[2]
-    point = (linear[0] + (wy * rz - wz * ry), linear[1] + (wz * rx - wx * rz),
-             linear[2] + (wx * ry - wy * rx))
-    return np.array(point), np.array(angular)
+    return (linear[0] + (wy * rz - wz * ry), linear[1] + (wz * rx - wx * rz),
+            linear[2] + (wx * ry - wy * rx))
+
+
+def to_frame(vector, matrix):
+    """A world-frame 3-vector in the frame whose row-major rotation ``matrix`` (9 floats, as
+    p.getMatrixFromQuaternion) is given: vector @ R in scalar maths, summed in the order numpy
+    sums a (3,) @ (3, 3) product (checked bit for bit on 100,000 random cases)."""
+    x, y, z = vector
+    return (x * matrix[0] + y * matrix[3] + z * matrix[6], x * matrix[1] + y * matrix[4] + z * matrix[7],
+            x * matrix[2] + y * matrix[5] + z * matrix[8])

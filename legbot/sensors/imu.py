@@ -2,13 +2,12 @@
 
 import dataclasses
 
-import numpy as np
 import pybullet as p
 
 from legbot.config import field
 from legbot.readings import Reading
 from legbot.sensors.base import Sensor, register
-from legbot.sensors.frames import MountFrame
+from legbot.sensors.frames import MountFrame, to_frame
 
 
 @register("imu")
@@ -39,22 +38,21 @@ class Imu(Sensor):
         self.gravity = (engine["gravityAccelerationX"], engine["gravityAccelerationY"],
                         engine["gravityAccelerationZ"])
         self.previous = None
-        self._noise_std = np.repeat([params.gyro_noise_std, params.accel_noise_std], 3)
+        self._noise_std = [float(params.gyro_noise_std)] * 3 + [float(params.accel_noise_std)] * 3
 
     def read(self, t):
         """Sample the IMU at time ``t`` (s)."""
-        pose, velocity, angular = self.frame.pose_and_velocity()
-        velocity = velocity.tolist()
+        _, quaternion, matrix, velocity, angular = self.frame.state()  # scalar maths: ~3x cheaper
         acceleration = (0.0, 0.0, 0.0)
         if self.previous is not None and t > self.previous[0]:
             dt = t - self.previous[0]
             acceleration = [(v - v0) / dt for v, v0 in zip(velocity, self.previous[1])]
         self.previous = (t, velocity)
-        specific_force = np.array([a - g for a, g in zip(acceleration, self.gravity)])
+        specific_force = [a - g for a, g in zip(acceleration, self.gravity)]
         # one draw for both: the same numbers as rng.normal(0, std, 3) twice (loc + scale * z)
-        noise = 0.0 + self._noise_std * self.rng.standard_normal(6)
-        gyro = pose.to_frame(angular) + noise[:3]
-        accel = pose.to_frame(specific_force) + noise[3:]
-        values = {"orientation": [float(v) for v in pose.quaternion],
-                  "angular_velocity": gyro.tolist(), "linear_acceleration": accel.tolist()}
+        noise = [0.0 + std * z for std, z in zip(self._noise_std, self.rng.standard_normal(6).tolist())]
+        gyro = [v + n for v, n in zip(to_frame(angular, matrix), noise[:3])]
+        accel = [v + n for v, n in zip(to_frame(specific_force, matrix), noise[3:])]
+        values = {"orientation": [float(v) for v in quaternion],
+                  "angular_velocity": gyro, "linear_acceleration": accel}
         return Reading(self.name, self.kind, t, values)

@@ -30,8 +30,9 @@ class BodyPose(Sensor):
 
     def read(self, t):
         """The body pose at time ``t`` (s)."""
-        pose, linear, angular = self.frame.pose_and_velocity()
-        roll, pitch, yaw = p.getEulerFromQuaternion(pose.quaternion)
-        values = {**pose.as_values(), "roll": roll, "pitch": pitch, "yaw": yaw,
-                  "linear_velocity": linear.tolist(), "angular_velocity": angular.tolist()}
+        position, quaternion, _, linear, angular = self.frame.state()
+        roll, pitch, yaw = p.getEulerFromQuaternion(quaternion)
+        values = {"position": list(position), "orientation": list(quaternion), "roll": roll,
+                  "pitch": pitch, "yaw": yaw, "linear_velocity": list(linear),
+                  "angular_velocity": list(angular)}
         return Reading(self.name, self.kind, t, values)
