@@ -9,6 +9,11 @@ three ways, CPU time per p.stepSimulation call.
    differs from (1) is the Python work between the steps (caches, branch predictors).
    "replay + queries" adds the loop's PyBullet queries (contacts each step, link states) to
    show whether they are what costs.
+   "floor" is "replay + queries" that also writes the run's own log messages (their bytes,
+   read back from its MCAP) at their steps through legbot's chunk writer: what the loop would
+   cost with the same queries and the same log but no Python logic at all (no sensor maths,
+   controller, IK or message encoding). bare / floor is the highest ratio bench_demo.py could
+   print for this run whatever the Python side did.
 3. "bare": the world as bench_demo.py steps it (no targets sent: the robot stands), whose
    cost differs from (2) by what walking, swinging legs and obstacle contacts cost the solver.
 
@@ -23,6 +28,9 @@ import tempfile
 import time
 
 import pybullet as p
+from mcap.reader import make_reader
+
+from legbot.recording.chunks import ChunkWriter
 
 from legbot.robots import load_robot
 from legbot.scenario import load_scenario
@@ -53,21 +61,33 @@ class _RecordingPybullet:
         return getattr(p, name)
 
 
-def in_loop(scenario):
-    """(per-step CPU seconds, recorded motor calls, final base pose) of one legbot run."""
+def in_loop(scenario, log_path):
+    """(per-step CPU seconds, recorded motor calls, final base pose) of one legbot run logged
+    to ``log_path``."""
     recording, poses = _RecordingPybullet(), []
     base_state = loop.base_state
     loop.p, loop.base_state = recording, lambda world: poses.append(base_state(world)) or poses[-1]
     try:
-        with tempfile.TemporaryDirectory() as tmp:
-            loop.run_scenario(scenario, pathlib.Path(tmp) / "run.mcap")
+        loop.run_scenario(scenario, log_path)
     finally:
         loop.p, loop.base_state = p, base_state
     return recording.step_cpu, recording.calls, (tuple(poses[-1][0]), poses[-1][1])
 
 
-def replay(scenario, calls, n_steps, queries=False):
-    """(per-step CPU seconds, final base pose) of a fresh world given ``calls`` at their steps."""
+def log_by_step(log_path, timestep_s):
+    """(channels [(topic, encoding)], {physics step: [(channel index, log ns, data)]}) of a log."""
+    topics, by_step = {}, {}
+    with open(log_path, "rb") as stream:
+        for _, channel, message in make_reader(stream).iter_messages(log_time_order=False):
+            index = topics.setdefault((channel.topic, channel.message_encoding), len(topics))
+            step = round(message.log_time / 1e9 / timestep_s)
+            by_step.setdefault(step, []).append((index, message.log_time, message.data))
+    return list(topics), by_step
+
+
+def replay(scenario, calls, n_steps, queries=False, log=None, out_path=None):
+    """(per-step CPU seconds, final base pose) of a fresh world given ``calls`` at their steps;
+    with ``log`` (from log_by_step) its messages are written to ``out_path`` at their steps."""
     world = build_world(scenario, load_robot(scenario.robot.name))
     client, robot = world.client, world.robot_id
     by_step = {}
@@ -75,7 +95,15 @@ def replay(scenario, calls, n_steps, queries=False):
         by_step.setdefault(step, []).append((args, {**kwargs, "physicsClientId": client}))
     indices = sorted(i for i in world.links.values() if i >= 0)
     cpu = []
+    if log is not None:
+        stream = open(out_path, "wb")
+        writer = ChunkWriter(stream, chunk_size=scenario.recording.chunk_size_bytes)
+        writer.start()
+        ids = [writer.register_channel(topic, encoding, 0) for topic, encoding in log[0]]
     for step in range(n_steps):
+        if log is not None:
+            for index, ns, data in log[1].get(step, ()):
+                writer.add_message(ids[index], ns, data, ns)
         for args, kwargs in by_step.get(step, ()):
             p.setJointMotorControlArray(robot, *args[1:], **kwargs)
         if queries:
@@ -89,6 +117,9 @@ def replay(scenario, calls, n_steps, queries=False):
         p.stepSimulation(physicsClientId=client)
         cpu.append(time.process_time() - started)
     pose = p.getBasePositionAndOrientation(robot, physicsClientId=client)
+    if log is not None:
+        writer.finish()
+        stream.close()
     p.disconnect(client)
     return cpu, pose
 
@@ -106,7 +137,7 @@ def bare(scenario, n_steps):
 
 
 def main():
-    """Time the three ways ``--repeat`` times and print us per step (median over repeats)."""
+    """Time every way ``--repeat`` times and print us per step (median over repeats)."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("scenario", nargs="?",
                         default=str(ROOT / "scenarios" / "hexapod" / "wave-low-small-1m.yaml"))
@@ -116,15 +147,24 @@ def main():
     overrides = args.overrides if args.overrides is not None else (
         ["controller.params.enabled=false"] if args.scenario.endswith("wave-low-small-1m.yaml") else [])
     scenario = load_scenario(args.scenario, overrides)
-    totals = {"in the loop": [], "replay": [], "replay + queries": [], "bare": []}
+    totals = {"in the loop": [], "replay": [], "replay + queries": [], "bare": [],
+              "whole run, CPU per step": [], "floor, CPU per step": []}
     for _ in range(args.repeat):
-        step_cpu, calls, reference_pose = in_loop(scenario)
-        n = len(step_cpu)
-        for name, queries in (("replay", False), ("replay + queries", True)):
-            cpu, pose = replay(scenario, calls, n, queries)
-            totals[name].append(sum(cpu) / n)
-            if (tuple(pose[0]), tuple(pose[1])) != reference_pose:
-                print(f"  warning: {name} ended at a different pose than the run: {pose} vs {reference_pose}")
+        with tempfile.TemporaryDirectory() as tmp:
+            log_path = pathlib.Path(tmp) / "run.mcap"
+            started = time.process_time()
+            step_cpu, calls, reference_pose = in_loop(scenario, log_path)
+            whole = time.process_time() - started
+            log = log_by_step(log_path, scenario.physics.timestep_s)
+            n = len(step_cpu)
+            totals["whole run, CPU per step"].append(whole / n)
+            for name, queries, messages in (("replay", False, None), ("replay + queries", True, None),
+                                            ("floor, CPU per step", True, log)):
+                started = time.process_time()
+                cpu, pose = replay(scenario, calls, n, queries, messages, pathlib.Path(tmp) / "floor.mcap")
+                totals[name].append((time.process_time() - started) / n if messages else sum(cpu) / n)
+                if (tuple(pose[0]), tuple(pose[1])) != reference_pose:
+                    print(f"  warning: {name} ended at a different pose than the run: {pose} vs {reference_pose}")
         totals["in the loop"].append(sum(step_cpu) / n)
         totals["bare"].append(sum(bare(scenario, n)) / n)
     base = statistics.median(totals["bare"])

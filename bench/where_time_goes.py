@@ -1,6 +1,7 @@
 """Where one run's time goes: CPU milliseconds per simulated second spent in the physics step,
 each sensor type's read, the controller (with the robot's IK inside it shown apart), each
-Recorder method and the rest of the loop, measured by wrapping those calls with a CPU-time
+Recorder method, the loop's own calls (joint targets, /tf, base pose, contact events,
+termination) and the rest of the loop, measured by wrapping those calls with a CPU-time
 counter. A read of that clock costs ~1.7 us on this machine, so the counter's own cost,
 measured first on an empty call, is taken out of every account (it is printed).
 
@@ -27,6 +28,13 @@ from legbot.sim import loop
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 RECORDER_METHODS = ("reading", "pose", "transforms", "json", "close")
+# the loop's own calls, each in its account: (owner, attribute, account name)
+LOOP_PARTS = ((loop._Actuators, "apply", "loop: joint targets (setJointMotorControlArray)"),
+              (loop.RobotFrames, "moving", "loop: /tf transforms from link states"),
+              (loop, "base_state", "loop: base pose for termination and /robot/pose"),
+              (loop._ContactTracker, "events", "loop: contact events"),
+              (loop._SuddenObstacles, "update", "loop: sudden obstacles"),
+              (loop, "_ending", "loop: termination checks"))
 
 
 class Accounts:
@@ -66,7 +74,8 @@ def timer_cost(n=20000):
 
 
 def instrument(accounts, scenario):
-    """Wrap the physics step, the scenario's sensor and controller classes, IK and the Recorder."""
+    """Wrap the physics step, the scenario's sensor and controller classes, IK, the Recorder
+    and the loop's own calls (LOOP_PARTS)."""
     loop.p = _PybulletWithTimedStep(accounts)
     for kind in {s.type for s in scenario.sensors}:
         cls = SENSORS.get(kind)
@@ -77,6 +86,8 @@ def instrument(accounts, scenario):
         kind.ik = accounts.wrap(f"IK ({kind.__module__})", kind.ik)
     for name in RECORDER_METHODS:
         setattr(Recorder, name, accounts.wrap(f"recorder.{name}", getattr(Recorder, name)))
+    for owner, name, label in LOOP_PARTS:
+        setattr(owner, name, accounts.wrap(label, getattr(owner, name)))
 
 
 class _PybulletWithTimedStep:

@@ -6,13 +6,15 @@ add_attachment, register_schema, register_channel, add_message, finish) and writ
 layout: magic, header, metadata and attachments, then chunks (schema, channel and message
 records, zstd-compressed, CRC of the uncompressed data) each followed by its message indexes,
 then data end, the summary (schemas, channels, statistics, chunk, attachment and metadata
-indexes, summary offsets), footer and magic. Every record except Message is encoded by
-mcap.records; a Message record is one struct.pack (the library's path costs ~3.6 us per
-message, this one ~0.6 us). Finished chunks are compressed, checksummed and written by one
-worker thread, in order (zstd, zlib.crc32 and file writes release the GIL); at most
-``MAX_PENDING`` chunks wait for it, so a slow disk slows the run instead of filling memory.
+indexes, summary offsets), footer and magic. Every record except Message and MessageIndex is
+encoded by mcap.records; a Message record is one struct.pack (the library's path costs ~3.6 us
+per message, this one ~0.6 us), and so is each chunk's MessageIndex record. Finished chunks
+are compressed, checksummed and written by one worker thread, in order (zstd, zlib.crc32 and
+file writes release the GIL); at most ``MAX_PENDING`` chunks wait for it, so a slow disk
+slows the run instead of filling memory.
 """
 
+import itertools
 import queue
 import struct
 import threading
@@ -22,13 +24,21 @@ import zstandard
 from mcap.data_stream import RecordBuilder
 from mcap.opcode import Opcode
 from mcap.records import (Attachment, AttachmentIndex, Channel, Chunk, ChunkIndex, DataEnd, Footer,
-                          Header, MessageIndex, Metadata, MetadataIndex, Schema, Statistics,
+                          Header, Metadata, MetadataIndex, Schema, Statistics,
                           SummaryOffset)
 from mcap.writer import MCAP0_MAGIC
 
 MAX_PENDING = 4
 _MESSAGE_HEADER = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, log, publish
 _MESSAGE_FIELDS = 22  # bytes of the Message record before its data
+
+
+def _message_index(channel_id, records):
+    """A MessageIndex record of (log time, offset) ``records`` in one struct.pack (the bytes of
+    mcap.records.MessageIndex.write, which packs two integers at a time holding the GIL)."""
+    n = len(records)
+    return struct.pack(f"<BQHI{2 * n}Q", Opcode.MESSAGE_INDEX, 6 + 16 * n, channel_id, 16 * n,
+                       *itertools.chain.from_iterable(records))
 
 
 class _OpenChunk:
@@ -170,12 +180,12 @@ class ChunkWriter:
                       message_end_time=last, uncompressed_crc=zlib.crc32(data),
                       uncompressed_size=len(data))
         start, length = self._write_record(chunk)
-        offsets, index_start = {}, self._stream.tell()
-        builder = RecordBuilder()
+        offsets, index_start, parts, size = {}, self._stream.tell(), [], 0
         for channel_id, records in indexes.items():
-            offsets[channel_id] = index_start + builder.count
-            MessageIndex(channel_id=channel_id, records=records).write(builder)
-        index_data = builder.end()
+            offsets[channel_id] = index_start + size
+            parts.append(_message_index(channel_id, records))
+            size += len(parts[-1])
+        index_data = b"".join(parts)
         self._stream.write(index_data)
         self._chunk_indexes.append(ChunkIndex(
             message_start_time=first, message_end_time=last, chunk_start_offset=start,

@@ -246,7 +246,8 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                 if stop.requested:
                     status, reason = "interrupted", "interrupted by a signal (Ctrl-C or SIGTERM)"
                     break
-                sudden.update(t)
+                if sudden.pending:
+                    sudden.update(t)
                 for sensor, every in sensors:
                     if step % every == 0:
                         reading = sensor.read(t)
