@@ -16,6 +16,8 @@ three ways, CPU time per p.stepSimulation call.
    print for this run whatever the Python side did.
 3. "bare": the world as bench_demo.py steps it (no targets sent: the robot stands), whose
    cost differs from (2) by what walking, swinging legs and obstacle contacts cost the solver.
+4. The other side of the penalty: one call of the loop (the joint targets of a control step,
+   and orjson of that command) timed back to back and right after a physics step.
 
 Usage: python bench/physics_penalty.py [SCENARIO] [--set k=v ...] [--repeat N]
 (default: the blind tactile condition, as bench_demo.py's first case)
@@ -27,6 +29,7 @@ import statistics
 import tempfile
 import time
 
+import orjson
 import pybullet as p
 from mcap.reader import make_reader
 
@@ -136,6 +139,30 @@ def bare(scenario, n_steps):
     return cpu
 
 
+def cold_call_cost(scenario, n=2000):
+    """{call: (us back to back, us right after a physics step)} for two calls of the loop."""
+    world = build_world(scenario, load_robot(scenario.robot.name))
+    actuators = loop._Actuators(world)
+    command = {name: 0.1 for name in actuators.names}
+    calls = {"joint targets (_Actuators.apply)": lambda: actuators.apply(command),
+             "orjson.dumps of the command": lambda: orjson.dumps({"joints": command})}
+    costs = {}
+    for name, call in calls.items():
+        times = []
+        for after_step in (False, True):
+            total = 0.0
+            for _ in range(n):
+                if after_step:
+                    p.stepSimulation(physicsClientId=world.client)
+                started = time.process_time()
+                call()
+                total += time.process_time() - started
+            times.append(1e6 * total / n)
+        costs[name] = tuple(times)
+    p.disconnect(world.client)
+    return costs
+
+
 def main():
     """Time every way ``--repeat`` times and print us per step (median over repeats)."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -174,6 +201,10 @@ def main():
         median = statistics.median(values)
         print(f"  {1e6 * median:7.1f} us  {median / base:5.2f}x  {name}  "
               f"({', '.join(f'{1e6 * v:.1f}' for v in values)})")
+    print(f"  highest ratio bench_demo.py could print (bare / floor): "
+          f"{base / statistics.median(totals['floor, CPU per step']):.2f}")
+    for name, (warm, cold) in cold_call_cost(scenario).items():
+        print(f"  {name}: {warm:.1f} us back to back, {cold:.1f} us right after a physics step")
 
 
 if __name__ == "__main__":

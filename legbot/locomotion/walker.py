@@ -80,6 +80,7 @@ class Walker:
         self._motion_fraction = gait.stance_motion_fraction()
         self._start_t = start_t
         self._t = start_t
+        self._phases = (None, {})  # (t, leg -> phase) of the last advance()
 
     @property
     def legs(self):
@@ -155,6 +156,7 @@ class Walker:
         swing_fraction = self.gait.swing_fraction
         swing_s = swing_fraction * self.period_s
         phases = {name: self.gait.leg_phase(name, cycles) for name in self._legs}
+        self._phases = (t, phases)  # status() at this t reuses them
         swing_now = {name: phase < swing_fraction for name, phase in phases.items()}  # Gait.in_swing
         moving = not self.stopping and not (self.gait.intermittent and any(
             swing_now[name] and not leg.resting for name, leg in self._legs.items()))
@@ -206,7 +208,10 @@ class Walker:
     def status(self):
         """Leg -> {step, phase, swing, length_m, height_m}: step index (lift-offs so far), phase
         in [0, 1) since the last lift-off, and the current step's length and height."""
-        cycles = self.cycles(self._t)
-        return {name: {"step": leg.step, "phase": round(self.gait.leg_phase(name, cycles), 4),
+        t, phases = self._phases
+        if t != self._t:
+            cycles = self.cycles(self._t)
+            phases = {name: self.gait.leg_phase(name, cycles) for name in self._legs}
+        return {name: {"step": leg.step, "phase": round(phases[name], 4),
                        "swing": leg.swinging, "length_m": leg.length, "height_m": leg.height}
                 for name, leg in self._legs.items()}
