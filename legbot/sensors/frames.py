@@ -127,12 +127,3 @@ def point_velocity(linear, angular, com, position):
     rx, ry, rz = px - com[0], py - com[1], pz - com[2]
     return (linear[0] + (wy * rz - wz * ry), linear[1] + (wz * rx - wx * rz),
             linear[2] + (wx * ry - wy * rx))
-
-
-def to_frame(vector, matrix):
-    """A world-frame 3-vector in the frame whose row-major rotation ``matrix`` (9 floats, as
-    p.getMatrixFromQuaternion) is given: vector @ R in scalar maths, summed in the order numpy
-    sums a (3,) @ (3, 3) product (checked bit for bit on 100,000 random cases)."""
-    x, y, z = vector
-    return (x * matrix[0] + y * matrix[3] + z * matrix[6], x * matrix[1] + y * matrix[4] + z * matrix[7],
-            x * matrix[2] + y * matrix[5] + z * matrix[8])

@@ -2,12 +2,13 @@
 
 import dataclasses
 
+import numpy as np
 import pybullet as p
 
 from legbot.config import field
 from legbot.readings import Reading
 from legbot.sensors.base import Sensor, register
-from legbot.sensors.frames import MountFrame, to_frame
+from legbot.sensors.frames import MountFrame
 
 
 @register("imu")
@@ -42,7 +43,7 @@ class Imu(Sensor):
 
     def read(self, t):
         """Sample the IMU at time ``t`` (s)."""
-        _, quaternion, matrix, velocity, angular = self.frame.state()  # scalar maths: ~3x cheaper
+        _, quaternion, matrix, velocity, angular = self.frame.state()  # plain floats: fewer arrays
         acceleration = (0.0, 0.0, 0.0)
         if self.previous is not None and t > self.previous[0]:
             dt = t - self.previous[0]
@@ -51,8 +52,9 @@ class Imu(Sensor):
         specific_force = [a - g for a, g in zip(acceleration, self.gravity)]
         # one draw for both: the same numbers as rng.normal(0, std, 3) twice (loc + scale * z)
         noise = [0.0 + std * z for std, z in zip(self._noise_std, self.rng.standard_normal(6).tolist())]
-        gyro = [v + n for v, n in zip(to_frame(angular, matrix), noise[:3])]
-        accel = [v + n for v, n in zip(to_frame(specific_force, matrix), noise[3:])]
+        rotation = np.array(matrix).reshape(3, 3)  # numpy's product, as before: same bits everywhere
+        gyro = [v + n for v, n in zip((np.array(angular) @ rotation).tolist(), noise[:3])]
+        accel = [v + n for v, n in zip((np.array(specific_force) @ rotation).tolist(), noise[3:])]
         values = {"orientation": [float(v) for v in quaternion],
                   "angular_velocity": gyro, "linear_acceleration": accel}
         return Reading(self.name, self.kind, t, values)
