@@ -23,7 +23,7 @@ from legbot.analysis.collisions import count_collisions
 from legbot.analysis.velocity_profile import velocity_profile
 from legbot.errors import UserError
 from legbot.recording import channels
-from legbot.recording.reader import open_log
+from legbot.recording.reader import open_log, shared_readers
 
 
 @dataclasses.dataclass(frozen=True)
@@ -156,7 +156,8 @@ def analyze(log_path):
     """Analyse the run recorded at ``log_path``; UserError if it has no /robot/pose or its
     messages are not what legbot writes (a log of another tool that uses the same topics)."""
     try:
-        return _analyze(log_path)
+        with shared_readers():  # one pass over the file for all the analyses below
+            return _analyze(log_path)
     except (AttributeError, TypeError, KeyError, IndexError) as exc:
         raise UserError(f"{log_path}: a message does not have the content legbot writes "
                         f"({type(exc).__name__}: {exc}); expected a log written by `legbot run`") from None

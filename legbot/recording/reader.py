@@ -6,6 +6,7 @@ complete chunks; where a record breaks off (or a chunk fails its CRC), reading s
 decode is skipped and counted in a warning.
 """
 
+import contextlib
 import dataclasses
 import json
 import pathlib
@@ -18,6 +19,10 @@ from mcap_protobuf.decoder import DecoderFactory
 
 from legbot.errors import UserError
 
+# A log's message records are kept in memory after the first pass of messages() when their
+# payloads add up to at most this many bytes, so each further pass (analyze makes one per
+# analysis) skips the file and the pure-Python record parser (~0.5 s a pass for an 80 s run).
+MAX_CACHED_BYTES = 256 * 1024 * 1024
 
 
 @dataclasses.dataclass(frozen=True)
@@ -43,6 +48,7 @@ class LogReader:
         self.attachments = []
         self.warnings = []
         self.complete = False
+        self._cached = None  # the Schema, Channel and Message records of a whole pass
         self._scan()
 
     def _records(self, emit_chunks):
@@ -53,6 +59,25 @@ class LogReader:
             except Exception as exc:  # noqa: BLE001 - a record cut off or corrupt raises anything from
                 # McapError and struct.error to ZstdError or MemoryError (a garbage length): stop there
                 self._mark_incomplete(stream.tell(), exc)
+
+    def _message_records(self):
+        """The log's Schema, Channel and Message records in file order: from the file on the
+        first pass (kept when the pass runs to the end and they fit MAX_CACHED_BYTES), from
+        memory after that."""
+        if self._cached is not None:
+            yield from self._cached
+            return
+        kept, size = [], 0
+        for record in self._records(emit_chunks=False):
+            if isinstance(record, (Message, Channel, Schema)):
+                if kept is not None:
+                    kept.append(record)
+                    size += len(record.data) if isinstance(record, Message) else 0
+                    if size > MAX_CACHED_BYTES:
+                        kept = None
+                yield record
+        if kept is not None:
+            self._cached = kept
 
     def _mark_incomplete(self, offset, exc):
         self.complete = False
@@ -102,7 +127,7 @@ class LogReader:
         decoders = {}
         protobuf = DecoderFactory()
         undecodable = []
-        for record in self._records(emit_chunks=False):
+        for record in self._message_records():
             if isinstance(record, Message):
                 channel = channels.get(record.channel_id)
                 if channel is None or (wanted is not None and channel.topic not in wanted):
@@ -141,6 +166,26 @@ def _decoder(channel, schema, protobuf):
     return decode if decode is not None else bytes
 
 
+_shared = None  # while shared_readers() is active: resolved path -> LogReader
+
+
+@contextlib.contextmanager
+def shared_readers():
+    """Within this block open_log returns one reader per file, with the message records it
+    keeps, instead of a new one each call (analyze's analyses each open the log)."""
+    global _shared
+    outer, _shared = _shared, {} if _shared is None else _shared
+    try:
+        yield
+    finally:
+        _shared = outer
+
+
 def open_log(path):
     """Open the MCAP log at ``path``; a missing or non-MCAP file raises UserError."""
-    return LogReader(path)
+    if _shared is None:
+        return LogReader(path)
+    key = pathlib.Path(path).resolve()
+    if key not in _shared:
+        _shared[key] = LogReader(path)
+    return _shared[key]
