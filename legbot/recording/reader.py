@@ -19,9 +19,9 @@ from mcap_protobuf.decoder import DecoderFactory
 
 from legbot.errors import UserError
 
-# A log's message records are kept in memory after the first pass of messages() when their
-# payloads add up to at most this many bytes, so each further pass (analyze makes one per
-# analysis) skips the file and the pure-Python record parser (~0.5 s a pass for an 80 s run).
+# A log's message records are read once and kept in memory by the first messages() call when
+# their payloads add up to at most this many bytes, so each further pass (analyze makes one
+# per analysis) skips the file and the pure-Python record parser (~0.5 s a pass for an 80 s run).
 MAX_CACHED_BYTES = 256 * 1024 * 1024
 
 
@@ -61,23 +61,22 @@ class LogReader:
                 self._mark_incomplete(stream.tell(), exc)
 
     def _message_records(self):
-        """The log's Schema, Channel and Message records in file order: from the file on the
-        first pass (kept when the pass runs to the end and they fit MAX_CACHED_BYTES), from
-        memory after that."""
-        if self._cached is not None:
-            yield from self._cached
-            return
-        kept, size = [], 0
-        for record in self._records(emit_chunks=False):
-            if isinstance(record, (Message, Channel, Schema)):
-                if kept is not None:
+        """The log's Schema, Channel and Message records in file order: read in one pass and
+        kept on the first call (when they fit MAX_CACHED_BYTES; else streamed from the file
+        on every call), from memory after that."""
+        if self._cached is None:
+            records = self._records(emit_chunks=False)
+            kept, size = [], 0
+            for record in records:
+                if isinstance(record, (Message, Channel, Schema)):
                     kept.append(record)
                     size += len(record.data) if isinstance(record, Message) else 0
-                    if size > MAX_CACHED_BYTES:
-                        kept = None
-                yield record
-        if kept is not None:
+                    if size > MAX_CACHED_BYTES:  # too big to keep: stream this pass, and the next
+                        yield from kept
+                        yield from (r for r in records if isinstance(r, (Message, Channel, Schema)))
+                        return
             self._cached = kept
+        yield from self._cached
 
     def _mark_incomplete(self, offset, exc):
         self.complete = False
