@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from legbot.locomotion.cpg_network import LEG_ORDER, W_RG, CpgNetwork, gain_a, gain_b
+from legbot.analysis.gaits import label_quadruped
+from legbot.locomotion.cpg_network import LEG_ORDER, W_RG, CpgConstants, CpgNetwork, gain_a, gain_b
 
 
 def test_feedback_gains_follow_eqs_4_and_5():
@@ -20,10 +21,10 @@ def test_w_rg_row_4_is_read_as_1_32():
     assert sorted(W_RG[3]) == sorted(W_RG[0])
 
 
-def _idealised(s_stim, steps=6000, swing_s=0.3, injured_leg=None):
+def _idealised(s_stim, steps=6000, swing_s=0.3, injured_leg=None, swing_sign=1.0):
     """Swing onsets per leg with feedback from an ideal body: a spiking leg swings swing_s and
     the stance legs share the weight."""
-    net, left = CpgNetwork(seed=0), np.zeros(4)
+    net, left = CpgNetwork(CpgConstants(swing_sign=swing_sign), seed=0), np.zeros(4)
     onsets = [[] for _ in range(4)]
     injured = np.zeros(4)
     if injured_leg is not None:
@@ -44,26 +45,43 @@ def _lags(onsets, after=30.0):
     return period, [float(((o[o >= ref[0]][0] - ref[0]) / period) % 1) for o in onsets]
 
 
+def _gait(s_stim, swing_s=0.3, **kw):
+    """gaits.py's label of the idealised network's last cycles (lags relative to LH)."""
+    period, lags = _lags(_idealised(s_stim, swing_s=swing_s, **kw))
+    lags = dict(zip(LEG_ORDER, lags))
+    return label_quadruped({n: (lags[n] - lags["LH"]) % 1 for n in LEG_ORDER}, 1 - swing_s / period)
+
+
 @pytest.mark.parametrize("s_stim", [1.0, 2.0, 3.0])
-def test_table_6_network_walks_in_a_four_beat_sequence(s_stim):
-    period, lags = _lags(_idealised(s_stim))
+def test_with_eq_3_swing_sign_as_printed_the_network_walks_at_every_stimulus(s_stim):
+    period, lags = _lags(_idealised(s_stim, swing_sign=-1.0))
     # legs 1-4 = LF, RH, LH, RF a quarter cycle apart, LF -> RH -> RF -> LH: a lateral-sequence walk
     assert dict(zip(LEG_ORDER, lags)) == pytest.approx({"LF": 0.0, "RH": 0.25, "LH": 0.75, "RF": 0.5}, abs=0.06)
 
 
+@pytest.mark.parametrize("swing_s", [0.3, 0.8])
+def test_the_walk_turns_into_a_pace_when_the_swing_feedback_switches_on(swing_s):
+    # only S_STIM changes; G_STIM,A (eq 4) rises from 0.1 at S = 1.6 to 2.9 at S = 2.3
+    assert [_gait(s, swing_s) for s in (1.0, 1.5, 2.0, 2.5)] == ["walk", "walk", "pace", "pace"]
+
+
 def test_the_rhythm_speeds_up_with_the_stimulus():
-    periods = [_lags(_idealised(s))[0] for s in (1.0, 2.0, 3.0)]
+    periods = [_lags(_idealised(s, swing_sign=-1.0))[0] for s in (1.0, 2.0, 3.0)]
     assert periods[0] > periods[1] > periods[2]
     assert periods[0] / periods[2] == pytest.approx(3.0, rel=0.15)  # eqs 1-2 scale time by tau_f S_STIM
+    walk, pace = (_lags(_idealised(s))[0] for s in (1.5, 2.5))
+    assert pace < walk / 2  # the excitatory swing feedback speeds the pace up further
 
 
 def test_no_stimulus_no_rhythm():
     assert all(len(o) <= 1 for o in _idealised(0.0, steps=2000))
 
 
-@pytest.mark.parametrize("leg", ["RH", "LH"])
-def test_an_injured_leg_gets_no_swing_and_the_others_keep_stepping(leg):
-    onsets = _idealised(2.0, injured_leg=leg)
+@pytest.mark.parametrize("s_stim", [1.5, 2.0, 2.5, 3.0])
+@pytest.mark.parametrize("leg", ["LF", "RH", "LH", "RF"])
+def test_an_injured_leg_gets_no_swing_and_the_other_three_keep_stepping(leg, s_stim):
+    onsets = _idealised(s_stim, swing_s=0.8, injured_leg=leg)
     hurt = LEG_ORDER.index(leg)
     assert len(onsets[hurt]) == 0
-    assert all(len(onsets[i]) >= 8 for i in range(4) if i != hurt)
+    counts = [len(onsets[i]) for i in range(4) if i != hurt]
+    assert min(counts) >= 6, counts

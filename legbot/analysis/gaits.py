@@ -4,7 +4,10 @@ Input: each leg's normal force over time from the first ``foot_contact`` sensor 
 the log's metadata lists, turned into contact by a Schmitt trigger (on above ``ON_FRACTION``,
 off below ``OFF_FRACTION`` of the foot's 90th-percentile force). Contact and no-contact spells
 shorter than ``MIN_SPELL_S`` are removed (a paw chattering at touchdown, or a stance paw
-unloaded for a moment while the body sways, is no step). A cycle runs from one footfall of the
+unloaded for a moment while the body sways, is no step). When the log's /tf tree has the foot
+links, a no-contact spell in which the foot never rises ``MIN_LIFT_M`` above where it was at the
+spell's start and end is no step either (a stance paw unloaded while the body rocks or sways
+onto the other feet, for however long) and counts as contact. A cycle runs from one footfall of the
 reference leg (LH when present, as Hildebrand measures gaits, else the first leg) to the next.
 Per cycle and leg: duty factor = fraction of the cycle in contact; phase lag = time from the
 cycle's start to the leg's first footfall in it, as a fraction of the cycle (0..1). The
@@ -33,9 +36,11 @@ import dataclasses
 import numpy as np
 import yaml
 
+from legbot.analysis.frames import frame_positions
 from legbot.recording import channels
 
 MIN_SPELL_S = 0.1  # s: shorter swing (then contact) spells are unloading or chatter, not steps
+MIN_LIFT_M = 0.01  # m: a foot that rises less in a no-contact spell was unloaded, not lifted
 ON_FRACTION, OFF_FRACTION = 0.2, 0.05  # of a foot's 90th-percentile force: contact on / off
 IN_PHASE = 0.1  # cycles
 HALF = 0.15  # cycles
@@ -61,6 +66,26 @@ def clean_contacts(t, contact, min_spell_s=MIN_SPELL_S):
         for a, b in zip(bounds[:-1], bounds[1:]):
             if contact[a] == kind and 0 < a and b < len(contact) and t[b - 1] - t[a] < min_spell_s:
                 contact[a:b] = not kind
+    return contact
+
+
+def grounded_spells(t, contact, foot_t, foot_z, min_lift_m=MIN_LIFT_M):
+    """``contact`` with the no-contact spells in which the foot (world heights ``foot_z`` at
+    times ``foot_t``) stayed within ``min_lift_m`` of its height at the spell's ends set to contact."""
+    contact = np.asarray(contact, dtype=bool).copy()
+    foot_t, foot_z = np.asarray(foot_t, dtype=float), np.asarray(foot_z, dtype=float)
+    if len(foot_t) < 2:
+        return contact
+    edges = np.flatnonzero(np.diff(contact.astype(int))) + 1
+    bounds = np.concatenate(([0], edges, [len(contact)]))
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        if contact[a] or a == 0 or b == len(contact):
+            continue
+        inside = (foot_t >= t[a]) & (foot_t <= t[b - 1])
+        ends = np.interp([t[a], t[b - 1]], foot_t, foot_z)
+        top = foot_z[inside].max() if inside.any() else ends.max()
+        if top - ends.max() < min_lift_m:
+            contact[a:b] = True
     return contact
 
 
@@ -139,10 +164,14 @@ def stance_spells(t, contact):
     return [(float(t[a]), float(t[b - 1])) for a, b in zip(bounds[:-1], bounds[1:]) if contact[a]]
 
 
-def cycles(t, contacts):
-    """Cycles of a run from ``contacts``: leg -> bool array over times ``t`` (cleaned here)."""
+def cycles(t, contacts, heights=None):
+    """Cycles of a run from ``contacts``: leg -> bool array over times ``t`` (cleaned here);
+    ``heights``: leg -> (times, world z) of its foot, when known (see grounded_spells)."""
     t = np.asarray(t, dtype=float)
     clean = {leg: clean_contacts(t, c) for leg, c in contacts.items()}
+    for leg, (foot_t, foot_z) in (heights or {}).items():
+        if leg in clean:
+            clean[leg] = grounded_spells(t, clean[leg], foot_t, foot_z)
     falls = {leg: footfalls(t, c) for leg, c in clean.items()}
     most = max(len(f) for f in falls.values())
     reference = "LH" if "LH" in clean and 2 * len(falls["LH"]) >= most else max(falls, key=lambda leg: len(falls[leg]))
@@ -202,9 +231,17 @@ def hysteresis_contact(force, on_fraction=ON_FRACTION, off_fraction=OFF_FRACTION
     return contact
 
 
+def foot_heights(log, links):
+    """leg -> (times s, world z m) of each foot link in ``links`` (leg -> link) that the log's
+    /tf_static + /tf tree resolves."""
+    messages = list(log.messages([channels.TF_STATIC.topic, channels.TF.topic]))
+    found = frame_positions(messages, sorted(links.values()))
+    return {leg: (found[link][0], found[link][1][:, 2]) for leg, link in links.items() if link in found}
+
+
 def contact_series(log):
-    """(t, leg -> bool array) from the first foot_contact sensor of the log's scenario (its
-    forces through hysteresis_contact); None without one."""
+    """(t, leg -> bool array, leg -> foot link) from the first foot_contact sensor of the log's
+    scenario (its forces through hysteresis_contact); None without one."""
     info = log.metadata.get(channels.METADATA_NAME, {})
     scenario = yaml.safe_load(info.get("scenario_yaml", "") or "{}") or {}
     names = [s.get("name") for s in scenario.get("sensors", []) if s.get("type") == "foot_contact"]
@@ -219,7 +256,8 @@ def contact_series(log):
         return None
     links = list(forces[0])
     legs = {link: link[:-len("_foot")] if link.endswith("_foot") else link for link in links}
-    return np.array(times), {legs[link]: hysteresis_contact([f[link] for f in forces]) for link in links}
+    return (np.array(times), {legs[link]: hysteresis_contact([f[link] for f in forces]) for link in links},
+            {legs[link]: link for link in links})
 
 
 def analyze_gaits(log):
@@ -228,8 +266,15 @@ def analyze_gaits(log):
     series = contact_series(log)
     if series is None:
         return None
-    t, contacts = series
-    reference, run_cycles = cycles(t, contacts)
+    t, contacts, links = series
+    heights = foot_heights(log, links)
+    reference, run_cycles = cycles(t, contacts, heights)
     return {"reference_leg": reference, "rules": "legbot.analysis.gaits (module docstring)",
             "segments": segments(run_cycles), "cycles": [dataclasses.asdict(c) for c in run_cycles],
-            "stance": {leg: stance_spells(t, clean_contacts(t, c)) for leg, c in contacts.items()}}
+            "stance": {leg: stance_spells(t, _cleaned(t, c, heights.get(leg))) for leg, c in contacts.items()}}
+
+
+def _cleaned(t, contact, height):
+    """One leg's contact as cycles() cleans it."""
+    clean = clean_contacts(t, contact)
+    return grounded_spells(t, clean, *height) if height is not None else clean

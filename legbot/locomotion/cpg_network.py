@@ -14,14 +14,25 @@ Readings of the OCR'd text (aquro-cat-cpg-ddgng.txt), where it is ambiguous:
   duplicate: this is Matsuoka's oscillator, tau dx/dt = -x - sum w y + alpha - b v, whose
   oscillation conditions 1 + tau/T < w < 1 + b hold for Table 6's w = 2.431, b = 1.5, tau/T = 1/12.
 - Eq 3: the afferents of a healthy leg j reach RG i as w_FR,ij F_j (1 - N_j) and
-  G_A w_SR,ij S_j (1 - N_j); an injured leg (nociceptor N_j = 1) sends + G_B w_NS,ij instead.
-  The sign is the printed nesting "- sum(G_A w_SR N_j - sum(G_B w_NS N_j))", i.e. the
-  nociceptor term enters alpha_i with a plus. (With a minus, injuring leg 1 or 4 stops the whole
-  network for 1.5 <= S_STIM <= 2.5; with the plus the network keeps the leg's receiver stepping.)
+  G_A w_SR,ij S_j (1 - N_j); an injured leg (nociceptor N_j = 1) sends + G_B S_i w_NS,ij
+  instead: the nociceptor term is read as printed, "G_STIM,B(S_i) w_NS,ij N_j", i.e. gated by
+  the RECEIVING leg i's swing S_i, so that it shapes the swing bursts of the legs that still
+  step. (A tonic G_B w_NS,ij N_j, S_i dropped, holds LH on when RF is injured and stops RH for
+  1.5 <= S_STIM <= 2.5; gated, all three legs step at every S_STIM, tests/test_cpg_network.py.)
   The printed "w_FR,ij F_i N_j" is read as F_j gated by leg j's (healthy) state, because the
   text says the nociceptor "modif[ies] the effects of that same leg's other sensory signals".
   F_j is leg j's measured normal force as a fraction of the robot's weight; S_j is 1 while
   leg j's foot is off the ground.
+- Eq 3, signs: the printed nesting "- sum(G_A w_SR N_j - sum(G_B w_NS N_j))" gives the swing
+  term a minus and the nociceptor term a plus. We read BOTH as excitatory (+). With the printed
+  minus the swing afferent only slows the ring and the network walks the same lateral sequence
+  at every S_STIM (checked with an idealised body, tests/test_cpg_network.py): S_STIM could then
+  change nothing but the frequency, against the paper's central claim that one stimulus yields
+  walk, amble, pace and trot. With a plus, the swing of LH excites LF and that of RH excites RF
+  (the two large w_SR), so once G_STIM,A switches on (eq 4, S_STIM ~ 1.6-2) each fore leg is
+  pulled into phase with its ipsilateral hind leg: the lateral-sequence walk turns into a pace
+  without any other change. (With a minus on the nociceptor, injuring leg 1 or 4 stops the whole
+  network for 1.5 <= S_STIM <= 2.5.)
 - W_RG row 4 prints (2.431, 1.23, 2.431, 0.00); the other three rows have 1.32 in that place,
   so 1.32 is used (DIGEST: "probably 1.32 by symmetry").
 - Eq 7 prints h(t) = (gamma h(t-1) - R) / (gamma h(t-1)) if P(t-1) = 1: read as the spike's
@@ -56,7 +67,8 @@ W_NS = np.array([[0.00, 0.001, 0.00, 0.01],
 
 @dataclasses.dataclass(frozen=True)
 class CpgConstants:
-    """Table 6: tau, T, b, tau_f, the time step (s), alpha_i0, gamma_ref, q and R."""
+    """Table 6: tau, T, b, tau_f, the time step (s), alpha_i0, gamma_ref, q and R; the sign of
+    eq 3's swing afferent."""
 
     tau: float = 1.0
     T: float = 12.0
@@ -67,6 +79,7 @@ class CpgConstants:
     gamma_ref: float = 0.98
     q: float = 0.5
     R: float = 30.0
+    swing_sign: float = 1.0  # eq 3's swing term: +1 our reading, -1 as printed (module docstring)
 
 
 def gain_a(s_stim):
@@ -100,16 +113,16 @@ class CpgNetwork:
         return np.maximum(self.x, 0.0)
 
     def alpha(self, s_stim, force, swing, injured):
-        """Sensory input alpha_i of each RG neuron (eq 3, read as in the module docstring)."""
+        """Sensory input alpha_i of each RG neuron (eq 3, signs read as in the module docstring)."""
         healthy = 1.0 - injured
-        return (self.c.alpha0 + W_FR @ (force * healthy) - gain_a(s_stim) * (W_SR @ (swing * healthy))
-                + gain_b(s_stim) * (W_NS @ injured))
+        swing_term = self.c.swing_sign * gain_a(s_stim) * (W_SR @ (swing * healthy))
+        return self.c.alpha0 + W_FR @ (force * healthy) + swing_term + gain_b(s_stim) * swing * (W_NS @ injured)
 
     def step(self, s_stim, force, swing, injured):
         """Advance one CPG time step; returns a bool array: legs whose PF spike starts now.
 
-        ``force``: (4,) normal force per leg / robot weight; ``swing``: (4,) 1 where the foot is
-        off the ground; ``injured``: (4,) nociceptor N_j, 1 for an injured leg.
+        ``force``: (4,) normal force per leg / robot weight; ``swing``: (4,) 1 where the leg is
+        in its swing phase; ``injured``: (4,) nociceptor N_j, 1 for an injured leg.
         """
         c = self.c
         force, swing, injured = (np.asarray(a, dtype=float) for a in (force, swing, injured))

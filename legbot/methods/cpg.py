@@ -6,8 +6,11 @@ holds, and turns each leg's PF spike into a swing: the foot leaves its current p
 and lands ``step_length_m / 2`` ahead of its neutral point. Between spikes the leg is in
 stance and its foot moves back at the speed that spreads one stride over the leg's last
 measured cycle, which pushes the body forward. Feedback to the RG neurons is the measured normal
-force of each foot (as a fraction of the robot's weight) and its swing state (foot off the
-ground), gated by G_STIM,A and the nociceptor gain G_STIM,B as in eqs 3-5.
+force of each foot (as a fraction of the robot's weight) and its swing phase (from the leg's
+spike, its balance sway included, until its foot is measured on the ground again), gated by
+G_STIM,A and the nociceptor gain G_STIM,B as in eqs 3-5. A spike that would leave fewer than
+two legs standing waits until another foot has landed (not in the paper: this robot has no
+muscles to catch a fall on one leg).
 
 Not modelled: the PF neurons' muscle activation and the muscle-to-torque conversion (eqs 8-10).
 The spike triggers a foot trajectory followed by position control through the leg's IK; the
@@ -17,9 +20,11 @@ lift profile is the bell-shaped PF activation of eq 8 over the swing's phase.
 it nothing more: its joints hold their last targets (torque stays on, as in the paper).
 
 Not in the paper (needed by this position-controlled robot, which has no body-sway muscles):
-each swing starts with a ``sway_fraction`` in which every foot shifts ``sway_m`` towards the
-swinging leg's corner, moving the body into the support triangle of the other three, and ends
-with the shift undone; without it the robot rocks onto a diagonal pair at every lift-off.
+each swing starts with a ``sway_fraction`` in which every foot shifts so that the body's centre
+moves over the support of the feet that stay down (``balance_margin_m`` inside a triangle, onto
+the line of a pair: a trot's diagonal needs no shift, a pace's side pair a shift of half the
+track), and ends with the shift undone; without it the robot rocks onto a diagonal pair at every
+lift-off.
 
 Perception (``perception_hz`` > 0): the tof clouds are merged into a DD-GNG map with attention
 on the swinging legs' landing points (legbot.perception.tof_map); when unsafe nodes lie within
@@ -36,6 +41,7 @@ import numpy as np
 from legbot.config import field
 from legbot.errors import UserError
 from legbot.locomotion.cpg_network import LEG_ORDER, CpgConstants, CpgNetwork, gain_a, gain_b
+from legbot.locomotion.support import balance_shift
 from legbot.methods.base import CONTROLLERS, Command, Controller
 from legbot.perception.affordance import UNSAFE, safe_foothold
 from legbot.perception.ladder import detect_rungs
@@ -75,9 +81,12 @@ class CpgParams:
     swing_s: float = field(1.2, doc="longest swing duration, sways included", unit="s", gt=0)
     swing_fraction: float = field(0.4, doc="a swing takes at most this fraction of the leg's last cycle",
                                   gt=0, max=0.9)
-    sway_m: float = field(0.03, doc="static balance: before a foot lifts, every foot shifts this far towards its "
-                                    "corner, so the body moves into the support triangle of the other three",
-                          unit="m", min=0, max=0.08)
+    sway_m: float = field(0.1, doc="static balance: before a foot lifts, every foot shifts so that the body moves "
+                                    "over the support of the feet that stay down; at most this far",
+                          unit="m", min=0, max=0.2)
+    balance_margin_m: float = field(0.05, doc="the body's centre is moved this far inside a support triangle (held back this far from a two-foot line towards the lifted feet)",
+                                    unit="m", min=0)
+    sway_tau_s: float = field(0.2, doc="time constant of the balance shift's low-pass", unit="s", gt=0)
     sway_fraction: float = field(0.4, doc="part of a swing at its start spent swaying before the foot lifts "
                                           "(and at its end swaying back after it lands)", min=0, max=0.45)
     contact_sensor: str = field("", doc="name of the foot_contact sensor; empty: the first one")
@@ -121,6 +130,7 @@ class _Leg:
     last_spike_t: float | None = None
     cycle_s: float | None = None
     injured: bool = False
+    pending: bool = False  # spiked, waiting for enough paws down to lift
 
 
 @CONTROLLERS.register("cpg")
@@ -151,16 +161,22 @@ class Cpg(Controller):
         self.map = TopologicalMap(seed=context.seed) if params.perception_hz > 0 else None
         self.next_map_t = 0.0
         self.n_rungs = 0
+        self.shift = np.zeros(2)  # the feet's balance shift now (m, base x-y)
+        self.grounded = {}  # leg -> paw measured on the ground at the last step
+        # centre of mass over the centroid of the neutral feet (how the cards place the feet)
+        self.com_xy = np.mean([leg.neutral_foot_xyz[:2] for leg in self.legs], axis=0)
 
     def _check_reach(self):
         half, lift = self.params.step_length_m / 2, self.params.step_height_m
         for leg in self.legs:
-            for dx, dz in ((half, 0), (-half, 0), (0, lift), (half, lift), (-half, lift)):
+            sway = self.params.sway_m
+            for dx, dy, dz in ((half, 0, 0), (-half, 0, 0), (0, 0, lift), (half, 0, lift), (-half, 0, lift),
+                               (half, sway, lift), (-half, -sway, lift), (-half, sway, 0), (half, -sway, 0)):
                 try:
-                    leg.ik(np.array(leg.neutral_foot_xyz) + [dx, 0, dz])
+                    leg.ik(np.array(leg.neutral_foot_xyz) + [dx, dy, dz])
                 except UnreachableError as exc:
                     raise UserError(f"controller.params: step_length_m {self.params.step_length_m} m with "
-                                    f"step_height_m {lift} m is beyond the reach of robot "
+                                    f"step_height_m {lift} m and sway_m {sway} m is beyond the reach of robot "
                                     f"{self.robot.name!r}: {exc}") from None
 
     def _feedback(self, readings):
@@ -181,6 +197,16 @@ class Cpg(Controller):
                 leg.injured = True
                 decisions.append({"kind": "leg_injured", "leg": injury.leg, "cpg_step": self.cpg_step,
                                   "s_stim": stimulus(self.params.stimulus, self.cpg_step)})
+
+    def _standing(self, name):
+        """Whether leg ``name`` stands: not swinging, and an injured leg only with its paw
+        measured on the ground (it may hang where its last swing left it)."""
+        leg = self.state[name]
+        return not leg.swinging and (not leg.injured or self.grounded.get(name, False))
+
+    def _legs_down(self, name):
+        """Legs other than ``name`` that stand (see _standing)."""
+        return sum(1 for n in LEG_ORDER if n != name and self._standing(n))
 
     def _start_swing(self, name, t, s_stim, decisions):
         leg = self.state[name]
@@ -220,15 +246,22 @@ class Cpg(Controller):
                 stance_s = max(cycle - leg.swing_duration, dt)
                 leg.dx = max(-half, leg.dx - self.params.step_length_m * dt / stance_s)
 
-    def _sway(self, t):
-        """Shift (m, base x and y) of every foot towards the corners of the legs now swinging."""
-        shift = np.zeros(2)
-        for leg in self.legs:
-            state = self.state[leg.name]
-            if state.swinging:
-                corner = np.array(leg.neutral_foot_xyz[:2])
-                shift += self.params.sway_m * self._swing_phases(state, t)[0] * corner / np.linalg.norm(corner)
-        return shift
+    def _sway(self, t, dt):
+        """Shift (m, base x and y) of every foot that moves the body over the support of the feet
+        that stay down (legbot.locomotion.support), faded in and out with the swings' sways and
+        low-passed over ``sway_tau_s``; at most ``sway_m``."""
+        swinging = [leg for leg in self.legs if self.state[leg.name].swinging]
+        target = np.zeros(2)
+        if swinging:
+            stance = [leg.neutral_foot_xyz[:2] for leg in self.legs if self._standing(leg.name)]
+            lifted = [leg.neutral_foot_xyz[:2] for leg in self.legs if not self._standing(leg.name)]
+            fade = max(self._swing_phases(self.state[leg.name], t)[0] for leg in swinging)
+            target = -fade * balance_shift(stance, self.com_xy, self.params.balance_margin_m, lifted)
+            norm = float(np.linalg.norm(target))
+            if norm > self.params.sway_m:
+                target *= self.params.sway_m / norm
+        self.shift += (target - self.shift) * min(1.0, dt / self.params.sway_tau_s)
+        return self.shift
 
     def _to_world(self, pose, offset):
         """World point of a base-frame point (roll and pitch neglected: the body stays level)."""
@@ -298,25 +331,31 @@ class Cpg(Controller):
             decisions.append({"kind": "cpg_start", "stimulus": dataclasses.asdict(self.params.stimulus),
                               "step_length_m": self.params.step_length_m, "dt": self.constants.dt})
         force, swing = self._feedback(readings)
+        self.grounded = {n: not off for n, off in zip(LEG_ORDER, swing)}
         # the CPG runs at its own dt: as many steps as have elapsed by time t
         while self.cpg_step * self.constants.dt <= t:
             self._injuries(decisions, t)
             injured = np.array([1.0 if self.state[n].injured else 0.0 for n in LEG_ORDER])
             s_stim = stimulus(self.params.stimulus, self.cpg_step)
-            spikes = self.network.step(s_stim, force, swing * (1 - injured), injured)
+            # S_j of eq 3: leg j's swing phase, from its PF spike (the sway before lift-off
+            # included) until its paw is measured back on the ground
+            in_swing = np.maximum(swing, [1.0 if self.state[n].swinging else 0.0 for n in LEG_ORDER])
+            spikes = self.network.step(s_stim, force, in_swing * (1 - injured), injured)
             for i, name in enumerate(LEG_ORDER):
                 if spikes[i] and not self.state[name].injured and not self.state[name].swinging:
+                    self.state[name].pending = True
+            for name in LEG_ORDER:
+                if self.state[name].pending and self._legs_down(name) >= 2:
+                    self.state[name].pending = False
                     self._start_swing(name, self.cpg_step * self.constants.dt, s_stim, decisions)
             self.cpg_step += 1
         perception = self._perceive(t, readings, decisions) if self.map is not None else []
         for leg in self.legs:
             if not self.state[leg.name].injured or not self.targets:
                 self._move(leg.name, t, self.context.control_dt)
-        sway = self._sway(t)
+        sway = self._sway(t, self.context.control_dt)
         for leg in self.legs:
-            state = self.state[leg.name]
-            if state.injured and self.targets:
-                continue  # no CPG signal: the joints hold their last targets
+            state = self.state[leg.name]  # an injured leg's offsets stay where the CPG left them
             target = np.array(leg.neutral_foot_xyz) + [state.dx + sway[0], state.dy + sway[1], state.dz]
             self.targets.update(zip(leg.joints, leg.ik(target)))
         s_now = stimulus(self.params.stimulus, self.cpg_step)
