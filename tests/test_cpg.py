@@ -33,14 +33,14 @@ def test_it_walks_forward_on_its_cpg_without_falling_and_repeats_itself(tmp_path
 
 @pytest.mark.parametrize("leg, at_step", [("LH", 900), ("RH", 1000)])
 def test_an_injured_leg_stops_stepping_and_the_robot_keeps_walking(tmp_path, leg, at_step):
-    result, decisions, poses = _run(tmp_path, "base", ["duration_s=17", f"controller.params.injured=[{{leg: {leg}, at_step: {at_step}}}]"])
+    result, decisions, poses = _run(tmp_path, "base", ["duration_s=24", f"controller.params.injured=[{{leg: {leg}, at_step: {at_step}}}]"])
     assert result.status == "timeout"
     injury = [d for d in decisions if d["kind"] == "leg_injured"]
     assert [(d["leg"], d["cpg_step"]) for d in injury] == [(leg, at_step)]
     after = [d for d in decisions if d["kind"] == "swing_start" and d["t"] > at_step * 0.01]
     assert after and all(d["leg"] != leg for d in after)
     moving = poses[poses[:, 0] > at_step * 0.01 + 2]
-    assert moving[-1, 1] - moving[0, 1] > 0.05  # still walking forward on three legs
+    assert moving[-1, 1] - moving[0, 1] > 0.05  # still walking forward on three legs (~1 cm/s)
 
 
 def test_an_unknown_injured_leg_is_a_one_line_error():

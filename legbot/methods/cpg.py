@@ -17,7 +17,10 @@ The spike triggers a foot trajectory followed by position control through the le
 lift profile is the bell-shaped PF activation of eq 8 over the swing's phase.
 
 ``injured``: from the CPG step ``at_step`` the leg's nociceptor fires (N = 1) and the CPG sends
-it nothing more: its joints hold their last targets (torque stays on, as in the paper).
+it nothing more: its paw stays at the offset from its neutral point where the CPG left it
+(torque stays on, as in the paper), shifted only with every other paw by the body's balance
+sway; it counts as support while it carries at least ``LOADED`` of the weight, but a healthy
+leg's spike waits until two healthy legs stand.
 
 Not in the paper (needed by this position-controlled robot, which has no body-sway muscles):
 each swing starts with a ``sway_fraction`` in which every foot shifts so that the body's centre
@@ -50,6 +53,7 @@ from legbot.readings import first_of_kind
 from legbot.robots import UnreachableError
 
 GRAVITY = 9.81
+LOADED = 0.05  # fraction of the robot's weight on a paw that counts as support
 
 
 @dataclasses.dataclass(frozen=True)
@@ -96,6 +100,8 @@ class CpgParams:
                                         unit="m", gt=0)
     detect_rungs: bool = field(False, doc="find vertical-ladder rungs in the map (a ladder_rungs decision "
                                           "whenever the rung count changes)")
+    obstacle_min_height_m: float = field(0.01, doc="unsafe nodes lower than this above the ground around a landing "
+                                                   "point do not redirect its swing", unit="m", min=0)
     max_redirect_m: float = field(0.08, doc="farthest a swing's landing point may move", unit="m", gt=0)
 
 
@@ -199,14 +205,15 @@ class Cpg(Controller):
                                   "s_stim": stimulus(self.params.stimulus, self.cpg_step)})
 
     def _standing(self, name):
-        """Whether leg ``name`` stands: not swinging, and an injured leg only with its paw
-        measured on the ground (it may hang where its last swing left it)."""
+        """Whether leg ``name``'s paw supports the body: not swinging, and an injured leg only
+        with its paw measured on the ground (it may hang where its last swing left it)."""
         leg = self.state[name]
         return not leg.swinging and (not leg.injured or self.grounded.get(name, False))
 
     def _legs_down(self, name):
-        """Legs other than ``name`` that stand (see _standing)."""
-        return sum(1 for n in LEG_ORDER if n != name and self._standing(n))
+        """Healthy legs other than ``name`` that stand (an injured paw, which cannot step to
+        catch the body, does not count)."""
+        return sum(1 for n in LEG_ORDER if n != name and not self.state[n].swinging and not self.state[n].injured)
 
     def _start_swing(self, name, t, s_stim, decisions):
         leg = self.state[name]
@@ -253,8 +260,12 @@ class Cpg(Controller):
         swinging = [leg for leg in self.legs if self.state[leg.name].swinging]
         target = np.zeros(2)
         if swinging:
-            stance = [leg.neutral_foot_xyz[:2] for leg in self.legs if self._standing(leg.name)]
-            lifted = [leg.neutral_foot_xyz[:2] for leg in self.legs if not self._standing(leg.name)]
+            # neutral points, but an injured paw where the CPG left it
+            feet = {leg.name: np.array(leg.neutral_foot_xyz[:2]) + ([self.state[leg.name].dx, self.state[leg.name].dy]
+                                                                     if self.state[leg.name].injured else 0.0)
+                    for leg in self.legs}
+            stance = [feet[leg.name] for leg in self.legs if self._standing(leg.name)]
+            lifted = [feet[leg.name] for leg in self.legs if not self._standing(leg.name)]
             fade = max(self._swing_phases(self.state[leg.name], t)[0] for leg in swinging)
             target = -fade * balance_shift(stance, self.com_xy, self.params.balance_margin_m, lifted)
             norm = float(np.linalg.norm(target))
@@ -303,11 +314,16 @@ class Cpg(Controller):
             state.unsafe_seen = False
             return
         target = self._landing(pose, leg)
-        crowded = np.linalg.norm(nodes[labels == UNSAFE][:, :2] - target[:2], axis=1).min() < self.params.redirect_clearance_m
+        near = np.linalg.norm(nodes[:, :2] - target[:2], axis=1) <= self.params.max_redirect_m
+        ground_z = float(np.median(nodes[near, 2])) if near.any() else target[2]
+        # an unsafe node counts only if it stands above the ground around the landing point: a
+        # steep facet among flat-ground nodes (a sliver of the growing gas) is no obstacle
+        standing = (labels == UNSAFE) & (nodes[:, 2] > ground_z + self.params.obstacle_min_height_m)
+        crowded = bool(standing.any()) and \
+            np.linalg.norm(nodes[standing][:, :2] - target[:2], axis=1).min() < self.params.redirect_clearance_m
         seen_before, state.unsafe_seen = state.unsafe_seen, crowded
         if not (crowded and seen_before):  # unsafe in two map updates running: not a noisy node
             return
-        near = np.linalg.norm(nodes[:, :2] - target[:2], axis=1) <= self.params.max_redirect_m
         choice = safe_foothold(nodes[near | (labels == UNSAFE)], labels[near | (labels == UNSAFE)], target[:2],
                                self.params.redirect_clearance_m)
         if choice is None:
@@ -331,7 +347,7 @@ class Cpg(Controller):
             decisions.append({"kind": "cpg_start", "stimulus": dataclasses.asdict(self.params.stimulus),
                               "step_length_m": self.params.step_length_m, "dt": self.constants.dt})
         force, swing = self._feedback(readings)
-        self.grounded = {n: not off for n, off in zip(LEG_ORDER, swing)}
+        self.grounded = {n: bool(f >= LOADED) for n, f in zip(LEG_ORDER, force)}
         # the CPG runs at its own dt: as many steps as have elapsed by time t
         while self.cpg_step * self.constants.dt <= t:
             self._injuries(decisions, t)
