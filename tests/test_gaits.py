@@ -104,3 +104,14 @@ def test_analyze_json_has_gaits_and_the_plot_draws_the_diagram(tmp_path):
     assert sum(s["n_cycles"] for s in out["segments"]) == len(out["cycles"]) >= 2
     plot_analysis(result, tmp_path / "walk.png")
     assert (tmp_path / "walk.png").stat().st_size > 10_000
+
+
+def test_a_no_contact_spell_without_a_lift_is_no_step():
+    t = np.arange(0, 3, 0.01)
+    contact = ~(((t > 0.5) & (t < 0.9)) | ((t > 1.5) & (t < 1.9)))  # two 0.4 s no-contact spells
+    z = np.full_like(t, 0.015)
+    z[(t > 1.5) & (t < 1.9)] += 0.03 * np.sin(np.pi * (t[(t > 1.5) & (t < 1.9)] - 1.5) / 0.4)  # only the second lifts
+    kept = gaits.grounded_spells(t, contact, t, z)
+    assert kept[(t > 0.5) & (t < 0.9)].all()  # unloaded in place: contact throughout
+    assert not kept[(t > 1.55) & (t < 1.85)].any()  # a real swing stays a swing
+    assert gaits.footfalls(t, kept) == pytest.approx([1.9])
