@@ -61,7 +61,7 @@ def test_with_eq_3_swing_sign_as_printed_the_network_walks_at_every_stimulus(s_s
 
 @pytest.mark.parametrize("swing_s", [0.3, 0.8])
 def test_the_walk_turns_into_a_pace_when_the_swing_feedback_switches_on(swing_s):
-    # only S_STIM changes; G_STIM,A (eq 4) rises from 0.1 at S = 1.6 to 2.9 at S = 2.3
+    # only S_STIM changes; G_STIM,A (eq 4) rises from 0.14 at S = 1.5 to 2.9 at S = 2.3
     assert [_gait(s, swing_s) for s in (1.0, 1.5, 2.0, 2.5)] == ["walk", "walk", "pace", "pace"]
 
 
