@@ -31,7 +31,7 @@ def test_it_walks_forward_on_its_cpg_without_falling_and_repeats_itself(tmp_path
     assert all(swings.count(leg) >= 3 for leg in ("LF", "RF", "LH", "RH"))
 
 
-@pytest.mark.parametrize("leg, at_step", [("LH", 900), ("RH", 1000)])
+@pytest.mark.parametrize("leg, at_step", [("LH", 900), ("RF", 1000)])  # RF: the paper's forelimb case
 def test_an_injured_leg_stops_stepping_and_the_robot_keeps_walking(tmp_path, leg, at_step):
     result, decisions, poses = _run(tmp_path, "base", ["duration_s=24", f"controller.params.injured=[{{leg: {leg}, at_step: {at_step}}}]"])
     assert result.status == "timeout"
