@@ -88,7 +88,8 @@ class CpgParams:
     sway_m: float = field(0.1, doc="static balance: before a foot lifts, every foot shifts so that the body moves "
                                     "over the support of the feet that stay down; at most this far",
                           unit="m", min=0, max=0.2)
-    balance_margin_m: float = field(0.05, doc="the body's centre is moved this far inside a support triangle (held back this far from a two-foot line towards the lifted feet)",
+    balance_margin_m: float = field(0.05, doc="the body's centre is moved this far inside a support triangle "
+                                              "(held back this far from a two-foot line towards the lifted feet)",
                                     unit="m", min=0)
     sway_tau_s: float = field(0.2, doc="time constant of the balance shift's low-pass", unit="s", gt=0)
     sway_fraction: float = field(0.4, doc="part of a swing at its start spent swaying before the foot lifts "
