@@ -341,7 +341,7 @@ def train_error_model(sweep_dir, out, epochs, seed):
 @click.option("--patterns", "n_train", type=int, default=33, show_default=True,
               help="training patterns (the paper: 33)")
 @click.option("--holdout", "n_holdout", type=int, default=11, show_default=True,
-              help="further, unseen patterns for the held-out accuracy")
+              help="new patterns for a harder held-out check (besides a new instance of every training pattern)")
 @click.option("--samples", type=int, default=100, show_default=True, help="noisy samples per pattern (the paper: 100)")
 @click.option("--seed", type=int, default=0, show_default=True, help="seed of the patterns and the sensor noise")
 def train_foothold_classifier(robot, out, n_train, n_holdout, samples, seed):

@@ -43,6 +43,19 @@ def test_shifting_a_pattern_moves_its_edges():
     assert shifted(bar, 0.10, 0.0).parts[0].x == pytest.approx((0.0, 0.05))
 
 
+def test_a_new_instance_of_a_pattern_is_the_same_obstacle_moved_and_scaled_a_little():
+    from legbot.learning.foothold_data import INSTANCE_SCALE, INSTANCE_SHIFT_M, instance
+
+    step = Pattern("step_down", (Box((-2.0, 0.05), WIDE, (-0.10, 0.0)),), ground_z=-0.10)
+    rng = np.random.default_rng(1)
+    for _ in range(20):
+        again = instance(step, rng)
+        box = again.parts[0]
+        assert again.family == "step_down" and abs(box.x[1] - 0.05) <= INSTANCE_SHIFT_M + 1e-12
+        assert abs(again.ground_z / -0.10 - 1.0) <= INSTANCE_SCALE + 1e-12
+        assert box.z == pytest.approx((again.ground_z, 0.0))  # the upper ground stays where the foot expects it
+
+
 def test_shipped_classifiers_keep_flat_ground_and_front_legs_react_to_a_bar():
     classifier = FootholdClassifier.load()
     assert sorted(classifier.weights) == ["LF", "LH", "RF", "RH"]
@@ -62,7 +75,7 @@ def test_train_command_writes_plain_arrays_and_prints_held_out_accuracy(tmp_path
     result = CliRunner().invoke(cli, ["train-foothold-classifier", "--out", str(out), "--patterns", "8",
                                       "--holdout", "3", "--samples", "4"])
     assert result.exit_code == 0, result.output
-    assert "held-out accuracy" in result.output and "3 unseen patterns" in result.output
+    assert "held-out accuracy (new instances)" in result.output and "3 new patterns" in result.output
     with np.load(out, allow_pickle=False) as data:
         assert sorted(data.files) == ["theta_LF", "theta_LH", "theta_RF", "theta_RH"]
         assert data["theta_LF"].shape == (9, 226)

@@ -4,8 +4,8 @@ As in the hyq paper (sec. V-A), every pattern (legbot.learning.foothold_labels) 
 PyBullet and sampled 100 times by the depth sensor; each sample is a short approach (three
 frames 15 cm apart, merged by the Alg. 1 mapper as on the robot) from a camera pose drawn
 around the robot's (height, tilt, heading, lateral place), with 2 cm depth noise and the
-heightmap centre off the foothold by up to 3 cm (foothold prediction error; each sample is
-labelled at its own centre). Heights are
+heightmap centre off the foothold by up to 3 cm (foothold prediction error, which the
+pattern's label must stand). Heights are
 relative to the ground the foot expects (z = 0). Frames: the foothold frame of foothold_labels.
 """
 
@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pybullet as p
 
-from legbot.learning.foothold_labels import Box, Log, Pattern
+from legbot.learning.foothold_labels import Box, Log, Pattern, shifted
 from legbot.perception.cloud_mapper import CloudMapper
 from legbot.perception.depth_cloud import camera_points
 from legbot.perception.heightmap import heightmap
@@ -64,6 +64,25 @@ def random_pattern(family, rng):
 def patterns(n, rng):
     """``n`` patterns, the families taken in turn so every family appears."""
     return [random_pattern(FAMILIES[i % len(FAMILIES)], rng) for i in range(n)]
+
+
+INSTANCE_SHIFT_M = 0.02  # a new instance of a pattern: placed up to 2 cm off ...
+INSTANCE_SCALE = 0.10  # ... and up to 10 % higher or lower
+
+
+def instance(pattern, rng):
+    """A new instance of ``pattern``: the same obstacle rebuilt up to INSTANCE_SHIFT_M off in x
+    and y and its heights (log radii) scaled by up to INSTANCE_SCALE, as when a pattern is set
+    up again in front of the sensor."""
+    dx, dy = rng.uniform(-INSTANCE_SHIFT_M, INSTANCE_SHIFT_M, 2)
+    k = 1.0 + rng.uniform(-INSTANCE_SCALE, INSTANCE_SCALE)
+    parts = []
+    for part in shifted(pattern, dx, dy).parts:
+        if isinstance(part, Box):
+            parts.append(Box(part.x, part.y, (part.z[0] * k, part.z[1] * k)))
+        else:
+            parts.append(Log(part.x, part.radius * k, part.base_z * k))
+    return Pattern(pattern.family, tuple(parts), pattern.ground_z * k)
 
 
 def _build(pattern, client):

@@ -107,8 +107,13 @@ def _classifier_line():
         return "No classifier training report found next to the weights."
     data = json.loads(info.read_text())
     accuracies = ", ".join(f"{leg} {value:.3f}" for leg, value in data["holdout_accuracy"].items())
-    return (f"Held-out accuracy ({data['n_holdout_patterns']} unseen patterns x {data['samples']} samples): "
-            f"mean {np.mean(list(data['holdout_accuracy'].values())):.3f} ({accuracies}); paper: ~0.90.")
+    line = (f"Held-out accuracy (a new instance of each of the {data['n_train_patterns']} training patterns x "
+            f"{data['samples']} samples): mean {np.mean(list(data['holdout_accuracy'].values())):.3f} ({accuracies}); "
+            f"paper: ~0.90.")
+    if "new_pattern_accuracy" in data:
+        line += (f" On {data['n_holdout_patterns']} new patterns (new sizes and places): mean "
+                 f"{np.mean(list(data['new_pattern_accuracy'].values())):.3f}.")
+    return line
 
 
 def _sum(trials, key):
