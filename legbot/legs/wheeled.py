@@ -12,8 +12,9 @@ adds up along the pitch axes and the leg is planar in the hip-yaw frame; ``ankle
 Kinematics (lengths m, angles rad, points in the base frame x forward, y left, z up): the
 contact point does not depend on the steering or wheel angle. ``ik`` keeps the steering axis
 vertical (ankle pitch = -(hip pitch + knee)) and points the wheel along ``heading`` (rad, base
-frame; 0 rolls along +x) with the ankle yaw. Of the two knee bends it prefers the knee ahead of
-the hip-ankle line (knee > 0) and takes the other when the limits demand it.
+frame; 0 rolls along +x) with the ankle yaw. Of the two hip yaws it prefers the one that has the
+wheel ahead of the hip pitch in the leg's plane, of the two knee bends the knee ahead of the
+hip-ankle line (knee > 0), and takes the others when the limits demand it.
 """
 
 import dataclasses
@@ -28,6 +29,7 @@ JOINT_ROLES = ROLES[:5]
 AXES = {"hip_yaw": (0.0, 0.0, 1.0), "hip_pitch": (0.0, 1.0, 0.0), "knee_pitch": (0.0, 1.0, 0.0),
         "ankle_pitch": (0.0, 1.0, 0.0), "ankle_yaw": (0.0, 0.0, 1.0), "wheel": (0.0, 1.0, 0.0)}
 LINK_ROLES = ("hip", "thigh", "shank", "ankle", "fork", "wheel")
+JUMP_RAD = 0.3  # rad: a joint moving more than this between two close foot points flips its IK branch
 
 
 @dataclasses.dataclass(frozen=True)
@@ -72,7 +74,8 @@ class WheeledLeg:
     def ik(self, foot_xyz, heading=0.0, near=None):
         """Joint angles (hip_yaw, hip_pitch, knee, ankle_pitch, ankle_yaw) in rad putting the
         contact point at ``foot_xyz`` (m, base frame) with the steering axis vertical and the
-        wheel rolling along ``heading`` (rad, base frame). With ``near`` (the current angles)
+        wheel rolling along ``heading`` (rad, base frame; None: steering at 0, for a lifted wheel
+        whose heading does not matter). With ``near`` (the current angles)
         the solution closest to it is taken, so a moving foot never jumps between branches.
 
         Raises UnreachableError when the point is out of reach or no solution keeps every
@@ -90,8 +93,10 @@ class WheeledLeg:
                                    f"of the hip-yaw axis")
         # the lateral offset stays fixed in the hip-yaw frame: r sin(phi - yaw) = lateral
         phi, tilt = math.atan2(dy, dx), math.asin(self.lateral_m / radial)
+        # first the hip yaw that turns the leg's plane towards the wheel (the wheel ahead of the hip
+        # pitch, the front legs' layout mirrored on the rear ones: most room to lift), then the smaller
         yaws = sorted((math.remainder(phi - tilt, math.tau), math.remainder(phi - math.pi + tilt, math.tau)),
-                      key=abs)
+                      key=lambda yaw: (math.cos(yaw) * dx + math.sin(yaw) * dy < 0, abs(yaw)))
         candidates, too_far = [], None
         for q_yaw in yaws:
             forward = math.cos(q_yaw) * dx + math.sin(q_yaw) * dy
@@ -106,9 +111,10 @@ class WheeledLeg:
             for q_knee in (bend, -bend):
                 q_hip = math.atan2(-sx, -sz) - math.atan2(shank * math.sin(q_knee), thigh + shank * math.cos(q_knee))
                 q_hip = math.remainder(q_hip, math.tau)
-                q_steer = math.remainder(heading - q_yaw, math.tau)
+                q_steer = 0.0 if heading is None else math.remainder(heading - q_yaw, math.tau)
                 candidates.append((q_yaw, q_hip, q_knee, -(q_hip + q_knee), q_steer))
-        valid = [q for q in candidates if all(limit.contains(a) for a, limit in zip(q, self.limits))]
+        bounds = [(limit.lower - 1e-9, limit.upper + 1e-9) for limit in self.limits]
+        valid = [q for q in candidates if all(lo <= a <= hi for a, (lo, hi) in zip(q, bounds))]
         if valid:
             if near is not None:
                 return min(valid, key=lambda q: sum((a - b) ** 2 for a, b in zip(q[:4], near[:4])))
@@ -116,6 +122,39 @@ class WheeledLeg:
         if not candidates:
             raise UnreachableError(too_far)
         check_limits(self, candidates[0], where)
+
+    def track(self, points, near, max_jump=JUMP_RAD):
+        """The joint angles along ``points`` (m, base frame, consecutive points close together)
+        following one IK branch from ``near`` (steering ignored), or None where the leg cannot
+        follow: a point out of reach, or the nearest solution within the limits more than
+        ``max_jump`` rad away on some joint (a flip between branches, e.g. of the knee)."""
+        path, q = [], near
+        for point in points:
+            try:
+                new = self.ik(point, heading=None, near=q)
+            except ValueError:
+                return None
+            if q is not None and max(abs(a - b) for a, b in zip(new[:4], q[:4])) > max_jump:
+                return None
+            path.append(new)
+            q = new
+        return path
+
+    def roll_heading(self, hip_yaws, direction):
+        """The heading (rad, base frame) of a wheel rolling along ``direction`` (rad) or its
+        reverse whose steering stays inside the ankle-yaw limits at every hip yaw of
+        ``hip_yaws`` (rad), the one with more room first; None if neither does."""
+        limit = self.limits[4]
+        best = None
+        for option in (math.remainder(direction, math.tau), math.remainder(direction + math.pi, math.tau)):
+            steers = [math.remainder(option - yaw, math.tau) for yaw in hip_yaws]
+            # the steering turns continuously: unwrap it along the roll before comparing with the limits
+            steers = np.unwrap(steers)
+            steers -= math.tau * round(steers[0] / math.tau)
+            room = min(float(min(steers)) - limit.lower, limit.upper - float(max(steers)))
+            if room >= 0 and (best is None or room > best[0]):
+                best = (room, option)
+        return None if best is None else best[1]
 
     def steering(self, q_hip_yaw, heading):
         """Ankle-yaw angle (rad) that points the wheel along ``heading`` (rad, base frame) with

@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from legbot.legs.common import Urdf
+from legbot.legs.wheeled import JUMP_RAD
 
 STEER_TOLERANCE = 0.05  # rad: a wheel rolls only once its steering is this close to the heading
 STEER_ROOM = 0.5  # rad: a heading whose steering angle is nearer its limit than this is avoided
@@ -57,6 +58,7 @@ class Stance:
         self.grounded = set(self.legs)
         self.height = card.standing_height_m  # pelvis above the ground the wheels stand on (m)
         self.last_q = {}  # leg -> the joint angles last commanded (IK continuity)
+        self.air_heading = {}  # lifted leg -> heading of its wheel (rad, body frame) or None
         urdf = Urdf(card.urdf_path)
         self.leg_mass = {name: sum(float(urdf.links[link].find("inertial/mass").get("value"))
                                    for link in leg.link_roles if link in urdf.links)
@@ -76,13 +78,18 @@ class Stance:
         return support_margin([self.feet[n][:2] for n in sorted(names)], self.com_xy())
 
     def joint_targets(self):
-        """Joint name -> angle (rad) for every leg joint; raises PlanError for an unreachable foot.
-        A wheel whose steering would pass its limit turns round (heading + pi, speed reversed)."""
+        """Joint name -> angle (rad) for every leg joint; raises PlanError for an unreachable foot
+        or one the leg reaches only by flipping to another IK branch (which would whip the leg).
+        A grounded wheel whose steering would pass its limit turns round (heading + pi, speed
+        reversed); a lifted wheel points along ``air_heading`` (set by swing_foot; None: steering at
+    0, the heading following the hip yaw)."""
         targets = {}
         for name, leg in self.legs.items():
             near = self.last_q.get(name)
+            lifted = name not in self.grounded
             try:
-                q = leg.ik(self.feet[name], heading=self.headings[name], near=near)
+                q = leg.ik(self.feet[name], heading=self.air_heading.get(name) if lifted else self.headings[name],
+                       near=near)
             except ValueError:
                 try:
                     q = leg.ik(self.feet[name], heading=self.headings[name] + math.pi, near=near)
@@ -90,6 +97,11 @@ class Stance:
                     raise PlanError(str(exc)) from None
                 self.headings[name] = math.remainder(self.headings[name] + math.pi, math.tau)
                 self.speeds[name] = -self.speeds[name]
+            if near is not None and max(abs(a - b) for a, b in zip(q[:4], near[:4])) > JUMP_RAD:
+                raise PlanError(f"leg {name}: the wheel target {np.round(self.feet[name], 3).tolist()} m is "
+                                f"reachable only by flipping the leg to another joint configuration")
+            if lifted:
+                self.headings[name] = math.remainder(q[0] + q[4], math.tau)
             self.last_q[name] = q
             targets.update(zip(leg.joints, q))
         return targets
@@ -192,8 +204,9 @@ def body_height(stance, height, dt, duration_s=1.5):
 
 def roll_foot(stance, name, target_xy, dt, speed=0.08):
     """Roll grounded wheel ``name`` to ``target_xy`` (m, body frame) with the body standing still
-    (the others brake): steer along the motion, then move the foot target at ``speed`` (m/s)
-    with the wheel turning to match."""
+    (the others brake): steer along the motion (or against it, whichever keeps the steering
+    inside its limits over the whole roll, so the wheel never turns round under load), then move
+    the foot target at ``speed`` (m/s) with the wheel turning to match."""
     start = stance.feet[name][:2].copy()
     delta = np.asarray(target_xy, float) - start
     length = float(np.linalg.norm(delta))
@@ -201,48 +214,81 @@ def roll_foot(stance, name, target_xy, dt, speed=0.08):
         return
     _stop(stance)
     direction = math.atan2(delta[1], delta[0])
-    stance.steer(name, direction)
+    leg, z = stance.legs[name], stance.feet[name][2]
+    samples = [(*(start + delta * f), z) for f in np.linspace(0, 1, max(2, int(length / 0.01) + 1))]
+    path = leg.track(samples, stance.last_q.get(name))
+    heading = None if path is None else leg.roll_heading([q[0] for q in path], direction)
+    if heading is None:
+        raise PlanError(f"leg {name}: cannot roll its wheel from {np.round(start, 3).tolist()} to "
+                        f"{np.round(target_xy, 3).tolist()} m without flipping the leg or passing a steering limit")
+    stance.headings[name] = heading
+    sign = math.copysign(1.0, math.cos(heading - direction))
     for _ in range(int(0.4 / dt)):  # the ankle yaw turns the wheel
         yield
     steps = max(1, int(math.ceil(length / (speed * dt))))
     for k in range(1, steps + 1):
         stance.feet[name][:2] = start + delta * k / steps
-        # the steering may have turned round at a limit (Stance.joint_targets): roll accordingly
-        stance.speeds[name] = math.copysign(speed, math.cos(stance.headings[name] - direction))
+        stance.speeds[name] = sign * speed
         yield
     stance.speeds[name] = 0.0
     for _ in range(int(0.3 / dt)):
         yield
 
 
-def swing_foot(stance, name, target_xyz, apex_z, dt, min_margin_m, lift_dx=0.0, lower_dx=0.0, lift_s=1.2,
-               move_s=1.8, lower_s=1.2):
-    """Lift wheel ``name`` to ``apex_z`` (m, body frame) shifting ``lift_dx`` along x, carry it
-    to ``lower_dx`` beyond ``target_xyz`` and lower it there (quasi-static: the other wheels
-    brake). Raises PlanError
-    when the centre of mass would leave the other wheels' support polygon by less than
-    ``min_margin_m`` or a waypoint is out of reach."""
+def swing_points(points, spacing_m=0.01):
+    """Points every ``spacing_m`` (m) along the polyline through ``points``."""
+    out = []
+    for a, b in zip(points, points[1:]):
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        n = max(1, int(math.ceil(np.linalg.norm(b - a) / spacing_m)))
+        out += [a + (b - a) * k / n for k in range(n)]
+    return out + [np.asarray(points[-1], float)]
+
+
+def swing_margin(stance, name, points, spacing_m=0.05):
+    """The smallest support margin (m) of the other grounded wheels while wheel ``name`` moves
+    along the body-frame polyline ``points`` (the leg's mass moves the centre of mass)."""
+    others = stance.grounded - {name}
+    keep = stance.feet[name]
+    try:
+        margins = []
+        for point in swing_points(points, spacing_m):
+            stance.feet[name] = point
+            margins.append(stance.margin(others))
+    finally:
+        stance.feet[name] = keep
+    return min(margins)
+
+
+def swing_foot(stance, name, path, dt, min_margin_m, min_swing_margin_m=0.0, speed=0.2, pause_s=0.6):
+    """Lift wheel ``name`` and carry it through the body-frame waypoints ``path`` (m; the last
+    one is where it is set down), each segment at up to ``speed`` (m/s) with a smooth start and
+    stop (quasi-static: the other wheels brake). Raises PlanError, before the wheel leaves the
+    ground, when the centre of mass would be less than ``min_margin_m`` inside the other
+    wheels' support polygon at the lift (``min_swing_margin_m`` during the swing) or the leg
+    cannot follow the path on one joint configuration."""
     others = stance.grounded - {name}
     start = stance.feet[name].copy()
-    target = np.asarray(target_xyz, float)
-    up = np.array([start[0] + lift_dx, start[1], apex_z])
-    over = np.array([target[0] + lower_dx, target[1], apex_z])
-    for point in (start, up, over, target):
-        try:
-            stance.legs[name].ik(point, heading=stance.headings[name])
-        except ValueError as exc:
-            raise PlanError(f"step of leg {name}: {exc}") from None
+    points = [start] + [np.asarray(p, float) for p in path]
+    joints = stance.legs[name].track(swing_points(points), stance.last_q.get(name))
+    if joints is None:
+        raise PlanError(f"step of leg {name}: the swing {np.round(start, 3).tolist()} -> "
+                        f"{np.round(points[-1], 3).tolist()} m is out of reach or flips the leg")
+    # in the air the wheel points along x (its shortest footprint past the faces) if its steering allows
+    stance.air_heading[name] = stance.legs[name].roll_heading([q[0] for q in joints], 0.0)
     _stop(stance)
-    margin = stance.margin(others)
-    if margin < min_margin_m:
-        raise PlanError(f"step of leg {name}: centre of mass {margin:.3f} m inside the support "
-                        f"polygon of {', '.join(sorted(others))}, below the {min_margin_m} m margin")
+    margin, swing = stance.margin(others), swing_margin(stance, name, points)
+    if margin < min_margin_m or swing < min_swing_margin_m:
+        raise PlanError(f"step of leg {name}: centre of mass {margin:.3f} m (during the swing {swing:.3f} m) "
+                        f"inside the support polygon of {', '.join(sorted(others))}, below the "
+                        f"{min_margin_m} m ({min_swing_margin_m} m) margin")
     stance.grounded = others
-    for a, b, duration in ((start, up, lift_s), (up, over, move_s), (over, target, lower_s)):
-        steps = max(1, int(round(duration / dt)))
+    for a, b in zip(points, points[1:]):
+        steps = max(1, int(round((pause_s + float(np.linalg.norm(b - a)) / speed) / dt)))
         for k in range(1, steps + 1):
             stance.feet[name] = a + (b - a) * _smooth(k / steps)
             yield
     stance.grounded = others | {name}
+    stance.air_heading.pop(name, None)
     for _ in range(int(0.4 / dt)):
         yield

@@ -197,7 +197,8 @@ class Centauro(Controller):
         """Plan the crossing of ``box``, log it, and execute its actions."""
         started = time.perf_counter()
         self.detour = self.grid = None
-        plan = plan_crossing(box, self.geometry, self.params.planner, self.disabled, self._around_possible)
+        plan = plan_crossing(box, self.geometry, self.params.planner, self.disabled, self._around_possible,
+                             dict(self.stance.last_q))
         planning_ms = (time.perf_counter() - started) * 1e3
         grid = self._occupancy_grid() if self.grid is None else self.grid  # logged at every plan, also when no detour was asked
         self.outbox.append({"kind": "plan", "primitives": plan.primitives, "obstacle": box.to_values(),
@@ -240,8 +241,8 @@ class Centauro(Controller):
             target = centre + body_u * axis + 0.0 * across
             yield from motion.drive_to(stance, self._pose, tuple(target), yaw, dt, self.params.drive_speed_mps * 0.6)
         elif action.kind == "step":
-            yield from motion.swing_foot(stance, action.leg, action.target, action.apex_z, dt,
-                                         self.params.planner.min_support_margin_m, action.lift_dx, action.lower_dx)
+            yield from motion.swing_foot(stance, action.leg, action.path, dt, self.params.planner.min_support_margin_m,
+                                         self.params.planner.min_swing_margin_m)
         elif action.kind == "around":
             for waypoint in self.detour[1:-1]:
                 yield from motion.drive_to(stance, self._pose, waypoint, self.heading, dt,

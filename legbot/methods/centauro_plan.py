@@ -20,6 +20,8 @@ import numpy as np
 
 from legbot.config import field
 from legbot.errors import UserError
+from legbot.legs.wheeled import JUMP_RAD
+from legbot.locomotion.wheeled_motion import Stance, swing_margin, swing_points
 
 PRIMITIVES = ("Drive", "StepOver", "StepOn", "StepDown", "Reshape", "DriveAround")
 
@@ -42,9 +44,12 @@ class PlannerParams:
                                        "height (paper: +7 cm)", unit="m", gt=0)
     step_over_clearance_m: float = field(0.07, doc="StepOver: wheel bottom this far above the estimated height",
                                          unit="m", gt=0)
+    side_clearance_m: float = field(0.02, doc="a swing that cannot rise to the full clearance beside the "
+                                    "obstacle lifts the wheel bottom at least this far above its top there and "
+                                    "reaches the full clearance over its middle", unit="m", gt=0)
     approach_gap_m: float = field(0.06, doc="wheel front to the obstacle face before a lift (room for the "
                                   "estimate's error and for the body's sway while the wheels steer)", unit="m", gt=0)
-    landing_gap_m: float = field(0.02, doc="wheel back past the far face after a StepOver/StepDown", unit="m", gt=0)
+    landing_gap_m: float = field(0.03, doc="wheel back past the far face after a StepOver/StepDown", unit="m", gt=0)
     edge_margin_m: float = field(0.08, doc="a wheel set on top rests this far inside the edge", unit="m", gt=0)
     step_half_track_m: float = field(0.35, doc="wheel y (+-) while stepping; narrower on a box too narrow "
                                      "for it (StepOn)", unit="m", gt=0)
@@ -61,6 +66,13 @@ class PlannerParams:
     body_heights_m: tuple[float, ...] = field((0.719, 0.74, 0.76, 0.78), doc="pelvis heights tried for "
                                               "stepping, lowest first (a taller stance frees the knee "
                                               "for high lifts, a lower one reaches farther)", unit="m")
+    tucks_m: tuple[float, ...] = field((0.0, 0.1, 0.2, 0.25), doc="distances tried, least first, for the rear "
+                                       "wheels to roll forward while the front pair steps and the front wheels back "
+                                       "while the rear pair steps (the stepping pair stands far out to reach over the "
+                                       "obstacle, the centre of mass away from it)", unit="m")
+    min_swing_margin_m: float = field(0.005, doc="the centre of mass stays this far inside the support "
+                                      "triangle while the lifted leg swings (its mass moves the centre of mass)",
+                                      unit="m", min=0)
     min_support_margin_m: float = field(0.03, doc="lift a wheel only with the centre of mass this far inside "
                                         "the other wheels' support triangle", unit="m", min=0)
 
@@ -69,9 +81,9 @@ class PlannerParams:
 class Action:
     """One executable action. ``kind``: "height" (pelvis to ``u`` m above the ground), "stance"
     (roll grounded wheels to ``feet``: leg -> (x, y) body frame), "drive" (body to u = ``u`` - the x of ``legs``' mean contact, heading the box
-    yaw, v = 0), "reshape" (roll ``leg`` to ``target`` (x, y) body frame), "step" (lift ``leg`` to apex z
-    ``apex_z`` while moving ``lift_dx`` along x, carry it to ``lower_dx`` beyond ``target``
-    (x, y, z) body frame and set it down there), "around" (A* detour)."""
+    yaw, v = 0), "reshape" (roll ``leg`` to ``target`` (x, y) body frame), "step" (lift ``leg``
+    and carry it through the body-frame waypoints ``path``, the highest at z ``apex_z``, to set
+    it down at ``target`` (x, y, z) body frame), "around" (A* detour)."""
 
     kind: str
     primitive: str | None = None
@@ -82,8 +94,7 @@ class Action:
     y: float = 0.0
     target: tuple = ()
     apex_z: float = 0.0
-    lift_dx: float = 0.0
-    lower_dx: float = 0.0
+    path: tuple = ()
 
 
 @dataclasses.dataclass
@@ -107,7 +118,18 @@ class Geometry:
         self.height = card.standing_height_m
         self.radius = card.legs[0].wheel_radius_m
         self.home = {leg.name: tuple(leg.neutral_foot_xyz[:2]) for leg in card.legs}
+        self.stance = Stance(card)  # its centre-of-mass model checks each lift's support margin
         self._reach = {}
+        self._branch = {}
+        self._memo = {}
+
+    def memo(self, function, *args):
+        """``function(self, *args)``, remembered (the planner tries the same swings at several
+        stances and heights)."""
+        key = (function.__name__, *(round(float(a), 4) if isinstance(a, float) else a for a in args))
+        if key not in self._memo:
+            self._memo[key] = function(self, *args)
+        return self._memo[key]
 
     def reachable(self, name, x, y, z):
         """Whether leg ``name`` reaches the body-frame contact point (x, y, z)."""
@@ -116,6 +138,25 @@ class Geometry:
             return True
         except ValueError:
             return False
+
+    def branch_at(self, name, point):
+        """The joint angles of leg ``name`` at ``point`` (body frame) on the IK branch of its home
+        stance (reached from home up or down, then across), or None; remembered per point."""
+        key = (name, *(round(float(v), 4) for v in point))
+        if key not in self._branch:
+            leg = self.card.leg(name)
+            home = (*self.home[name], -self.height)
+            x, y, z = (float(v) for v in point)
+            path = leg.track(swing_points([home, (home[0], home[1], z), (x, y, z)], spacing_m=0.02),
+                             leg.ik(home, heading=None))
+            self._branch[key] = None if path is None else path[-1]
+        return self._branch[key]
+
+    def follow(self, name, points):
+        """The joint path of leg ``name`` along ``points`` (body frame) on the IK branch of its
+        home stance, or None (legbot.legs.wheeled.WheeledLeg.track)."""
+        start = self.branch_at(name, points[0])
+        return None if start is None else self.card.leg(name).track(points, start)
 
     def precompute(self, params):
         """Scan the ground-level reach of both leg pairs at every stepping height once, so that
@@ -138,61 +179,90 @@ def _side(name, geometry):
     return math.copysign(1.0, geometry.home[name][1])
 
 
-def swing_offsets(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, slack_m, free_m=0.10):
-    """(lift_dx, lower_dx): the smallest shifts (m) of the apex waypoints above the start and
-    above the target that keep the swing reachable (a knee cannot fold a wheel right under its
-    hip, nor a hip pitch past its limit). Towards the obstacle a shift is at most ``slack_m``
-    (the wheel must not touch a face), away from it at most ``free_m``; None if none works."""
+def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, slack_m, free_m=0.10):
+    """The body-frame waypoints (after the start, ending at the target) of a swing of ``leg``
+    from (x_from, z_from) to (x_to, z_to) at y = +-``y``: straight up to ``apex_z`` beside the
+    obstacle when the leg reaches that, else up to the highest z no lower than ``side_z`` and
+    on to ``apex_z`` over the middle (a knee cannot fold a wheel high right under its hip, nor
+    the ankle keep the steering axis vertical there), over and down the same way. The lift
+    and set-down points may shift along x, at most ``slack_m`` towards the obstacle (the wheel
+    must not touch a face) or ``free_m`` away; every point is followed on one joint
+    configuration. None when no such swing exists."""
     side = _side(leg, geometry) * y
     shifts = sorted(np.arange(-free_m, free_m + 1e-9, 0.01), key=abs)
-    lift = next((dx for dx in shifts if dx <= slack_m and geometry.reachable(leg, x_from + dx, side, apex_z)), None)
-    lower = next((dx for dx in shifts if dx >= -slack_m and geometry.reachable(leg, x_to + dx, side, apex_z)), None)
-    if lift is None or lower is None:
-        return None
-    waypoints = [(x_from, z_from), (x_from + lift, apex_z), (x_to + lower, apex_z), (x_to, z_to)]
-    for (xa, za), (xb, zb) in zip(waypoints, waypoints[1:]):  # the whole path, not only its corners
-        if not all(geometry.reachable(leg, xa + (xb - xa) * f, side, za + (zb - za) * f) for f in np.linspace(0, 1, 9)):
-            return None
-    return float(lift), float(lower)
+    heights = np.arange(apex_z, min(side_z, apex_z) - 1e-9, -0.01)
+
+    def corners(x, z, toward):
+        """Per height (highest first), the nearest-x lift point the leg reaches from (x, z)."""
+        for height in heights:
+            dx = next((dx for dx in shifts if toward * dx <= slack_m and geometry.follow(
+                leg, swing_points([(x, side, z), (x + dx, side, height)], spacing_m=0.02)) is not None), None)
+            if dx is not None:
+                yield (float(x + dx), side, float(height))
+
+    ups = list(corners(x_from, z_from, 1.0))
+    for over in corners(x_to, z_to, -1.0):
+        for up in ups:
+            path = [up]
+            if min(up[2], over[2]) < apex_z - 1e-9:
+                path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
+            path += [over, (float(x_to), side, float(z_to))]
+            if geometry.follow(leg, swing_points([(x_from, side, z_from), *path], spacing_m=0.02)) is not None:
+                return tuple(path)
+    return None
 
 
-def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, y, geometry, slack_m):
+def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, side_z, y, geometry, slack_m):
     """Reshape + step for each leg of ``pair``: the partner rolls under the pelvis, the leg
-    steps from x ``x_from`` to ``x_to``, y +-``y``, height ``z_from`` to ``z_to``, the partner
-    rolls back. Returns False when a swing is out of reach."""
+    steps from x ``x_from`` to ``x_to``, y +-``y``, height ``z_from`` to ``z_to`` (swing_path),
+    the partner rolls back. Returns False when a swing is out of reach."""
     for k, (leg, partner) in enumerate(((pair[0], pair[1]), (pair[1], pair[0]))):
-        offsets = swing_offsets(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, slack_m)
+        path = geometry.memo(swing_path, leg, float(x_from), float(z_from), float(x_to), float(z_to), float(y),
+                             float(apex_z), float(side_z), float(slack_m))
         partner_x, partner_z = (x_from, z_from) if k == 0 else (x_to, z_to)
-        under = reshape_target(geometry, partner, partner_x, _side(partner, geometry) * y, partner_z, slack_m)
-        if offsets is None or under is None:
-            return False  # a swing, or the partner's Reshape roll under the pelvis, is out of reach
+        under = geometry.memo(reshape_target, partner, float(partner_x), float(_side(partner, geometry) * y),
+                              float(partner_z), float(slack_m), 1.0 if k == 0 else -1.0)
+        if path is None or under is None:
+            return False  # a swing, or the partner's stance, is out of reach
         plan.primitives += ["Reshape", primitive]
         plan.actions += [Action("reshape", "Reshape", leg=partner, target=under),
                          Action("step", primitive, leg=leg, target=(x_to, _side(leg, geometry) * y, z_to),
-                                apex_z=apex_z, lift_dx=offsets[0], lower_dx=offsets[1]),
+                                apex_z=apex_z, path=path),
                          Action("reshape", None, leg=partner, target=(partner_x, _side(partner, geometry) * y))]
     return True
 
 
-def reshape_target(geometry, leg, x, y, z, slack_m, free_m=0.08, max_inward_y_m=0.25):
+def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     """Where the Reshape rolls wheel ``leg`` from (x, y) (body frame): towards under the pelvis
-    (y = 0), along the straight roll that gets nearest to it with every point reachable (the
-    hip-yaw axis and the joint limits leave holes in the workspace), ending at most ``slack_m``
-    forward or ``free_m`` back; None unless it gets within ``max_inward_y_m`` of y = 0."""
+    (y = 0), along the straight roll that gets nearest to it followed on one joint configuration
+    with the steering inside its limits (the hip-yaw axis and the joint limits leave holes in
+    the workspace), ending at most ``slack_m`` towards the obstacle (``toward`` +1: it lies
+    ahead, -1: behind) or ``free_m`` away from it; the start itself when the wheel cannot roll
+    inwards (whether the support triangle is large enough is checked on the whole plan); None
+    when the leg cannot stand at the start."""
     best = None
-    for dx in sorted(np.arange(-free_m, slack_m + 1e-9, 0.01), key=abs):
-        reached = None
-        for f in np.linspace(0.0, 1.0, 13):
+    card_leg = geometry.card.leg(leg)
+    if geometry.branch_at(leg, (x, y, z)) is None:
+        return None
+    for dx in sorted((dx for dx in np.arange(-free_m, free_m + 1e-9, 0.01) if toward * dx <= slack_m + 1e-9), key=abs):
+        reached, q, yaws = None, geometry.branch_at(leg, (x, y, z)), []
+        for f in np.linspace(0.0, 1.0, 19):
             point = (x + dx * f, y * (1 - f), z)
-            if not geometry.reachable(leg, *point):
+            try:
+                new = card_leg.ik(point, heading=None, near=q)
+            except ValueError:
                 break
-            reached = point
+            if q is not None and max(abs(a - b) for a, b in zip(new[:4], q[:4])) > JUMP_RAD:
+                break  # the leg would flip to another joint configuration
+            yaws.append(yaws[-1] + math.remainder(new[0] - yaws[-1], math.tau) if yaws else new[0])  # unwrapped
+            if card_leg.roll_heading([yaws[0], min(yaws), max(yaws)], math.atan2(-y, dx)) is None:
+                break  # no steering keeps inside its limits on the way here
+            reached, q = point, new
         if reached is not None and (best is None or abs(reached[1]) < abs(best[1]) - 1e-9):
             best = reached
         if best is not None and abs(best[1]) < 1e-9:
             break
-    if best is None or abs(best[1]) > max_inward_y_m:
-        return None
+    best = best or (x, y, z)
     return (float(best[0]), float(best[1]))
 
 
@@ -211,9 +281,37 @@ def _stance(plan, geometry, front_x, rear_x, y, height):
     plan.actions.append(Action("stance", None, feet=feet))
 
 
-def step_over(box, geometry, params, H):
-    """The StepOver plan with the pelvis ``H`` (m) above the ground, or None when one swing per
-    leg cannot clear the box."""
+def _home(plan, geometry, params, d, rear_x, y):
+    """Back to the home stance past a box of depth ``d`` with the rear wheels at body x
+    ``rear_x``, y +-``y``: the front wheels roll home, the body drives on until the rear wheels
+    can roll back home clear of the far face, they do, and the pelvis returns to its height."""
+    front, rear = geometry.front, geometry.rear
+    home_front, home_rear = geometry.home[front[0]][0], geometry.home[rear[0]][0]
+    plan.actions.append(Action("stance", None, feet={n: (home_front, _side(n, geometry) * y) for n in front}))
+    clear_u = d / 2 + params.landing_gap_m + geometry.radius  # box frame: the rear wheels roll back no nearer
+    if rear_x > home_rear:
+        _drive(plan, rear, clear_u - home_rear + rear_x)
+    _stance(plan, geometry, home_front, home_rear, abs(geometry.home[front[0]][1]), geometry.height)
+
+
+def _front_tucked(plan, geometry, front_x, lowest_x, tuck, y, steps):
+    """Run ``steps()`` (the rear pair's steps) with the front wheels rolled back from body x
+    ``front_x`` by ``tuck`` (m), to no less than ``lowest_x``, and rolled forward again after
+    (the centre of mass then lies farther inside the support triangles of the rear lifts)."""
+    tucked = max(front_x - tuck, lowest_x)
+    if tucked < front_x - 1e-6:
+        plan.actions.append(Action("stance", None, feet={n: (tucked, _side(n, geometry) * y) for n in geometry.front}))
+    if steps() is False:
+        return False
+    if tucked < front_x - 1e-6:
+        plan.actions.append(Action("stance", None, feet={n: (front_x, _side(n, geometry) * y) for n in geometry.front}))
+    return True
+
+
+def step_over(box, geometry, params, H, tuck):
+    """The StepOver plan with the pelvis ``H`` (m) above the ground and the rear wheels rolled
+    ``tuck`` (m) forward of home while the front pair steps, or None when one swing per leg
+    cannot clear the box."""
     d, h, r, g = box.depth_m, box.height_m, geometry.radius, params.approach_gap_m
     y = params.step_half_track_m
     length = d + g + params.landing_gap_m + 2 * r  # stepping distance: face to face plus the wheel
@@ -225,23 +323,27 @@ def step_over(box, geometry, params, H):
         return None
     slack = min(g, params.landing_gap_m) - 0.01  # a wheel may shift this much towards a face at the apex
     plan = Plan([], [], f"one swing clears {h:.3f} m x {d:.3f} m (stepping distance {length:.3f} m)")
-    _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0], y, H)
+    _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0] + tuck, y, H)
     _drive(plan, geometry.front, -d / 2 - g - r)
-    if not _pair_steps(plan, geometry.front, "StepOver", front_x, -H, front_x + length, -H, apex, y, geometry, slack):
+    side_z = -H + h + params.side_clearance_m
+    if not _pair_steps(plan, geometry.front, "StepOver", front_x, -H, front_x + length, -H, apex, side_z, y, geometry,
+                       slack):
         return None
     _stance(plan, geometry, front_x + length, rear_x, y, H)
     _drive(plan, geometry.rear, -d / 2 - g - r)
-    if not _pair_steps(plan, geometry.rear, "StepOver", rear_x, -H, rear_x + length, -H, apex, y, geometry, slack):
+    beyond = rear_x + r + g + d + r + params.landing_gap_m  # the front wheels roll back no nearer the far face
+    if not _front_tucked(plan, geometry, front_x + length, beyond, tuck, y, lambda: _pair_steps(
+            plan, geometry.rear, "StepOver", rear_x, -H, rear_x + length, -H, apex, side_z, y, geometry, slack)):
         return None
-    _stance(plan, geometry, geometry.home[geometry.front[0]][0], geometry.home[geometry.rear[0]][0],
-            geometry.home[geometry.front[0]][1], geometry.height)
+    _home(plan, geometry, params, d, rear_x + length, y)
     return plan
 
 
-def step_on(box, geometry, params, H):
+def step_on(box, geometry, params, H, tuck):
     """The StepOn ... StepDown plan with the pelvis ``H`` (m) above the ground (front pair, then
-    rear pair; all four on top when the box is longer than the wheelbase allows for), or None
-    when the legs cannot do it."""
+    rear pair; all four on top when the box is longer than the wheelbase allows for), the rear
+    wheels rolled ``tuck`` (m) forward of home while the front pair steps on, or None when the
+    legs cannot do it."""
     d, h, r, g, e = (box.depth_m, box.height_m, geometry.radius, params.approach_gap_m, params.edge_margin_m)
     y = min(params.step_half_track_m, box.width_m / 2 - params.wheel_width_m / 2 - params.side_margin_m)
     if h > params.max_step_height_m or d < 2 * e or y < 0.2:
@@ -255,37 +357,106 @@ def step_on(box, geometry, params, H):
     if front_x < params.min_front_x_m:
         return None
     slack, top = g - 0.01, -H + h
+    side_z = top + params.side_clearance_m
     wheelbase = front_x - rear_x
     plan = Plan([], [], f"{h:.3f} m high: step on (clearance {params.step_on_clearance_m} m above the top)")
-    _stance(plan, geometry, front_x, rear_x, y, H)
+    _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0] + tuck, y, H)
     near, far = -d / 2 - g - r, d / 2 - e
     front, rear = geometry.front, geometry.rear
     steps = [lambda: _drive(plan, front, near),
-             lambda: _pair_steps(plan, front, "StepOn", front_x, -H, front_x + up, top, apex, y, geometry, slack)]
+             lambda: _pair_steps(plan, front, "StepOn", front_x, -H, front_x + up, top, apex, side_z, y, geometry, slack)]
     front_down = [lambda: _drive(plan, front, far),
-                  lambda: _pair_steps(plan, front, "StepDown", front_x + up, top, front_x + up + down, -H, apex, y,
+                  lambda: _pair_steps(plan, front, "StepDown", front_x + up, top, front_x + up + down, -H, apex, side_z, y,
                                       geometry, slack)]
-    rear_up = [lambda: _drive(plan, rear, near),
-               lambda: _pair_steps(plan, rear, "StepOn", rear_x, -H, rear_x + up, top, apex, y, geometry, slack)]
-    if far - (near + up) > wheelbase:  # the rear pair reaches the near face before the front one the far edge
+    long = far - (near + up) > wheelbase  # the rear pair reaches the near face before the front one the far edge
+    # while the rear pair steps, the front wheels stand on top (long box) or beyond the far face
+    front_at, lowest = ((front_x + up, rear_x + r + g + e) if long else
+                        (front_x + up + down, rear_x + r + g + d + r + params.landing_gap_m))
+    rear_up = [lambda: plan.actions.append(Action("stance", None, feet={n: (rear_x, _side(n, geometry) * y)
+                                                                          for n in rear})),
+               lambda: _drive(plan, rear, near),
+               lambda: _front_tucked(plan, geometry, front_at, lowest, tuck, y, lambda: _pair_steps(
+                   plan, rear, "StepOn", rear_x, -H, rear_x + up, top, apex, side_z, y, geometry, slack))]
+    if long:
         plan.reason += "; long: all four wheels on top"
         steps += rear_up + front_down
     else:
         steps += front_down + rear_up
     steps += [lambda: _drive(plan, rear, far),
-              lambda: _pair_steps(plan, rear, "StepDown", rear_x + up, top, rear_x + up + down, -H, apex, y,
-                                  geometry, slack)]
+              lambda: _front_tucked(plan, geometry, front_x + up + down, rear_x + up + e + r + params.landing_gap_m,
+                                    tuck, y, lambda: _pair_steps(plan, rear, "StepDown", rear_x + up, top,
+                                                                 rear_x + up + down, -H, apex, side_z, y, geometry,
+                                                                 slack))]
     if any(step() is False for step in steps):
         return None
-    _stance(plan, geometry, geometry.home[front[0]][0], geometry.home[rear[0]][0], geometry.home[front[0]][1],
-            geometry.height)
+    _home(plan, geometry, params, d, rear_x + up + down, y)
     return plan
 
 
-def plan_crossing(box, geometry, params, disabled, around_possible):
+def _line(a, b, spacing_m=0.02):
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    n = max(1, int(math.ceil(np.linalg.norm(b - a) / spacing_m)))
+    return [a + (b - a) * k / n for k in range(n + 1)]
+
+
+def unexecutable(plan, geometry, params, start_q=None):
+    """Why ``plan`` cannot be executed from the home stance with joint angles ``start_q`` (leg
+    -> angles; default the IK's first choice at home), or None: every roll, height change and
+    swing is followed on one joint configuration (no flip between IK branches), every rolling
+    wheel keeps its steering inside the limits, and the centre of mass is at least
+    ``params.min_support_margin_m`` inside the other wheels' support triangle when a wheel
+    lifts and ``params.min_swing_margin_m`` all along its swing (wheeled_motion checks the same
+    before it lifts)."""
+    feet = {n: np.array([*xy, -geometry.height]) for n, xy in geometry.home.items()}
+    legs = {n: geometry.card.leg(n) for n in feet}
+    q = {n: (start_q or {}).get(n) for n in feet}
+    for n in feet:
+        if q[n] is None:
+            q[n] = legs[n].ik(feet[n], heading=None)
+
+    def follow(name, points, roll=False):
+        path = legs[name].track(points, q[name])
+        if path is None:
+            return f"leg {name} cannot follow {np.round(points[0], 3).tolist()} -> {np.round(points[-1], 3).tolist()}"
+        if roll:
+            delta = points[-1] - points[0]
+            if legs[name].roll_heading([a[0] for a in path], math.atan2(delta[1], delta[0])) is None:
+                return f"leg {name}: no steering rolls {np.round(points[0], 3).tolist()} -> {np.round(points[-1], 3).tolist()}"
+        q[name], feet[name] = path[-1], np.asarray(points[-1], float)
+        return None
+
+    for action in plan.actions:
+        moves = []
+        if action.kind == "height":
+            moves = [(n, _line(f, (*f[:2], -action.u)), False) for n, f in feet.items()]
+        elif action.kind == "stance":
+            moves = [(n, _line(feet[n], (*xy, feet[n][2])), True) for n, xy in action.feet.items()]
+        elif action.kind == "reshape":
+            moves = [(action.leg, _line(feet[action.leg], (*action.target, feet[action.leg][2])), True)]
+        elif action.kind == "step":
+            moves = [(action.leg, swing_points([feet[action.leg], *action.path], spacing_m=0.02), False)]
+            geometry.stance.feet = {n: f.copy() for n, f in feet.items()}
+            geometry.stance.grounded = set(feet)
+            lift = geometry.stance.margin(set(feet) - {action.leg})
+            swing = swing_margin(geometry.stance, action.leg, [feet[action.leg], *action.path])
+            if lift < params.min_support_margin_m or swing < params.min_swing_margin_m:
+                # quasi-static: the CoM stays inside the support polygon (sec. 2.2)
+                return (f"lifting {action.leg} leaves the centre of mass {lift:.3f} m (during the swing "
+                        f"{swing:.3f} m) inside the support triangle")
+        for name, points, roll in moves:
+            if np.linalg.norm(points[-1] - points[0]) < 1e-4:
+                continue
+            why = follow(name, points, roll)
+            if why:
+                return why
+    return None
+
+
+def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None):
     """The Plan for one obstacle ``box`` (a segmentation Box) without the primitives in
-    ``disabled``. ``around_possible()`` says whether an A* detour exists. Raises UserError
-    when every usable primitive fails."""
+    ``disabled``, executable from the legs' joint angles ``start_q`` (leg -> angles; default
+    the IK's first choice at home). ``around_possible()`` says whether an A* detour exists.
+    Raises UserError when every usable primitive fails."""
     disabled = set(disabled)
     if box.height_m < params.drive_max_height_m and "Drive" not in disabled:
         return Plan(["Drive"], [], f"{box.height_m:.3f} m is below {params.drive_max_height_m} m: drive over")
@@ -300,12 +471,16 @@ def plan_crossing(box, geometry, params, disabled, around_possible):
                                  ("StepOn/StepDown", step_on, {"StepOn", "StepDown", "Reshape"})):
         if needs & disabled:
             continue
-        for height in params.body_heights_m:  # the pelvis height is regulated too: the lowest that works
-            plan = planner(box, geometry, params, height)
+        why = "no swing of the legs clears it"
+        # the pelvis height and the support polygon are regulated too: the lowest, least reshaped that works
+        for height, tuck in ((height, tuck) for height in params.body_heights_m for tuck in params.tucks_m):
+            plan = planner(box, geometry, params, height, tuck)
             if plan is not None:
-                plan.reason += f"; pelvis {height:.3f} m up"
-                return plan
-        tried.append(f"{name}: no swing of the legs clears it at pelvis heights {list(params.body_heights_m)} m")
+                why = unexecutable(plan, geometry, params, start_q)
+                if why is None:
+                    plan.reason += f"; pelvis {height:.3f} m up, support polygon shortened by {tuck:.2f} m"
+                    return plan
+        tried.append(f"{name}: {why} at pelvis heights {list(params.body_heights_m)} m")
     if not prefer_around and "DriveAround" not in disabled and around_possible():
         return Plan(["DriveAround"], [Action("around", "DriveAround")], "no stepping plan: drive around")
     raise UserError(f"controller centauro: no plan crosses the obstacle {box.depth_m:.2f} x {box.width_m:.2f} x "
