@@ -146,12 +146,14 @@ class WheeledLeg:
         ``hip_yaws`` (rad), the one with more room first; None if neither does."""
         limit = self.limits[4]
         best = None
+        # the steering turns continuously: unwrap the hip yaw along the roll before comparing with the limits
+        unwrapped = [hip_yaws[0]]
+        for yaw in hip_yaws[1:]:
+            unwrapped.append(unwrapped[-1] + math.remainder(yaw - unwrapped[-1], math.tau))
+        low, high = min(unwrapped) - unwrapped[0], max(unwrapped) - unwrapped[0]
         for option in (math.remainder(direction, math.tau), math.remainder(direction + math.pi, math.tau)):
-            steers = [math.remainder(option - yaw, math.tau) for yaw in hip_yaws]
-            # the steering turns continuously: unwrap it along the roll before comparing with the limits
-            steers = np.unwrap(steers)
-            steers -= math.tau * round(steers[0] / math.tau)
-            room = min(float(min(steers)) - limit.lower, limit.upper - float(max(steers)))
+            start = math.remainder(option - unwrapped[0], math.tau)
+            room = min(start - high - limit.lower, limit.upper - (start - low))
             if room >= 0 and (best is None or room > best[0]):
                 best = (room, option)
         return None if best is None else best[1]

@@ -202,35 +202,43 @@ def body_height(stance, height, dt, duration_s=1.5):
     stance.height = height
 
 
-def roll_foot(stance, name, target_xy, dt, speed=0.08):
-    """Roll grounded wheel ``name`` to ``target_xy`` (m, body frame) with the body standing still
-    (the others brake): steer along the motion (or against it, whichever keeps the steering
-    inside its limits over the whole roll, so the wheel never turns round under load), then move
-    the foot target at ``speed`` (m/s) with the wheel turning to match."""
-    start = stance.feet[name][:2].copy()
-    delta = np.asarray(target_xy, float) - start
-    length = float(np.linalg.norm(delta))
-    if length < 1e-4:
+def roll_feet(stance, targets, dt, speed=0.08):
+    """Roll the grounded wheels of ``targets`` (leg -> (x, y) m, body frame) there together with
+    the body standing still (the other wheels brake): steer each along its motion (or against
+    it, whichever keeps the steering inside its limits over the whole roll, so a wheel never
+    turns round under load), then move the foot targets, the longest roll at ``speed`` (m/s),
+    each wheel turning to match. Raises PlanError when a roll is impossible."""
+    rolls = {}
+    for name, target_xy in targets.items():
+        start = stance.feet[name][:2].copy()
+        delta = np.asarray(target_xy, float) - start
+        length = float(np.linalg.norm(delta))
+        if length < 1e-4:
+            continue
+        direction = math.atan2(delta[1], delta[0])
+        leg, z = stance.legs[name], stance.feet[name][2]
+        samples = [(*(start + delta * f), z) for f in np.linspace(0, 1, max(2, int(length / 0.01) + 1))]
+        path = leg.track(samples, stance.last_q.get(name))
+        heading = None if path is None else leg.roll_heading([q[0] for q in path], direction)
+        if heading is None:
+            raise PlanError(f"leg {name}: cannot roll its wheel from {np.round(start, 3).tolist()} to "
+                            f"{np.round(target_xy, 3).tolist()} m without flipping the leg or passing a steering "
+                            f"limit")
+        rolls[name] = (start, delta, length, heading, math.copysign(1.0, math.cos(heading - direction)))
+    if not rolls:
         return
     _stop(stance)
-    direction = math.atan2(delta[1], delta[0])
-    leg, z = stance.legs[name], stance.feet[name][2]
-    samples = [(*(start + delta * f), z) for f in np.linspace(0, 1, max(2, int(length / 0.01) + 1))]
-    path = leg.track(samples, stance.last_q.get(name))
-    heading = None if path is None else leg.roll_heading([q[0] for q in path], direction)
-    if heading is None:
-        raise PlanError(f"leg {name}: cannot roll its wheel from {np.round(start, 3).tolist()} to "
-                        f"{np.round(target_xy, 3).tolist()} m without flipping the leg or passing a steering limit")
-    stance.headings[name] = heading
-    sign = math.copysign(1.0, math.cos(heading - direction))
-    for _ in range(int(0.4 / dt)):  # the ankle yaw turns the wheel
+    for name, (_, _, _, heading, _) in rolls.items():
+        stance.headings[name] = heading
+    for _ in range(int(0.4 / dt)):  # the ankle yaws turn the wheels
         yield
-    steps = max(1, int(math.ceil(length / (speed * dt))))
+    steps = max(1, int(math.ceil(max(r[2] for r in rolls.values()) / (speed * dt))))
     for k in range(1, steps + 1):
-        stance.feet[name][:2] = start + delta * k / steps
-        stance.speeds[name] = sign * speed
+        for name, (start, delta, length, _, sign) in rolls.items():
+            stance.feet[name][:2] = start + delta * k / steps
+            stance.speeds[name] = sign * length / (steps * dt)
         yield
-    stance.speeds[name] = 0.0
+    _stop(stance)
     for _ in range(int(0.3 / dt)):
         yield
 

@@ -228,12 +228,11 @@ class Centauro(Controller):
         """Run one planned action."""
         stance, dt = self.stance, self.dt
         if action.kind == "stance":
-            for name, xy in action.feet.items():
-                yield from motion.roll_foot(stance, name, xy, dt, self.params.roll_speed_mps)
+            yield from motion.roll_feet(stance, action.feet, dt, self.params.roll_speed_mps)
         elif action.kind == "height":
             yield from motion.body_height(stance, action.u, dt)
         elif action.kind == "reshape":
-            yield from motion.roll_foot(stance, action.leg, action.target, dt, self.params.roll_speed_mps)
+            yield from motion.roll_feet(stance, {action.leg: action.target}, dt, self.params.roll_speed_mps)
         elif action.kind == "drive":
             centre, axis, yaw = self._frame(box)
             body_u = action.u - float(np.mean([stance.feet[n][0] for n in action.legs]))

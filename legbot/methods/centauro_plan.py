@@ -122,6 +122,11 @@ class Geometry:
         self._reach = {}
         self._branch = {}
         self._memo = {}
+        self._tracks = {}
+
+    def forget(self):
+        """Drop what the last plan remembered (the reach scan of ``precompute`` stays)."""
+        self._branch, self._memo, self._tracks = {}, {}, {}
 
     def memo(self, function, *args):
         """``function(self, *args)``, remembered (the planner tries the same swings at several
@@ -152,11 +157,19 @@ class Geometry:
             self._branch[key] = None if path is None else path[-1]
         return self._branch[key]
 
+    def track(self, name, points, q):
+        """legbot.legs.wheeled.WheeledLeg.track of leg ``name``, remembered (the planner checks
+        the same moves in the plans it tries at several stances and heights)."""
+        key = (name, tuple(round(float(a), 4) for a in q), tuple(tuple(round(float(v), 4) for v in p) for p in points))
+        if key not in self._tracks:
+            self._tracks[key] = self.card.leg(name).track(points, q)
+        return self._tracks[key]
+
     def follow(self, name, points):
         """The joint path of leg ``name`` along ``points`` (body frame) on the IK branch of its
         home stance, or None (legbot.legs.wheeled.WheeledLeg.track)."""
         start = self.branch_at(name, points[0])
-        return None if start is None else self.card.leg(name).track(points, start)
+        return None if start is None else self.track(name, points, start)
 
     def precompute(self, params):
         """Scan the ground-level reach of both leg pairs at every stepping height once, so that
@@ -415,7 +428,7 @@ def unexecutable(plan, geometry, params, start_q=None):
             q[n] = legs[n].ik(feet[n], heading=None)
 
     def follow(name, points, roll=False):
-        path = legs[name].track(points, q[name])
+        path = geometry.track(name, points, q[name])
         if path is None:
             return f"leg {name} cannot follow {np.round(points[0], 3).tolist()} -> {np.round(points[-1], 3).tolist()}"
         if roll:
@@ -458,6 +471,7 @@ def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None
     the IK's first choice at home). ``around_possible()`` says whether an A* detour exists.
     Raises UserError when every usable primitive fails."""
     disabled = set(disabled)
+    geometry.forget()  # every plan starts cold: its planning time is the whole search
     if box.height_m < params.drive_max_height_m and "Drive" not in disabled:
         return Plan(["Drive"], [], f"{box.height_m:.3f} m is below {params.drive_max_height_m} m: drive over")
     prefer_around = box.width_m <= params.around_max_width_m or box.height_m > params.max_step_height_m

@@ -118,6 +118,13 @@ def write_report(log_dir, out_dir):
               "|---|---|---|---|---|---|---|"]
     for scenario, name, status, duration, seq, planning, png in rows:
         lines.append(f"| {scenario} | {name} | {status} | {duration:.1f} | {seq} | {planning:.2f} | ![]({png}) |")
+    lines += ["", "## Success per scenario", "", "| scenario | runs | reached the goal | fell |", "|---|---|---|---|"]
+    for scenario in sorted({row[0] for row in rows}):
+        statuses = [row[2] for row in rows if row[0] == scenario]
+        lines.append(f"| {scenario} | {len(statuses)} | {sum(s.startswith('goal') for s in statuses)} | "
+                     f"{sum(s.startswith('fall') for s in statuses)} |")
+    reached = sum(row[2].startswith("goal") for row in rows)
+    lines += ["", f"{reached} of {len(rows)} runs reached the goal."]
     lines += ["", f"Paper: every plan correct, planning ~{PAPER_PLANNING_MS:g} ms."]
     report_path = out_dir / "report.md"
     report_path.write_text("\n".join(lines) + "\n")
