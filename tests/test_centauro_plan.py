@@ -102,3 +102,32 @@ def test_astar_goes_around_an_inflated_obstacle():
     blocked = build_grid(np.array([(2.0, y) for y in np.arange(-2.0, 2.0, 0.02)]), (-1.0, -2.0), (5.0, 2.0),
                          0.05, (0.3, 0.3))
     assert astar(blocked, (0.0, 0.0), (4.0, 0.0)) is None
+
+
+@pytest.mark.parametrize("box", [_box(0.16, 1.1, 0.12, yaw=10.0), _box(0.5, 1.2, 0.14, y=-0.2)])
+def test_plans_execute_on_one_joint_configuration_per_leg(geometry, box):
+    """The executor's motions (no simulator; the body stands where the plan puts it) follow a
+    plan of boxes of our own sizes without a leg flipping between IK branches, a steering limit
+    or the centre of mass leaving the support polygon (each raises PlanError)."""
+    from legbot.locomotion import wheeled_motion as motion
+
+    plan = _plan(geometry, box)
+    stance, dt = Stance(load_robot("centauro")), 1 / 30
+    stance.joint_targets()
+    lifts = 0
+    for action in plan.actions:
+        if action.kind == "stance":
+            moves = motion.roll_feet(stance, action.feet, dt)
+        elif action.kind == "reshape":
+            moves = motion.roll_feet(stance, {action.leg: action.target}, dt)
+        elif action.kind == "height":
+            moves = motion.body_height(stance, action.u, dt)
+        elif action.kind == "step":
+            moves, lifts = motion.swing_foot(stance, action.leg, action.path, dt, PARAMS.min_support_margin_m,
+                                             PARAMS.min_swing_margin_m), lifts + 1
+        else:
+            continue  # driving moves the body, not the legs
+        for _ in moves:
+            stance.joint_targets()
+            assert stance.margin() > 0
+    assert lifts == sum(p.startswith("Step") for p in plan.primitives)

@@ -1,7 +1,6 @@
 """CENTAURO end to end in PyBullet: driving to a goal on steered, velocity-controlled wheels,
 obstacle D driven around, the box estimate scored from the log, repeatability and a clear
-one-line error. (Obstacle A is not here: its rear-pair StepOver still tips the robot in some
-runs, see the README.)"""
+one-line error. (Obstacle A is stepped over in tests/test_centauro_stepping.py.)"""
 
 import math
 import pathlib

@@ -259,7 +259,7 @@ def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
         return None
     for dx in sorted((dx for dx in np.arange(-free_m, free_m + 1e-9, 0.01) if toward * dx <= slack_m + 1e-9), key=abs):
         reached, q, yaws = None, geometry.branch_at(leg, (x, y, z)), []
-        for f in np.linspace(0.0, 1.0, 19):
+        for f in np.linspace(0.0, 1.0, max(2, int(math.hypot(dx, y) / 0.01) + 1)):  # as finely as the executor checks
             point = (x + dx * f, y * (1 - f), z)
             try:
                 new = card_leg.ik(point, heading=None, near=q)
@@ -406,7 +406,7 @@ def step_on(box, geometry, params, H, tuck):
     return plan
 
 
-def _line(a, b, spacing_m=0.02):
+def _line(a, b, spacing_m=0.01):
     a, b = np.asarray(a, float), np.asarray(b, float)
     n = max(1, int(math.ceil(np.linalg.norm(b - a) / spacing_m)))
     return [a + (b - a) * k / n for k in range(n + 1)]
@@ -447,7 +447,7 @@ def unexecutable(plan, geometry, params, start_q=None):
         elif action.kind == "reshape":
             moves = [(action.leg, _line(feet[action.leg], (*action.target, feet[action.leg][2])), True)]
         elif action.kind == "step":
-            moves = [(action.leg, swing_points([feet[action.leg], *action.path], spacing_m=0.02), False)]
+            moves = [(action.leg, swing_points([feet[action.leg], *action.path]), False)]
             geometry.stance.feet = {n: f.copy() for n, f in feet.items()}
             geometry.stance.grounded = set(feet)
             lift = geometry.stance.margin(set(feet) - {action.leg})
