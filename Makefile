@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro reproduce-hyq \
+.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro reproduce-centauro-sweep reproduce-hyq \
 	sensitivity-hexapod calibrate-hexapod validate-hexapod
 
 $(STAMP): pyproject.toml
@@ -86,6 +86,11 @@ reproduce-centauro: $(STAMP) system-deps
 	mkdir -p logs/centauro
 	for s in $(CENTAURO); do $(BIN)/legbot run scenarios/centauro/$$s.yaml --quiet --out logs/centauro/$$s.mcap || exit 1; done
 	$(BIN)/legbot report centauro logs/centauro --out reports/centauro
+
+# The CENTAURO robustness test (sec. 3, Fig. 11): eight arrangements x five perturbed starts.
+reproduce-centauro-sweep: $(STAMP) system-deps
+	$(BIN)/legbot sweep scenarios/centauro/sweep.yaml --out logs/centauro-sweep
+	$(BIN)/legbot report centauro logs/centauro-sweep --out reports/centauro-sweep
 
 # The HyQ paper (sec. VII): pallet, four bars and a single bar, with vision and blind, 3 seeds
 # each, then the report. The foothold classifier ships in the repository; regenerate it with

@@ -301,7 +301,7 @@ def _home(plan, geometry, params, d, rear_x, y):
     front, rear = geometry.front, geometry.rear
     home_front, home_rear = geometry.home[front[0]][0], geometry.home[rear[0]][0]
     plan.actions.append(Action("stance", None, feet={n: (home_front, _side(n, geometry) * y) for n in front}))
-    clear_u = d / 2 + params.landing_gap_m + geometry.radius  # box frame: the rear wheels roll back no nearer
+    clear_u = d / 2 + params.approach_gap_m + geometry.radius  # box frame: the rear wheels roll back no nearer
     if rear_x > home_rear:
         _drive(plan, rear, clear_u - home_rear + rear_x)
     _stance(plan, geometry, home_front, home_rear, abs(geometry.home[front[0]][1]), geometry.height)
