@@ -85,6 +85,7 @@ class Centauro(Controller):
         self.segmentation = None
         self.detour = None
         self.grid = None
+        self.crossing = None
 
     def step(self, t, readings):
         """Advance the mission by one control step."""
@@ -197,6 +198,7 @@ class Centauro(Controller):
         """Plan the crossing of ``box``, log it, and execute its actions."""
         started = time.perf_counter()
         self.detour = self.grid = None
+        self.crossing = box
         plan = plan_crossing(box, self.geometry, self.params.planner, self.disabled, self._around_possible,
                              dict(self.stance.last_q))
         planning_ms = (time.perf_counter() - started) * 1e3
@@ -258,14 +260,28 @@ class Centauro(Controller):
                                    tolerance_m=0.05)
 
     def _around_possible(self):
-        """Whether A* finds a detour past the obstacles on the inflated grid; caches the path."""
+        """Whether A* finds a detour past the obstacle being crossed on the inflated grid, to the
+        point on the way to the goal just beyond it (or the goal, if nearer); caches the path.
+        The mission then scans again: obstacles farther on are planned when they are seen."""
         x, y, _ = self.pose_xyyaw
         self.grid = self._occupancy_grid()
-        path = astar(self.grid, (x, y), self.context.goal_xy)
+        path = astar(self.grid, (x, y), self._beyond(self.crossing))
         if path is None:
             return False
         self.detour = thin_path(path, 0.25)
         return True
+
+    def _beyond(self, box):
+        """The point on the line to the goal past ``box`` by the robot's half length plus the
+        inflation margin, or the goal when that is nearer."""
+        x, y, _ = self.pose_xyyaw
+        here, goal = np.array([x, y]), np.asarray(self.context.goal_xy, float)
+        length = float(np.linalg.norm(goal - here))
+        direction = (goal - here) / max(length, 1e-9)
+        far = float(((box.corners() - here) @ direction).max())
+        half = max(abs(f[0]) for f in self.geometry.home.values()) + self.geometry.radius
+        along = far + half + self.params.inflation_margin_m + 2 * self.params.grid_cell_m
+        return tuple(goal) if along >= length else tuple(here + along * direction)
 
     def _occupancy_grid(self):
         """The occupancy grid of the segmented obstacles around robot and goal, inflated by the
