@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro reproduce-hyq \
-	sensitivity-hexapod calibrate-hexapod validate-hexapod
+	sensitivity-hexapod calibrate-hexapod calibrate-hexapod-combinations validate-hexapod
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -62,9 +62,19 @@ calibrate-hexapod: $(STAMP)
 	mkdir -p reports && $(BIN)/python -m legbot.reports.hexapod_sensitivity scenarios/hexapod/sweep-calibration.yaml \
 	  sweeps/hexapod-calibration --out reports/hexapod-calibration.md
 
+# Second calibration round: the calibrated robot with the four numbers that each moved ~10 cm alone.
+calibrate-hexapod-combinations: $(STAMP)
+	$(BIN)/python robots/make_hexapod.py --variant sweeps/hexapod-variants/cal
+	$(BIN)/python robots/make_hexapod.py --variant sweeps/hexapod-variants/cal-short plate_length=0.07 plate_center_z=-0.06
+	$(BIN)/legbot sweep scenarios/hexapod/sweep-combinations.yaml --jobs 2 --out sweeps/hexapod-combinations
+	mkdir -p reports && $(BIN)/python -m legbot.reports.hexapod_sensitivity scenarios/hexapod/sweep-combinations.yaml \
+	  sweeps/hexapod-combinations --reference cal --variant cal --out reports/hexapod-combinations.md
+
 validate-hexapod: $(STAMP)
 	$(BIN)/legbot sweep scenarios/hexapod/sweep-validation.yaml --jobs 2 --out sweeps/hexapod-validation
 	$(BIN)/legbot report hexapod sweeps/hexapod-validation --out reports/hexapod-validation
+	$(BIN)/legbot sweep scenarios/hexapod/sweep-validation-2.yaml --jobs 2 --out sweeps/hexapod-validation-2
+	$(BIN)/legbot report hexapod sweeps/hexapod-validation-2 --out reports/hexapod-validation-2
 
 # The TITAN-VIII paper's five experiments (sec. 6), then the report.
 TITAN8 := 6.1-stride 6.2-climb 6.3-detour 6.4-detour-stride 6.5-detour-climb

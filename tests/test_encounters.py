@@ -103,3 +103,6 @@ def test_sensitivity_tables_from_rows():
     assert "| plate-mu-0.2 | 8 | 25.0 | 25.0 | 10.0 | -25.0 | +0.0 | 0.40 | 1.14 |" in table
     assert "| wave | small | 1 | 50.0, 0.0, 5.0 | 25.2, 11.4, 17.4 | 1.98 | 10.0 (n=1) |" in report.calibration_table(
         cells, "shipped")
+    targets = report.target_table(cells)  # 50 cm is 1.98-2.27x the paper, 25 cm 0.99-1.14x
+    assert "| shipped | 4 | 50.0, 1.98 | 50.0, 2.23 | 50.0, 1.98 | 50.0, 2.27 | 0 of 4 |" in targets
+    assert "| plate-mu-0.2 | 4 | 25.0, 0.99 | 25.0, 1.12 | 25.0, 0.99 | 25.0, 1.14 | 4 of 4 |" in targets

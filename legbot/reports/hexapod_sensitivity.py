@@ -51,6 +51,11 @@ def cell_errors(rows):
             for key, group in groups.items()}
 
 
+def _num(value, spec=".1f"):
+    """``value`` formatted, or "-" when it is NaN (a sweep without method or blind runs)."""
+    return "-" if np.isnan(value) else format(value, spec)
+
+
 def variant_summary(cells, variant):
     """Means over the four calibration cells of one variant: blind |dx|, blind and method distance
     error (cm), the method / blind ratio and the largest blind |dx| / paper |dx| over the cells."""
@@ -73,10 +78,26 @@ def sensitivity_table(cells, reference="shipped"):
              "change method | method / blind | worst blind dx / paper |", "|---|---|---|---|---|---|---|---|---|"]
     for variant in variants:
         s = variant_summary(cells, variant)
-        change_b = f"{s['blind'] - ref['blind']:+.1f}" if ref else "-"
-        change_m = f"{s['method'] - ref['method']:+.1f}" if ref else "-"
-        lines.append(f"| {variant} | {s['runs']} | {s['blind_dx']:.1f} | {s['blind']:.1f} | {s['method']:.1f} | "
-                     f"{change_b} | {change_m} | {s['ratio']:.2f} | {s['worst_dx_ratio']:.2f} |")
+        change_b = _num(s["blind"] - ref["blind"], "+.1f") if ref else "-"
+        change_m = _num(s["method"] - ref["method"], "+.1f") if ref else "-"
+        lines.append(f"| {variant} | {s['runs']} | {_num(s['blind_dx'])} | {_num(s['blind'])} | {_num(s['method'])} | "
+                     f"{change_b} | {change_m} | {_num(s['ratio'], '.2f')} | {_num(s['worst_dx_ratio'], '.2f')} |")
+    return "\n".join(lines)
+
+
+def target_table(cells, factor=1.5):
+    """Markdown: per variant, each cell's blind mean |dx| and its ratio to Fig. 16's, and how many of
+    the four cells lie within ``factor`` of the paper (issue 13's calibration target)."""
+    variants = list(dict.fromkeys(key[0] for key in cells))
+    lines = ["| variant | runs | " + " | ".join(f"{g} {h}: blind abs dx (cm), x paper" for g, h in CELLS)
+             + f" | cells within {factor}x |", "|---|---|" + "---|" * (len(CELLS) + 1)]
+    for variant in variants:
+        blind = {(g, h): cells[(variant, g, h, False)] for g, h in CELLS if (variant, g, h, False) in cells}
+        ratios = {cell: c["dx"] / paper.HEXAPOD_BASELINE_LOW_1M[cell][0] for cell, c in blind.items()}
+        text = [f"{blind[cell]['dx']:.1f}, {ratios[cell]:.2f}" if cell in blind else "-" for cell in CELLS]
+        within = sum(1 / factor <= r <= factor for r in ratios.values())
+        lines.append(f"| {variant} | {sum(c['n'] for c in blind.values())} | " + " | ".join(text)
+                     + f" | {within} of {len(blind)} |")
     return "\n".join(lines)
 
 
@@ -132,6 +153,7 @@ def main(argv=None):
     cells = cell_errors(rows)
     text = (f"## Sensitivity (four calibration cells, change from `{args.reference}`)\n\n"
             f"{sensitivity_table(cells, args.reference)}\n\n"
+            f"## Blind |dx| per cell against Fig. 16 (target: within 1.5x)\n\n{target_table(cells)}\n\n"
             f"## Calibration cells, variant `{args.variant}` (Fig. 16)\n\n{calibration_table(cells, args.variant)}\n\n"
             f"## Lost distance by cause, variant `{args.variant}` (cm per run)\n\n{breakdown_table(rows, args.variant)}\n")
     if args.out:
