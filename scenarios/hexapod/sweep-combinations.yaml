@@ -7,7 +7,7 @@
 # Reasons (docs/results/hexapod/sensitivity.md): obstacle friction 0.4 = printed plastic / varnished
 # wood against the plate and foot; h_i 3 cm = "set to minimum" (eq 5) for a 3-cm obstacle class;
 # plate short = its lower edge 2.5 cm above the ground, as the paper's sensor "did not reach the
-# surface" (sec. 3.3); 1/480 s = a finer solver step (the 1/240 s result is not converged).
+# surface" (sec. 2.2); 1/480 s = a finer solver step (the 1/240 s result is not converged).
 base: base.yaml
 grid:
   variant:
