@@ -3,7 +3,7 @@ the blind baseline, and the report written from its logs."""
 
 import pytest
 
-from legbot.reports.hexapod import load_rows, relative_errors, write_report
+from legbot.reports.hexapod import _usable, load_rows, relative_errors, write_report
 from legbot.sweep import load_sweep, run_sweep
 
 from conftest import SCENARIOS
@@ -29,3 +29,10 @@ def test_report_is_written_with_tables_and_plots(quick_sweep, tmp_path):
     assert "| with the method |" in text and "| low density, small, 1m | wave |" in text
     for png in ("conditions.png", "quadrants.png"):
         assert (tmp_path / "report" / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_an_interrupted_run_is_not_a_result():
+    """A run stopped by Ctrl-C ends mid-walk: its error must not enter the report's means."""
+    rows = [{"status": status, "final_error.distance_m": 0.2, "relative_error": 0.2, "controller.params.enabled": True}
+            for status in ("finished", "goal", "fall", "interrupted")]
+    assert [r["status"] for r in _usable(rows)] == ["finished", "goal", "fall"]

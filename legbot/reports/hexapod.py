@@ -28,7 +28,10 @@ def load_rows(sweep_dir):
 
 
 def _usable(rows):
-    return [r for r in rows if not r.get("error") and r.get("final_error.distance_m") is not None]
+    """Rows that are results: no error, a final error, and not cut off by Ctrl-C / SIGTERM (an
+    interrupted run's distance to the goal is where it was stopped, not where its walk ended)."""
+    return [r for r in rows if not r.get("error") and r.get("final_error.distance_m") is not None
+            and r.get("status") != "interrupted"]
 
 
 def _select(rows, **where):
