@@ -1,0 +1,97 @@
+"""One benchmark cell as a scenario: robot + its sensor kit + course + method.
+
+``cell_scenario`` returns the scenario mapping (the shape a scenario YAML loads into) after it
+passed the same checks as `legbot validate` (legbot.scenario.build_scenario and
+legbot.preflight.check_runnable), or the one-line reason the method cannot run there: the first
+problem the controller's parameter schema, its own check or its constructor reports, without
+the file prefix. A problem
+of the robot card, its kit or the course is not a reason but a UserError (a broken suite).
+"""
+
+import functools
+import math
+import re
+
+from legbot.benchmark.courses import check_units, course_lengths, load_course
+from legbot.benchmark.kits import load_kit
+from legbot.benchmark.methods import METHODS, within_limits
+from legbot.errors import UserError
+from legbot.methods.base import CONTROLLERS
+from legbot.preflight import check_runnable
+from legbot.robots import load_robot
+from legbot.scenario import build_scenario
+
+#: Defaults of every cell's termination: a fall ends the run, and a robot that makes no progress
+#: for a long while is stuck (a method that stands still to scan or crawls turns this off).
+TERMINATION = {"fall": True, "goal_reached": True, "stuck": True, "stuck_window_s": 20.0}
+
+
+@functools.lru_cache(maxsize=None)
+def _course(path):
+    return load_course(path)
+
+
+def scenario_name(suite, cell, seed):
+    """The cell's scenario (and log) name: suite-method-robot-course-sSEED."""
+    return f"{suite.name}-{cell.method}-{cell.robot}-{cell.course}-s{seed}"
+
+
+def cell_source(suite, cell):
+    """The name problems of a cell's scenario are reported under."""
+    return f"{suite.path}[{cell.key}]"
+
+
+def reason_line(problem, source):
+    """A controller's problem line as a matrix reason: one line, without the scenario-file prefix."""
+    line = problem.split("\n", 1)[0]
+    line = line[len(source) + 2:] if line.startswith(f"{source}: ") else line
+    return re.sub(r"\s+", " ", line).strip()
+
+
+def cell_data(suite, cell, seed):
+    """The scenario mapping of ``cell`` with ``seed``, unchecked; UserError for a bad course or kit."""
+    method = METHODS.get(cell.method, where=f"{suite.path}: methods")
+    card = load_robot(cell.robot)
+    course = _course(suite.course_path(cell.course))
+    check_units(suite, course)
+    sensors = load_kit(card.name)
+    laid = course.instantiate(course_lengths(suite, card), seed)
+    goal = laid["goal"]
+    goal["position"] = [round(goal["position"][0] * suite.goal_scale, 5), 0.0]
+    params = within_limits(method.controller, method.params(card, sensors, laid))
+    speed = method.speed(card, params)
+    d = suite.duration
+    duration = min(d.max_s, max(d.min_s, d.factor * math.hypot(*goal["position"]) / speed))
+    termination = dict(TERMINATION, **method.termination)
+    return {"name": scenario_name(suite, cell, seed),
+            "description": f"benchmark {suite.name}: method {cell.method} on robot {cell.robot}, course "
+                           f"{cell.course} ({suite.scale} scale)",
+            "seed": seed, "duration_s": round(duration, 1),
+            "robot": {"name": card.name, "start": {"x": 0.0, "y": 0.0, "yaw_deg": 0.0}},
+            "terrain": {"type": "flat", "friction": 1.0},
+            "goal": goal, "obstacles": laid["obstacles"],
+            "controller": {"name": method.controller, "rate_hz": method.rate_hz, "params": params},
+            "sensors": sensors, "termination": termination, "recording": dict(suite.recording)}
+
+
+def cell_scenario(suite, cell, seed):
+    """The checked scenario mapping of ``cell`` with ``seed``, or a one-line reason (str) why the
+    method cannot run on that robot and course. A broken course, kit or suite is a UserError."""
+    data = cell_data(suite, cell, seed)
+    source = cell_source(suite, cell)
+    try:
+        scenario = build_scenario(data, source=source)
+    except UserError as exc:  # parameters the controller refuses are a reason; anything else a broken suite
+        if all(line.startswith("controller.") for line in exc.problems):
+            return reason_line(exc.problems[0], source)
+        raise
+    problems = CONTROLLERS.get(method_controller(cell)).check(scenario, load_robot(cell.robot))
+    if problems:
+        return reason_line(problems[0], source)
+    check_runnable(scenario)  # the robot, its URDF and its kit: a problem here is a bug, a UserError
+    return data
+
+
+def method_controller(cell):
+    """The registered controller name of ``cell``'s method."""
+    return METHODS.get(cell.method).controller

@@ -1,0 +1,152 @@
+"""Benchmark suite files: which methods, robots, courses and seeds, and at which scale.
+
+A suite file (scenarios/benchmark/suite.yaml) names methods of the catalogue
+(legbot.benchmark.methods), robot cards, courses (files ``<courses_dir>/<name>.yaml``,
+legbot.benchmark.courses), the seeds every cell runs, and the scale: ``relative`` sizes every
+course to each robot's own lengths; ``absolute`` plays every course at the same metres
+(``units_m``: metres per course unit, one number for every unit or a mapping unit -> m;
+a course unit the mapping does not name falls back to its ``"*"`` entry).
+Bad input is one line naming the file, the field and what was expected (UserError, exit 2).
+"""
+
+import dataclasses
+import pathlib
+
+from legbot import config
+from legbot.config import field
+from legbot.errors import UserError
+from legbot.yamlio import load_yaml
+
+SCALES = ("relative", "absolute")
+
+
+@dataclasses.dataclass(frozen=True)
+class Duration:
+    """Time limit of a cell: ``factor`` x goal distance / the method's nominal speed on the robot,
+    clamped to [min_s, max_s]."""
+
+    factor: float = field(2.0, doc="time limit as a multiple of the time the goal takes at the nominal speed",
+                          gt=0)
+    min_s: float = field(20.0, doc="shortest time limit", unit="s", gt=0)
+    max_s: float = field(600.0, doc="longest time limit", unit="s", gt=0)
+
+
+@dataclasses.dataclass(frozen=True)
+class SuiteSpec:
+    """The fields of a suite file."""
+
+    name: str = field(doc="suite name, used in scenario and log names")
+    methods: tuple[str, ...] = field(doc="methods of the catalogue (legbot.benchmark.methods)")
+    robots: tuple[str, ...] = field(doc="robot card names; each needs a sensor kit robots/kits/<name>.yaml")
+    courses: tuple[str, ...] = field(doc="course names: files <courses_dir>/<name>.yaml")
+    seeds: tuple[int, ...] = field(doc="seeds every cell runs with", min=0)
+    description: str = field("", doc="free text")
+    scale: str = field("relative", doc="relative: each course sized to each robot; absolute: the same metres "
+                                       "for every robot", choices=SCALES)
+    courses_dir: str = field("courses", doc="directory of the course files, relative to the suite file")
+    goal_scale: float = field(1.0, doc="multiplies every course's goal distance (a quick suite shortens them)",
+                              gt=0)
+    duration: Duration = field(doc="time limit of each cell", factory=Duration)
+    recording: dict = field(doc="scenario `recording` fields given to every cell (e.g. transforms_rate_hz)",
+                            factory=dict)
+
+
+@dataclasses.dataclass(frozen=True)
+class Cell:
+    """One (method, robot, course) combination of a suite."""
+
+    method: str
+    robot: str
+    course: str
+
+    @property
+    def key(self):
+        """'method/robot/course', a name for tables and directories."""
+        return f"{self.method}/{self.robot}/{self.course}"
+
+
+@dataclasses.dataclass(frozen=True)
+class Suite:
+    """A loaded, checked suite. ``path`` is the suite file; ``units_m`` a mapping unit -> m (absolute
+    scale; a single number becomes ``{"*": number}``) or None."""
+
+    path: pathlib.Path
+    name: str
+    methods: tuple
+    robots: tuple
+    courses: tuple
+    seeds: tuple
+    scale: str
+    units_m: dict | None
+    courses_dir: pathlib.Path
+    goal_scale: float
+    duration: Duration
+    recording: dict
+    description: str = ""
+
+    def cells(self):
+        """Every (method, robot, course) Cell, methods outermost, then robots, then courses."""
+        return [Cell(m, r, c) for m in self.methods for r in self.robots for c in self.courses]
+
+    def course_path(self, course):
+        """The file of course ``course``."""
+        return self.courses_dir / f"{course}.yaml"
+
+
+def _units(value, where):
+    if value is None:
+        return None
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        if value <= 0:
+            raise UserError(f"{where}: expected metres > 0, found {value!r}")
+        return {"*": float(value)}
+    if isinstance(value, dict) and all(isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0
+                                       for v in value.values()):
+        return {str(k): float(v) for k, v in value.items()}
+    raise UserError(f"{where}: expected metres per course unit, a number > 0 or a mapping unit -> metres > 0")
+
+
+def load_suite(path):
+    """The Suite of the file at ``path``; UserError (one line per problem) on bad input."""
+    from legbot.benchmark.kits import kit_path
+    from legbot.benchmark.methods import METHODS
+    from legbot.robots import ROBOTS
+
+    path = pathlib.Path(path)
+    sourced = load_yaml(path)
+    problems = config.Problems(locate=sourced.locate)
+    data = dict(sourced.data) if isinstance(sourced.data, dict) else sourced.data
+    units_m = data.pop("units_m", None) if isinstance(data, dict) else None  # a number or a mapping
+    spec = config.build(SuiteSpec, data, (), problems)
+    if problems.lines:
+        raise UserError(problems.lines)
+    where = lambda key: f"{sourced.locate((key,)) or path}: {key}"  # noqa: E731
+    lines = []
+    for key, names, known in (("methods", spec.methods, METHODS), ("robots", spec.robots, ROBOTS)):
+        for name in names:
+            if name not in known:
+                lines.append(f"{where(key)}: unknown {key[:-1]} {name!r}{known.suggestion(name)}; expected one of "
+                             f"{', '.join(known.names())}")
+    for key, values in (("methods", spec.methods), ("robots", spec.robots), ("courses", spec.courses),
+                        ("seeds", spec.seeds)):
+        if not values:
+            lines.append(f"{where(key)}: expected a non-empty list")
+        elif len(set(values)) != len(values):
+            lines.append(f"{where(key)}: expected each entry once, found {list(values)}")
+    courses_dir = (path.parent / spec.courses_dir).resolve()
+    for course in spec.courses:
+        if not (courses_dir / f"{course}.yaml").is_file():
+            lines.append(f"{where('courses')}: course {course!r}: file not found: {courses_dir / course}.yaml")
+    for robot in spec.robots:
+        if robot in ROBOTS and not kit_path(robot).is_file():
+            lines.append(f"{where('robots')}: robot {robot!r} has no sensor kit {kit_path(robot)}")
+    if spec.scale == "absolute" and units_m is None:
+        lines.append(f"{where('units_m')}: scale absolute needs units_m (metres per course unit)")
+    if spec.duration.min_s > spec.duration.max_s:
+        lines.append(f"{where('duration')}: expected min_s <= max_s")
+    if lines:
+        raise UserError(lines)
+    return Suite(path=path, name=spec.name, methods=spec.methods, robots=spec.robots, courses=spec.courses,
+                 seeds=spec.seeds, scale=spec.scale, units_m=_units(units_m, where("units_m")),
+                 courses_dir=courses_dir, goal_scale=spec.goal_scale, duration=spec.duration,
+                 recording=dict(spec.recording), description=spec.description)

@@ -1,0 +1,12 @@
+# The full benchmark (issue 11): every method of the catalogue on every robot and every course,
+# each course sized to the robot (scale relative), five seeds drawn for the benchmark only (no
+# test uses 1000-1004). `legbot benchmark scenarios/benchmark/suite.yaml` runs it.
+name: bench
+description: every method x robot x course at relative scale, 5 seeds
+methods: [walk, tactile, titan8, centauro, hyq, cpg]
+robots: [hexapod, titan8, hyq, aquro, centauro]
+courses: [flat, scattered, low-bar, low-box, column, bars, pallet, step]
+seeds: [1000, 1001, 1002, 1003, 1004]
+scale: relative
+duration: {factor: 2.0, min_s: 20, max_s: 600}
+recording: {transforms_rate_hz: 30}
