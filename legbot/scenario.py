@@ -134,6 +134,8 @@ class Recording:
     chunk_size_bytes: int = field(65536, doc="MCAP chunk size; smaller loses less on a crash", unit="B",
                                   min=1024)
     jpeg_quality: int = field(90, doc="JPEG quality of camera images", min=1, max=100)
+    timing: bool = field(False, doc="also log the wall-clock time of each controller step on /controller/timing "
+                                    "(off by default: wall time differs between runs, the rest of a log does not)")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -65,6 +65,7 @@ def write_every_channel(path):
         rec.json(channels.COMMANDS.topic, 0.5, {"joints": {"hip": np.float32(0.25)}})
         rec.json(channels.DECISIONS.topic, 0.5, {"t": 0.5, "kind": "climb"})
         rec.json(channels.STATE.topic, 0.5, {"phase": 0.5})
+        rec.json(channels.TIMING.topic, 0.5, {"t": 0.5, "step_s": 0.002})
         rec.json(channels.ESTIMATES.topic, 0.5, {"t": 0.5, "source": "front", "origin": [0, 0, 0.2],
                                                  "heading": 0.0, "width_m": 0.3, "height_m": None})
         rec.json(channels.CONTACTS.topic, 0.5, {"t": 0.5, "event": "begin", "link": "leg", "obstacle": 0})

@@ -72,13 +72,16 @@ STATE = Channel("/controller/state", "legbot.ControllerState", JSON,
 ESTIMATES = Channel("/perception/obstacle_estimates", "legbot.ObstacleEstimate", JSON,
                     "Obstacles as the method estimated them (Command.estimates): seen from a sensor "
                     "(origin, heading, width/height/depth/distance) or a world box (center, size, yaw).")
+TIMING = Channel("/controller/timing", "legbot.StepTiming", JSON,
+                 "Wall-clock time of each control step's controller call (perception + planning + "
+                 "gait), only when the scenario sets recording.timing.")
 CONTACTS = Channel("/contacts", "legbot.ContactEvent", JSON,
                    "Robot-obstacle contact begin/end events: t, robot link, obstacle index.")
 RUN_STATUS = Channel("/run/status", "legbot.RunStatus", JSON,
                      "\"running\" at the start; the final status, reason and pose at the end.")
 
 ALL = (TF, TF_STATIC, ROBOT_MODEL, POSE, SCENE, LOG, SENSOR_VALUES, SENSOR_IMAGE, SENSOR_DEPTH, SENSOR_POINTS,
-       SENSOR_SCENE, SENSOR_GRID, COMMANDS, DECISIONS, STATE, ESTIMATES, CONTACTS, RUN_STATUS)
+       SENSOR_SCENE, SENSOR_GRID, COMMANDS, DECISIONS, STATE, TIMING, ESTIMATES, CONTACTS, RUN_STATUS)
 
 
 def _object_schema(title, properties, required=()):
@@ -120,6 +123,10 @@ JSON_SCHEMAS = {
         "size": {**_VECTOR3, "description": "box full extents in its own axes (m), box form"},
         "yaw": {**_NUMBER, "description": "box yaw in world (rad), box form"},
     }, required=("t", "source")),
+    TIMING.topic: _object_schema(TIMING.schema, {
+        "t": {"type": "number", "description": "simulation time of the control step (s)"},
+        "step_s": {"type": "number", "description": "wall-clock seconds the controller's step call took"},
+    }, required=("t", "step_s")),
     CONTACTS.topic: _object_schema(CONTACTS.schema, {
         "t": {"type": "number", "description": "simulation time (s)"},
         "event": {"enum": ["begin", "end"]},

@@ -228,6 +228,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
     stuck = ends.StuckDetector(scenario.termination.stuck_window_s, scenario.termination.stuck_min_progress_m)
     term = scenario.termination
     standing = world.card.standing_height_m
+    timing = scenario.recording.timing
     latest = {}
     recorder.scene(0.0, _scene_obstacles(scenario), {"position": list(scenario.goal.position),
                                                      "tolerance_m": scenario.goal.tolerance_m})
@@ -260,7 +261,10 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                 if step % tf_every == 0:
                     recorder.transforms(t, frames.moving())
                 if control:
+                    began = time.perf_counter()
                     command = controller.step(t, latest)
+                    if timing:  # wall time: only when asked, so default logs stay deterministic
+                        recorder.json(channels.TIMING.topic, t, {"t": t, "step_s": time.perf_counter() - began})
                     actuators.apply(command.joint_positions)
                     wheels.apply(command.wheel_velocities)
                     recorder.json(channels.COMMANDS.topic, t, {"joints": command.joint_positions,
