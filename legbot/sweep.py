@@ -46,12 +46,15 @@ class SweepInterrupted(Exception):
 @dataclasses.dataclass(frozen=True)
 class RunSpec:
     """One run of a sweep: its grid point (axis -> value or named-axis name), the --set
-    overrides that point stands for (dotted path -> value), its seed and log path."""
+    overrides that point stands for (dotted path -> value), its seed and log path.
+    ``scenario``: the JSON text of the run's own scenario mapping when it comes from a list of
+    named scenarios (legbot.sweep_named), else empty."""
 
     point: tuple
     overrides: tuple
     seed: int
     log_path: pathlib.Path
+    scenario: str = ""
 
     @property
     def set_args(self):
@@ -86,6 +89,16 @@ class Sweep:
     def fixed_args(self):
         """The fixed overrides as --set strings."""
         return [f"{key}={json.dumps(value)}" for key, value in self.fixed]
+
+    def scenario_of(self, run):
+        """The Scenario of one of its runs: base + fixed + the run's overrides, with its seed."""
+        from legbot.scenario import load_scenario
+
+        return load_scenario(self.base, self.fixed_args + run.set_args, seed=run.seed)
+
+    def metadata_of(self, run):
+        """The extra log metadata of one of its runs: the swept values and the sweep file."""
+        return {"sweep_overrides": json.dumps(dict(run.point)), "sweep_file": str(self.source)}
 
 
 def _slug(value):
@@ -262,11 +275,20 @@ def run_sweep(sweep, out_dir, jobs=1, progress=None, backend="processes", addres
     ``close()``. Returns the summary rows (see ``summary_rows``); raises SweepInterrupted
     after writing the summary when SIGINT or SIGTERM stopped it.
     """
-    from legbot.sweep_backends import StopRequests, run_local
-
     out_dir = pathlib.Path(out_dir)
     runs = plan_runs(sweep, out_dir)
     check_runs(sweep, runs)
+    shipped = dataclasses.replace(sweep, base=sweep.base.resolve())  # the same for every worker, anywhere
+    return run_planned(shipped, runs, out_dir, jobs, progress, backend, address)
+
+
+def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes", address=None):
+    """Run every RunSpec of ``runs`` whose log is not done yet, as ``run_sweep`` does, and write
+    the summary. ``source`` (a Sweep or legbot.sweep_named.NamedScenarios, with paths a worker
+    anywhere can open) gives each run's scenario and metadata (``scenario_of``,
+    ``metadata_of``); the runs were checked before."""
+    from legbot.sweep_backends import StopRequests, run_local
+
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -275,15 +297,14 @@ def run_sweep(sweep, out_dir, jobs=1, progress=None, backend="processes", addres
     events = _Events(progress)
     if progress:
         progress.start(len(runs), len(runs) - len(todo))
-    shipped = dataclasses.replace(sweep, base=sweep.base.resolve())  # the same for every worker, anywhere
     with StopRequests() as stop:
         try:
             if backend == "ray":
                 from legbot.sweep_ray import run_ray
 
-                run_ray(shipped, todo, jobs, address, stop, events)
+                run_ray(source, todo, jobs, address, stop, events)
             else:
-                run_local(shipped, todo, jobs, stop, events)
+                run_local(source, todo, jobs, stop, events)
         finally:
             if progress:
                 progress.close()
@@ -295,15 +316,13 @@ def run_sweep(sweep, out_dir, jobs=1, progress=None, backend="processes", addres
 
 
 def execute(sweep, run, log_path):
-    """Run one sweep entry in this process (a worker) into ``log_path`` (the run's log path
-    made absolute, so that every backend records the same); returns the error text or None."""
-    from legbot.scenario import load_scenario
+    """Run one entry of a Sweep or NamedScenarios in this process (a worker) into ``log_path``
+    (the run's log path made absolute, so that every backend records the same); returns the
+    error text or None."""
     from legbot.sim.loop import run_scenario
 
     try:
-        scenario = load_scenario(sweep.base, sweep.fixed_args + run.set_args, seed=run.seed)
-        extra = {"sweep_overrides": json.dumps(dict(run.point)), "sweep_file": str(sweep.source)}
-        run_scenario(scenario, log_path, extra_metadata=extra)
+        run_scenario(sweep.scenario_of(run), log_path, extra_metadata=sweep.metadata_of(run))
         return None
     except UserError as exc:
         return "; ".join(exc.problems)
