@@ -18,6 +18,7 @@ from legbot.locomotion.gaits import GAITS
 from legbot.registry import Registry
 
 METHODS = Registry("method")
+BASELINE = "walk"  # the blind baseline every paper method is compared with
 GRAVITY = 9.81
 
 
@@ -27,7 +28,8 @@ class Method:
     ``within_limits``), where
     ``sensors`` is the robot's kit and ``course`` the instantiated course; ``speed(card, params)``
     -> nominal forward speed (m/s) for the cell's time limit; ``termination``: scenario
-    termination fields the method needs (e.g. no stuck test for a robot that stands to scan)."""
+    termination fields the method needs (e.g. no stuck test for a robot that stands to scan);
+    ``paper_courses``: the benchmark courses whose obstacle kinds the method's paper crossed."""
 
     name: str
     controller: str
@@ -36,6 +38,7 @@ class Method:
     speed: object
     description: str
     termination: dict = dataclasses.field(default_factory=dict)
+    paper_courses: tuple = ()
 
 
 def within_limits(controller, params):
@@ -110,7 +113,7 @@ def _tactile_params(card, sensors, course):
 
 _register(Method("tactile", "tactile", 120.0, _tactile_params, lambda card, p: p["speed_mps"],
                  "hexapod paper: open-loop gait with obstacle steps on tactile-plate contacts (eqs 5-7)",
-                 termination={"stuck": False}))
+                 termination={"stuck": False}, paper_courses=("scattered",)))
 
 
 # ---- titan8: behaviour selection (sec. 5 thresholds as set for the legbot titan8, standing 0.1823 m, stance 0.5 m)
@@ -129,13 +132,13 @@ def _titan8_params(card, sensors, course):
 
 _register(Method("titan8", "titan8", 120.0, _titan8_params, lambda card, p: 0.03,
                  "TITAN-VIII: intermittent crawl, A1-A4 chosen from camera + ultrasonic (sec. 5)",
-                 termination={"stuck": False}))
+                 termination={"stuck": False}, paper_courses=("low-bar", "low-box", "column")))
 
 
 # ---- centauro: LiDAR segmentation and primitive planning (its own defaults; it stands to scan)
 _register(Method("centauro", "centauro", 60.0, lambda card, sensors, course: {}, lambda card, p: 0.1,
                  "CENTAURO: LiDAR segmentation, primitive plans (Drive, StepOver, StepOn, ...)",
-                 termination={"stuck": False}))
+                 termination={"stuck": False}, paper_courses=("low-bar", "low-box", "column", "step")))
 
 
 # ---- hyq: reactive trot with heightmap foothold classification (sec. VII-A: 0.25 m/s, 1.7 Hz,
@@ -151,7 +154,8 @@ def _hyq_params(card, sensors, course):
 
 
 _register(Method("hyq", "hyq", 240.0, _hyq_params, lambda card, p: p["velocity_mps"],
-                 "HyQ: reactive trot, footholds corrected by a heightmap classifier from the depth camera"))
+                 "HyQ: reactive trot, footholds corrected by a heightmap classifier from the depth camera",
+                 paper_courses=("low-bar", "bars", "pallet")))
 
 
 # ---- cpg: AQuRo's Matsuoka CPG (Table 6) with foot-force feedback; stride 8 cm and lift 4 cm
@@ -173,4 +177,5 @@ def _cpg_params(card, sensors, course):
 
 _register(Method("cpg", "cpg", 120.0, _cpg_params, lambda card, p: 0.02,
                  "AQuRo: Matsuoka CPG with foot-force feedback, DD-GNG footholds from ToF when carried",
-                 termination={"stuck": False}))
+                 # the paper's sudden block and unsafe footholds: closest are the low bar and the scattered field
+                 termination={"stuck": False}, paper_courses=("low-bar", "scattered")))

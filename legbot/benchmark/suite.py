@@ -88,6 +88,19 @@ class Suite:
         """Every (method, robot, course) Cell, methods outermost, then robots, then courses."""
         return [Cell(m, r, c) for m in self.methods for r in self.robots for c in self.courses]
 
+    @property
+    def baseline(self):
+        """The blind baseline method's name."""
+        from legbot.benchmark.methods import BASELINE
+
+        return BASELINE
+
+    def paper_courses(self, method):
+        """Courses of this suite whose obstacle kinds ``method``'s paper crossed (empty for the baseline)."""
+        from legbot.benchmark.methods import METHODS
+
+        return tuple(c for c in METHODS.get(method).paper_courses if c in self.courses)
+
     def course_path(self, course):
         """The file of course ``course``."""
         return self.courses_dir / f"{course}.yaml"

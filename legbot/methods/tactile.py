@@ -48,7 +48,9 @@ LENGTH_FACTOR = 2.0  # eq 6: l_k = 2 l_i
 class TactileParams:
     """Parameters of the tactile obstacle-overcoming controller."""
 
-    gait: str = field("wave", doc="gait schedule (the paper's: wave or tripod)", choices=tuple(PAPER_GAITS))
+    gait: str = field("wave", doc="gait schedule (the paper's: wave or tripod; any other registered gait, e.g. "
+                                  "intermittent_crawl on a quadruped, needs speed_mps and steps_per_m)",
+                      choices=tuple(GAITS.names()))
     speed_mps: float | None = field(None, doc="nominal body speed; null: the paper's for the gait "
                                               "(wave 0.013, tripod 0.036)", unit="m/s", gt=0, max=0.2)
     steps_per_m: float | None = field(None, doc="gait cycles (steps) per metre of body travel; null: the "
@@ -62,8 +64,12 @@ class TactileParams:
 
 
 def paper_gait(params):
-    """(speed m/s, steps per metre) of ``params``, the paper's values where left null."""
-    speed, steps = PAPER_GAITS[params.gait]
+    """(speed m/s, steps per metre) of ``params``, the paper's values where left null (UserError
+    for a gait the paper did not use with either left null)."""
+    if params.gait not in PAPER_GAITS and (params.speed_mps is None or params.steps_per_m is None):
+        raise UserError(f"controller.params.gait: the paper gives no speed and steps per metre for gait "
+                        f"{params.gait!r}; set speed_mps and steps_per_m")
+    speed, steps = PAPER_GAITS.get(params.gait, (None, None))
     return (params.speed_mps or speed, params.steps_per_m or steps)
 
 

@@ -9,4 +9,4 @@ seeds: [1000]
 scale: relative
 goal_scale: 0.34
 duration: {factor: 1.5, min_s: 5, max_s: 15}
-recording: {transforms_rate_hz: 30}
+recording: {transforms_rate_hz: 30, timing: true}

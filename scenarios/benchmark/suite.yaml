@@ -9,4 +9,4 @@ courses: [flat, scattered, low-bar, low-box, column, bars, pallet, step]
 seeds: [1000, 1001, 1002, 1003, 1004]
 scale: relative
 duration: {factor: 2.0, min_s: 20, max_s: 600}
-recording: {transforms_rate_hz: 30}
+recording: {transforms_rate_hz: 30, timing: true}

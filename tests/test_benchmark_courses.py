@@ -1,0 +1,148 @@
+"""Benchmark courses, kits, suites and cells (legbot.benchmark): sizes follow the robot at
+relative scale and the stated metres at absolute scale, every cell of the full suite is a
+runnable scenario or a one-line reason, bad files are one clear line."""
+
+import pathlib
+
+import pytest
+
+from legbot.benchmark import kits
+from legbot.benchmark.cells import cell_scenario
+from legbot.benchmark.courses import course_lengths, load_course, robot_lengths
+from legbot.benchmark.matrix import cell_outcomes, main as matrix_main, method_robot_rows
+from legbot.benchmark.suite import Cell, load_suite
+from legbot.errors import UserError
+from legbot.preflight import check_runnable
+from legbot.robots import ROBOTS, load_robot
+from legbot.scenario import build_scenario
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SUITE = ROOT / "scenarios" / "benchmark" / "suite.yaml"
+COURSES = ROOT / "scenarios" / "benchmark" / "courses"
+
+
+def _write(tmp_path, name, text):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def _suite_text(**changes):
+    fields = {"name": "t", "methods": "[walk]", "robots": "[hexapod, hyq]", "courses": "[low-bar]",
+              "seeds": "[1000]", "courses_dir": str(COURSES)}
+    fields.update(changes)
+    return "".join(f"{k}: {v}\n" for k, v in fields.items() if v is not None)
+
+
+def test_relative_scale_sizes_obstacles_to_each_robot(tmp_path):
+    suite = load_suite(_write(tmp_path, "s.yaml", _suite_text()))
+    bars = {}
+    for robot in ("hexapod", "hyq"):
+        data = cell_scenario(suite, Cell("walk", robot, "low-bar"), 1000)
+        assert isinstance(data, dict), data
+        bars[robot] = data["obstacles"][0]
+    small, big = load_robot("hexapod"), load_robot("hyq")
+    # course: height 0.44 standing heights, depth 0.16 and position 2.0 stance lengths
+    assert bars["hexapod"]["size"][2] == pytest.approx(0.44 * small.standing_height_m, abs=1e-5)
+    assert bars["hyq"]["size"][2] / bars["hexapod"]["size"][2] == pytest.approx(
+        big.standing_height_m / small.standing_height_m, rel=1e-3)
+    ratio = robot_lengths(big)["stance_length"] / robot_lengths(small)["stance_length"]
+    assert bars["hyq"]["size"][0] / bars["hexapod"]["size"][0] == pytest.approx(ratio, rel=1e-3)
+    assert bars["hyq"]["position"][0] / bars["hexapod"]["position"][0] == pytest.approx(ratio, rel=1e-3)
+    assert ratio > 2  # the two robots really differ in size
+
+
+def test_absolute_scale_gives_the_stated_metres_for_every_robot(tmp_path):
+    suite = load_suite(_write(tmp_path, "s.yaml", _suite_text(scale="absolute", units_m="1.0")))
+    for robot in ("hexapod", "hyq"):
+        data = cell_scenario(suite, Cell("walk", robot, "low-bar"), 1000)
+        assert data["obstacles"][0]["size"] == [0.16, 4.0, 0.44]
+        assert data["obstacles"][0]["position"] == [2.0, 0.0]
+        assert data["goal"]["position"] == [4.5, 0.0]
+    mapped = load_suite(_write(tmp_path, "m.yaml", _suite_text(
+        scale="absolute", units_m="{standing_height: 0.2, stance_length: 0.5}")))
+    data = cell_scenario(mapped, Cell("walk", "hexapod", "low-bar"), 1000)
+    assert data["obstacles"][0]["size"] == [0.08, 2.0, 0.088]
+
+
+def test_scattered_field_is_drawn_from_the_seed_within_the_stated_class():
+    course = load_course(COURSES / "scattered.yaml")
+    lengths = robot_lengths(load_robot("titan8"))
+    a, b, again = (course.instantiate(lengths, seed)["obstacles"] for seed in (1000, 1001, 1000))
+    assert a == again and a != b and len(a) >= 10
+    h = lengths["standing_height"]
+    assert all(0.32 * h - 1e-5 <= o["size"][2] <= 0.53 * h + 1e-5 for o in a)
+    stance = lengths["stance_length"]
+    assert all(1.0 * stance - 1e-5 <= o["position"][0] <= 4.0 * stance + 1e-5 for o in a)
+
+
+def test_every_cell_of_the_full_suite_is_a_runnable_scenario_or_one_line_reason():
+    suite = load_suite(SUITE)
+    assert len(suite.courses) >= 8 and len(suite.methods) >= 6 and len(suite.robots) >= 5
+    assert min(suite.seeds) >= 1000  # seeds no test of a paper's scenarios uses
+    outcomes = cell_outcomes(suite)
+    for cell, result in outcomes.items():
+        if isinstance(result, str):
+            assert result and "\n" not in result and len(result) < 300, (cell, result)
+        else:
+            check_runnable(build_scenario(result, source=cell.key))
+    runs = {(m, r) for m, r, text in method_robot_rows(suite, outcomes) if text == "runs"}
+    assert {m for m, _ in runs} >= {"walk", "tactile", "titan8", "centauro", "hyq", "cpg"}
+    assert len({r for m, r in runs if m == "walk"}) >= 4
+    # the paper methods carried to robots other than their own (robot-card driven)
+    assert {("tactile", "titan8"), ("hyq", "aquro"), ("cpg", "hyq")} <= runs
+
+
+def test_a_method_that_cannot_run_says_why_from_the_controller():
+    suite = load_suite(SUITE)
+    assert "lidar" in cell_scenario(suite, Cell("centauro", "hexapod", "flat"), 1000)
+    assert "trot" in cell_scenario(suite, Cell("hyq", "hexapod", "flat"), 1000)
+
+
+@pytest.mark.parametrize("changes, expected", [
+    ({"methods": "[wlak]"}, "methods: unknown method 'wlak' (did you mean 'walk'?)"),
+    ({"courses": "[nowhere]"}, "courses: course 'nowhere': file not found"),
+    ({"seeds": "[-1]"}, "seeds: expected a value >= 0"),
+    ({"scale": "absolute"}, "units_m: scale absolute needs units_m"),
+    ({"robots": None}, "robots: required field missing"),
+])
+def test_a_bad_suite_file_is_one_clear_line(tmp_path, changes, expected):
+    path = _write(tmp_path, "bad.yaml", _suite_text(**changes))
+    with pytest.raises(UserError) as info:
+        load_suite(path)
+    assert len(info.value.problems) == 1
+    line = info.value.problems[0]
+    assert str(path) in line and expected in line, line
+
+
+def test_the_matrix_command_exits_2_with_one_line_on_a_bad_suite(tmp_path, capsys):
+    path = _write(tmp_path, "bad.yaml", _suite_text(scale="absolute", units_m="-3"))
+    assert matrix_main([str(path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "units_m" in err and str(path) in err
+
+
+def test_a_bad_course_file_is_one_clear_line(tmp_path):
+    path = _write(tmp_path, "c.yaml", "name: c\nunits: {height: hip, length: stance_length}\n"
+                                      "goal: {distance: 1, tolerance: 0.1}\n")
+    with pytest.raises(UserError) as info:
+        load_course(path)
+    assert len(info.value.problems) == 1 and "units.height" in info.value.problems[0]
+    assert "expected one of standing_height" in info.value.problems[0]
+
+
+def test_every_robot_has_a_kit_with_joint_state_and_body_pose(tmp_path, monkeypatch):
+    for robot in ROBOTS.names():
+        types = {s["type"] for s in kits.load_kit(robot)}
+        assert {"joint_state", "body_pose"} <= types, robot
+    monkeypatch.setattr(kits, "KITS_DIR", tmp_path)
+    _write(tmp_path, "hexapod.yaml", "robot: hexapod\nsensors:\n  - {name: pose, type: body_pose}\n")
+    with pytest.raises(UserError, match="expected sensors of type joint_state in every kit"):
+        kits.load_kit("hexapod")
+
+
+def test_absolute_lengths_name_every_unit_a_course_uses(tmp_path):
+    suite = load_suite(_write(tmp_path, "s.yaml", _suite_text(scale="absolute", units_m="{stance_length: 0.5}")))
+    with pytest.raises(UserError, match="uses standing_height"):
+        cell_scenario(suite, Cell("walk", "hexapod", "low-bar"), 1000)
+    assert course_lengths(suite, load_robot("hyq"))["m"] == 1.0
