@@ -90,7 +90,7 @@ def test_every_cell_of_the_full_suite_is_a_runnable_scenario_or_one_line_reason(
     assert {m for m, _ in runs} >= {"walk", "tactile", "titan8", "centauro", "hyq", "cpg"}
     assert len({r for m, r in runs if m == "walk"}) >= 4
     # the paper methods carried to robots other than their own (robot-card driven)
-    assert {("tactile", "titan8"), ("hyq", "aquro"), ("cpg", "hyq")} <= runs
+    assert {("tactile", "titan8"), ("hyq", "titan8"), ("cpg", "hyq"), ("cpg", "titan8")} <= runs
 
 
 def test_a_method_that_cannot_run_says_why_from_the_controller():
@@ -146,3 +146,21 @@ def test_absolute_lengths_name_every_unit_a_course_uses(tmp_path):
     with pytest.raises(UserError, match="uses standing_height"):
         cell_scenario(suite, Cell("walk", "hexapod", "low-bar"), 1000)
     assert course_lengths(suite, load_robot("hyq"))["m"] == 1.0
+
+
+def test_the_hyq_vision_trot_carried_to_titan8_walks_forward(tmp_path):
+    """A cross-robot cell really runs in PyBullet: HyQ's trot with the foothold classifier,
+    its speed and frequency at HyQ's Froude number, on titan8's card and its camera."""
+    from legbot.recording.reader import open_log
+    from legbot.sim.loop import run_scenario
+
+    suite = load_suite(SUITE.with_name("suite-quick.yaml"))
+    data = cell_scenario(suite, Cell("hyq", "titan8", "flat"), 1000)
+    assert isinstance(data, dict), data
+    data["duration_s"] = 5.0
+    log = tmp_path / "cell.mcap"
+    result = run_scenario(build_scenario(data, source="quick"), log)
+    assert result.status != "fall"
+    xs = [p.pose.position.x for _, _, p in open_log(log).messages(["/robot/pose"])]
+    # commanded 0.138 m/s, ramped up over 1.5 s: at least 0.3 m in 5 s, straight ahead
+    assert xs[-1] - xs[0] > 0.3

@@ -78,6 +78,15 @@ class Hyq(Controller):
     Params = HyqParams
     required_sensors = ("body_pose",)
 
+    @classmethod
+    def check(cls, scenario, robot):
+        """Also: with ``vision`` the scenario carries a camera sensor (the RGB-D camera it maps from)."""
+        problems = super().check(scenario, robot)
+        if scenario.controller.params.vision and not any(s.type == "camera" for s in scenario.sensors):
+            problems.append(f"{scenario.source}: sensors: controller 'hyq' with vision needs a camera sensor "
+                            f"(its depth image); add one or set controller.params.vision: false")
+        return problems
+
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)
         gait = GAITS.get("trot")
