@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro reproduce-hyq \
+.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro reproduce-hyq reproduce-benchmark \
 	sensitivity-hexapod calibrate-hexapod validate-hexapod
 
 $(STAMP): pyproject.toml
@@ -93,6 +93,14 @@ reproduce-centauro: $(STAMP) system-deps
 reproduce-hyq: $(STAMP) system-deps
 	$(BIN)/legbot sweep scenarios/hyq/sweep.yaml --jobs 2 --out sweeps/hyq
 	$(BIN)/legbot report hyq sweeps/hyq --out reports/hyq
+
+# Issue 11: every method x robot x course of the benchmark suite over its seeds, then the matrix.
+# Failed runs (exit code 1) are in the report; a bad suite (2) or Ctrl-C (130) stops here. The wall
+# time is that of this invocation (a resumed benchmark records only what it ran).
+reproduce-benchmark: $(STAMP) system-deps
+	@start=$$(date +%s); $(BIN)/legbot benchmark scenarios/benchmark/suite.yaml --jobs 2 --out sweeps/benchmark; \
+	  code=$$?; [ $$code -le 1 ] || exit $$code; echo $$(( $$(date +%s) - start )) > sweeps/benchmark/wall_seconds
+	$(BIN)/legbot report benchmark sweeps/benchmark --out reports/benchmark
 
 docs: $(STAMP)
 	$(BIN)/legbot schema > docs/scenario.md

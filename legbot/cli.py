@@ -277,13 +277,65 @@ def sweep(sweep_file, jobs, out, backend, address):
 
 
 @cli.command()
-@click.argument("paper", type=click.Choice(["hexapod", "titan8", "aquro", "centauro", "hyq"]))
+@click.argument("suite_file", type=click.Path(dir_okay=False, path_type=pathlib.Path))
+@click.option("--jobs", "-j", type=click.IntRange(min=1), default=2, show_default=True,
+              help="parallel runs (processes, or the CPUs of a local Ray instance)")
+@click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
+              help="directory for the logs, summary and cells.json (default sweeps/<suite file name>)")
+@click.option("--backend", type=click.Choice(["processes", "ray"]), default="processes", show_default=True,
+              help="run each run as a local process or as a Ray task (needs legbot[cluster])")
+@click.option("--address", help="Ray cluster to join (as for `legbot sweep`; default: a local Ray instance)")
+def benchmark(suite_file, jobs, out, backend, address):
+    """Run every (method, robot, course) cell of a benchmark suite over its seeds.
+
+    Built on `legbot sweep`: one log per run, summary.csv / summary.json, complete logs skipped
+    on a re-run, failed runs in the error column (exit code 1), Ctrl-C stops it (exit code 130;
+    run it again to finish). A method that cannot run on a robot gets its one-line reason
+    instead of runs. cells.json holds every cell's metrics; `legbot report benchmark DIR`
+    turns it into the matrix.
+
+    \b
+    Example:
+      legbot benchmark scenarios/benchmark/suite-quick.yaml --jobs 2 --out sweeps/benchmark-quick
+      legbot report benchmark sweeps/benchmark-quick --out reports/benchmark-quick
+    """
+    from legbot.benchmark.runner import CELLS_FILE, run_benchmark
+    from legbot.benchmark.suite import load_suite
+    from legbot.sweep import SweepInterrupted
+    from legbot.sweep_progress import FailurePrinter, SweepProgress
+
+    if address and backend != "ray":
+        raise UserError("--address: only with --backend ray")
+    suite = load_suite(suite_file)
+    out = out or pathlib.Path("sweeps") / suite_file.stem
+    progress = SweepProgress() if sys.stderr.isatty() else FailurePrinter(lambda line: click.echo(line, err=True))
+    interrupted = False
+    try:
+        rows, _ = run_benchmark(suite, out, jobs=jobs, progress=progress, backend=backend, address=address)
+    except SweepInterrupted as stopped:
+        rows, interrupted = stopped.rows, True
+    failed = sum(1 for row in rows if row.get("error"))
+    cells = json.loads((out / CELLS_FILE).read_text())["cells"]
+    reasons = sum(1 for cell in cells if cell["reason"])
+    ending = "interrupted (run it again to finish); " if interrupted else ""
+    click.echo(f"{ending}{len(cells)} cells ({reasons} cannot run), {len(rows)} runs ({failed} failed); "
+               f"metrics in {out / CELLS_FILE}", err=True)
+    click.echo(str(out))
+    if interrupted:
+        sys.exit(130)
+    if failed:
+        sys.exit(1)
+
+
+@cli.command()
+@click.argument("paper", type=click.Choice(["hexapod", "titan8", "aquro", "centauro", "hyq", "benchmark"]))
 @click.argument("sweep_dir", type=click.Path(file_okay=False, path_type=pathlib.Path))
 @click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
               help="report directory (default reports/<paper>)")
 def report(paper, sweep_dir, out):
     """Write a paper's reproduction report (Markdown + PNG) from a sweep directory (hexapod, hyq)
-    or a directory of run logs (titan8, aquro, centauro).
+    or a directory of run logs (titan8, aquro, centauro); or the benchmark's results matrix
+    from a `legbot benchmark` directory.
 
     \b
     Example:
@@ -293,8 +345,11 @@ def report(paper, sweep_dir, out):
       legbot report aquro logs/aquro --out reports/aquro
       legbot report centauro logs/centauro --out reports/centauro
       legbot report hyq sweeps/hyq --out reports/hyq
+      legbot report benchmark sweeps/benchmark --out reports/benchmark
     """
-    if paper == "titan8":
+    if paper == "benchmark":
+        from legbot.reports.benchmark import write_report
+    elif paper == "titan8":
         from legbot.reports.titan8 import write_report
     elif paper == "aquro":
         from legbot.reports.aquro import write_report

@@ -1,0 +1,99 @@
+"""`legbot benchmark SUITE.yaml`: every (method, robot, course) cell of a suite over its seeds,
+run through the sweep machinery (legbot.sweep_named / legbot.sweep.run_planned): local
+processes or Ray tasks, complete logs skipped on a re-run, failures in the summary's error
+column, Ctrl-C like a sweep. A cell whose method cannot run on its robot gets its one-line
+reason (legbot.benchmark.cells.cell_scenario) and no run.
+
+Writes into the output directory: one log per run (``method=..-robot=..-course=..-seed<N>.mcap``),
+the sweep's summary.csv / summary.json, and cells.json: the suite's methods, robots, courses
+and seeds, and per cell its reason or its runs' metrics and their aggregate
+(legbot.analysis.benchmark_metrics), which `legbot report benchmark` turns into the matrix.
+"""
+
+import json
+import pathlib
+
+from legbot.errors import UserError
+from legbot.sweep import SweepInterrupted, run_planned
+from legbot.sweep_named import NamedScenarios, check_named, plan_named
+
+CELLS_FILE = "cells.json"
+
+
+def _point(cell):
+    return (("method", cell.method), ("robot", cell.robot), ("course", cell.course))
+
+
+def plan_benchmark(suite, out_dir):
+    """(RunSpecs of every runnable cell x seed, {Cell: reason} of the cells that cannot run)."""
+    from legbot.benchmark.cells import cell_scenario
+
+    entries, reasons = [], {}
+    for cell in suite.cells():
+        for seed in suite.seeds:
+            made = cell_scenario(suite, cell, seed)
+            if isinstance(made, str):
+                reasons[cell] = made
+                break
+            entries.append((_point(cell), seed, made))
+    return plan_named(entries, out_dir), reasons
+
+
+def cell_table(suite, runs, reasons, rows):
+    """The cells.json content: per cell its reason, or its runs' metrics and their aggregate.
+    ``rows``: the summary rows (their error column); a run without a readable log is listed
+    with its error only."""
+    from legbot.analysis.benchmark_metrics import cell_metrics, representative, run_metrics
+
+    errors = {row["log"]: row["error"] for row in rows}
+    by_cell = {}
+    for run in runs:
+        by_cell.setdefault(run.point, []).append(run)
+    cells = []
+    for cell in suite.cells():
+        entry = {"method": cell.method, "robot": cell.robot, "course": cell.course, "reason": reasons.get(cell)}
+        if entry["reason"] is None:
+            measured, failed = [], []
+            for run in by_cell.get(_point(cell), []):
+                error = errors.get(str(run.log_path))
+                if error is None:
+                    continue  # not run yet (a stopped benchmark)
+                if error or not run.log_path.is_file():
+                    failed.append({"seed": run.seed, "log": run.log_path.name, "error": error})
+                    continue
+                try:
+                    measured.append({"seed": run.seed, "log": run.log_path.name, **run_metrics(run.log_path)})
+                except UserError as exc:
+                    failed.append({"seed": run.seed, "log": run.log_path.name, "error": "; ".join(exc.problems)})
+            best = representative(measured)
+            entry.update(runs=measured, failed=failed, metrics=cell_metrics(measured),
+                         representative_log=best["log"] if best else None)
+        cells.append(entry)
+    from legbot.benchmark.methods import METHODS
+
+    return {"suite": str(suite.path), "name": suite.name, "methods": list(suite.methods),
+            "robots": list(suite.robots), "courses": list(suite.courses), "seeds": list(suite.seeds),
+            "baseline": suite.baseline, "paper_courses": {m: list(suite.paper_courses(m)) for m in suite.methods},
+            "descriptions": {m: METHODS.get(m).description for m in suite.methods}, "cells": cells}
+
+
+def run_benchmark(suite, out_dir, jobs=1, progress=None, backend="processes", address=None):
+    """Run the suite's cells not done yet into ``out_dir`` and write cells.json; returns
+    (summary rows, cells.json content). Raises SweepInterrupted after writing both when
+    SIGINT/SIGTERM stopped it."""
+    out_dir = pathlib.Path(out_dir)
+    runs, reasons = plan_benchmark(suite, out_dir)
+    source = NamedScenarios(suite.path.resolve())
+    check_named(source, runs)
+    try:
+        rows = run_planned(source, runs, out_dir, jobs, progress, backend, address)
+    except SweepInterrupted as stopped:
+        _write(out_dir, cell_table(suite, runs, reasons, stopped.rows))
+        raise
+    table = cell_table(suite, runs, reasons, rows)
+    _write(out_dir, table)
+    return rows, table
+
+
+def _write(out_dir, table):
+    (out_dir / CELLS_FILE).write_text(json.dumps(table, indent=1))

@@ -1,0 +1,202 @@
+"""The benchmark's results matrix from a `legbot benchmark` directory (its cells.json).
+
+One Markdown table per course (methods x robots): each cell its success rate over the seeds with
+the mean time to goal and cost of transport, linked to one representative log, or the one-line
+reason the method cannot run there; a per-cell detail table (final error, collisions, falls,
+controller time per step); an overall ranking of the methods; heat maps (PNG) of success rate
+and cost of transport; and per paper method whether it beats the blind `walk` baseline's
+success rate on a course of its paper's obstacle kinds, and where it does not.
+"""
+
+import json
+import math
+import os
+import pathlib
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from legbot.benchmark.runner import CELLS_FILE  # noqa: E402
+from legbot.errors import UserError  # noqa: E402
+
+
+def _cell_map(table):
+    return {(c["method"], c["robot"], c["course"]): c for c in table["cells"]}
+
+
+def _text(cell):
+    """What a cell of a course table shows: the reason, the failure, or success rate (time, CoT)."""
+    if cell["reason"]:
+        return cell["reason"].replace("|", "/").replace("\n", " ")
+    metrics = cell.get("metrics")
+    if metrics is None:
+        failed = cell.get("failed") or []
+        return f"failed: {failed[0]['error'][:120]}" if failed else "not run yet"
+    extra = []
+    if metrics["time_to_goal_s"] is not None:
+        extra.append(f"{metrics['time_to_goal_s']:.0f} s")
+    if metrics["cost_of_transport"] is not None:
+        extra.append(f"CoT {metrics['cost_of_transport']:.2f}")
+    if cell.get("failed"):
+        extra.append(f"{len(cell['failed'])} failed")
+    return f"{metrics['success_rate']:.2f}" + (f" ({', '.join(extra)})" if extra else "")
+
+
+def _link(text, cell, log_dir, out):
+    if not cell.get("representative_log"):
+        return text
+    target = os.path.relpath(log_dir / cell["representative_log"], out)
+    return f"[{text}]({target})"
+
+
+def _number(value, fmt):
+    return "-" if value is None else f"{value:{fmt}}"
+
+
+def course_tables(table, log_dir, out):
+    """Markdown lines: one methods x robots table per course."""
+    cells, lines = _cell_map(table), []
+    for course in table["courses"]:
+        lines += [f"### {course}", "", "| method | " + " | ".join(table["robots"]) + " |",
+                  "|---|" + "---|" * len(table["robots"])]
+        for method in table["methods"]:
+            row = [_link(_text(cells[(method, robot, course)]), cells[(method, robot, course)], log_dir, out)
+                   for robot in table["robots"]]
+            lines.append(f"| {method} | " + " | ".join(row) + " |")
+        lines.append("")
+    return lines
+
+
+def detail_table(table):
+    """Markdown lines: every runnable cell's metrics in one table."""
+    lines = ["| method | robot | course | runs | success | time to goal (s) | final error (m) | frontal foot | "
+             "leg | body | falls | CoT | controller ms/step |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for cell in table["cells"]:
+        m = cell.get("metrics")
+        if m is None:
+            continue
+        c = m["collisions"] or {}
+        step = None if m["step_time_s"] is None else 1000 * m["step_time_s"]
+        lines.append(f"| {cell['method']} | {cell['robot']} | {cell['course']} | {m['n']} | {m['success_rate']:.2f} | "
+                     f"{_number(m['time_to_goal_s'], '.1f')} | {_number(m['final_error_m'], '.3f')} | "
+                     f"{_number(c.get('frontal_foot'), '.1f')} | {_number(c.get('leg'), '.1f')} | "
+                     f"{_number(c.get('body'), '.1f')} | {m['falls']} | {_number(m['cost_of_transport'], '.2f')} | "
+                     f"{_number(step, '.2f')} |")
+    return lines
+
+
+def ranking(table):
+    """[(method, mean success rate over its runnable cells, runnable cells, all cells, mean CoT)],
+    best first (success rate, then lower cost of transport)."""
+    ranked = []
+    for method in table["methods"]:
+        cells = [c for c in table["cells"] if c["method"] == method]
+        measured = [c["metrics"] for c in cells if c.get("metrics")]
+        rates = [m["success_rate"] for m in measured]
+        cots = [m["cost_of_transport"] for m in measured if m["cost_of_transport"] is not None]
+        ranked.append((method, float(np.mean(rates)) if rates else None, len(measured), len(cells),
+                       float(np.mean(cots)) if cots else None))
+    return sorted(ranked, key=lambda r: (-(r[1] if r[1] is not None else -1), r[4] if r[4] is not None else math.inf))
+
+
+def baseline_lines(table):
+    """Per paper method: does it beat `walk`'s success rate on at least one course of its
+    paper's obstacle kinds (same robot, same course)? Plain sentences, with where it does not."""
+    cells, papers, baseline = _cell_map(table), table["paper_courses"], table["baseline"]
+    if baseline not in table["methods"]:
+        return [f"The suite does not run the `{baseline}` baseline; no comparison."]
+    lines = []
+    for method in table["methods"]:
+        if method == baseline:
+            continue
+        courses = [c for c in papers.get(method, ()) if c in table["courses"]]
+        if not courses:
+            lines.append(f"- **{method}**: no course of this suite is of its paper's obstacle kinds; not compared.")
+            continue
+        wins, misses = [], []
+        for course in courses:
+            for robot in table["robots"]:
+                mine, base = cells[(method, robot, course)], cells[(baseline, robot, course)]
+                where = f"{course} on {robot}"
+                if mine["reason"] or not mine.get("metrics"):
+                    misses.append(f"{where}: cannot run ({mine['reason'] or 'no completed run'})")
+                elif base["reason"] or not base.get("metrics"):
+                    misses.append(f"{where}: {baseline} cannot run there ({base['reason'] or 'no completed run'})")
+                elif mine["metrics"]["success_rate"] > base["metrics"]["success_rate"]:
+                    wins.append(f"{where} ({mine['metrics']['success_rate']:.2f} vs {base['metrics']['success_rate']:.2f})")
+                else:
+                    misses.append(f"{where}: {mine['metrics']['success_rate']:.2f} vs "
+                                  f"{base['metrics']['success_rate']:.2f}")
+        verdict = "**yes**, on " + "; ".join(wins) if wins else "**no**"
+        lines.append(f"- **{method}** beats `{baseline}` on a course of its paper's obstacles ({', '.join(courses)}): "
+                     f"{verdict}." + (f" Not on: {'; '.join(misses)}." if misses else ""))
+    return lines
+
+
+def heat_map(table, key, title, path, fmt):
+    """A PNG of one metric: rows (method, robot), columns courses; a cell that cannot run is grey."""
+    rows = [(m, r) for m in table["methods"] for r in table["robots"]]
+    cells = _cell_map(table)
+    values = np.full((len(rows), len(table["courses"])), np.nan)
+    for i, (method, robot) in enumerate(rows):
+        for j, course in enumerate(table["courses"]):
+            metrics = cells[(method, robot, course)].get("metrics")
+            if metrics and metrics[key] is not None:
+                values[i, j] = metrics[key]
+    fig, ax = plt.subplots(figsize=(1.2 * len(table["courses"]) + 3, 0.35 * len(rows) + 1.5))
+    cmap = plt.get_cmap("viridis" if key == "success_rate" else "magma_r").with_extremes(bad="lightgrey")
+    image = ax.imshow(np.ma.masked_invalid(values), cmap=cmap, aspect="auto",
+                      **({"vmin": 0.0, "vmax": 1.0} if key == "success_rate" else {}))
+    for (i, j), value in np.ndenumerate(values):
+        ax.text(j, i, "n/a" if np.isnan(value) else f"{value:{fmt}}", ha="center", va="center", fontsize=7,
+                bbox={"facecolor": "white", "alpha": 0.6, "linewidth": 0, "pad": 1})
+    ax.set_xticks(range(len(table["courses"])), table["courses"], rotation=30, ha="right")
+    ax.set_yticks(range(len(rows)), [f"{m} / {r}" for m, r in rows])
+    ax.set_title(title)
+    fig.colorbar(image, ax=ax)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def write_report(bench_dir, out):
+    """Write ``out``/report.md and its heat maps from ``bench_dir``/cells.json; returns the path."""
+    bench_dir, out = pathlib.Path(bench_dir), pathlib.Path(out)
+    source = bench_dir / CELLS_FILE
+    if not source.is_file():
+        raise UserError(f"{bench_dir}: no {CELLS_FILE}; run `legbot benchmark SUITE.yaml --out {bench_dir}` first")
+    table = json.loads(source.read_text())
+    out.mkdir(parents=True, exist_ok=True)
+    runs = sum(len(c.get("runs") or []) for c in table["cells"])
+    failed = sum(len(c.get("failed") or []) for c in table["cells"])
+    reasons = sum(1 for c in table["cells"] if c["reason"])
+    wall = bench_dir / "wall_seconds"
+    wall_text = f"{int(wall.read_text())} s wall time" if wall.is_file() else "wall time not recorded"
+    lines = [f"# Benchmark: {table['name']}", "",
+             f"Suite `{table['suite']}`: {len(table['methods'])} methods x {len(table['robots'])} robots x "
+             f"{len(table['courses'])} courses = {len(table['cells'])} cells ({reasons} cannot run), seeds "
+             f"{table['seeds']}; {runs} runs measured, {failed} failed; {wall_text}.", "",
+             "Each cell: success rate over the seeds (goal reached, no fall), then the mean time to goal of the "
+             "successful runs and the mean cost of transport (sum |tau omega| dt / (m g d), d the net "
+             "displacement), linked to a representative log; or why the method cannot run on that robot. "
+             "Every number comes from the logs alone (legbot.analysis.benchmark_metrics).", "",
+             "## Does each paper method beat the blind baseline?", "",
+             f"Same robot, same course: a paper method's success rate against `{table['baseline']}`'s, on the "
+             "courses of its paper's obstacle kinds.", "", *baseline_lines(table), "",
+             "## Methods", "", *[f"- `{m}`: {table['descriptions'].get(m, '')}" for m in table["methods"]], "",
+             "## Overall ranking", "", "| rank | method | mean success rate | cells run | mean CoT |",
+             "|---|---|---|---|---|"]
+    for i, (method, rate, run_cells, all_cells, cot) in enumerate(ranking(table), 1):
+        lines.append(f"| {i} | {method} | {_number(rate, '.2f')} | {run_cells} of {all_cells} | {_number(cot, '.2f')} |")
+    success = heat_map(table, "success_rate", "success rate", out / "success_rate.png", ".2f")
+    cot = heat_map(table, "cost_of_transport", "cost of transport", out / "cost_of_transport.png", ".2f")
+    lines += ["", f"![success rate]({success.name})", "", f"![cost of transport]({cot.name})", "",
+              "## Matrix per course", "", *course_tables(table, bench_dir, out),
+              "## Every cell", "", *detail_table(table), ""]
+    path = out / "report.md"
+    path.write_text("\n".join(lines))
+    return path

@@ -1,0 +1,45 @@
+"""`legbot report benchmark`: every cell of every course table shows a number or its reason,
+the ranking orders methods by success rate, and the baseline line says plainly where a paper
+method does and does not beat the blind `walk` (synthetic cells.json with known answers)."""
+
+import json
+
+from legbot.reports.benchmark import baseline_lines, ranking, write_report
+
+
+def _cell(method, robot, course, rate=None, reason=None, cot=1.0):
+    if reason:
+        return {"method": method, "robot": robot, "course": course, "reason": reason}
+    metrics = {"n": 2, "success_rate": rate, "time_to_goal_s": 10.0 if rate else None, "final_error_m": 0.1,
+               "falls": 0, "collisions": {"frontal_foot": 1.0, "leg": 0.0, "body": 0.0},
+               "cost_of_transport": cot, "step_time_s": 0.001}
+    return {"method": method, "robot": robot, "course": course, "reason": None, "runs": [], "failed": [],
+            "metrics": metrics, "representative_log": f"{method}-{robot}-{course}.mcap"}
+
+
+def _table():
+    return {"suite": "suite.yaml", "name": "t", "methods": ["walk", "hyq", "tactile"], "robots": ["hyq", "hexapod"],
+            "courses": ["flat", "bars"], "seeds": [1000, 1001], "baseline": "walk",
+            "paper_courses": {"walk": [], "hyq": ["bars"], "tactile": ["bars"]},
+            "descriptions": {"walk": "blind", "hyq": "heightmap", "tactile": "plates"},
+            "cells": [_cell("walk", r, c, 0.5) for r in ("hyq", "hexapod") for c in ("flat", "bars")]
+            + [_cell("hyq", "hyq", "flat", 1.0), _cell("hyq", "hyq", "bars", 1.0, cot=2.0),
+               _cell("hyq", "hexapod", "flat", reason="hyq needs a depth camera; hexapod has none"),
+               _cell("hyq", "hexapod", "bars", reason="hyq needs a depth camera; hexapod has none")]
+            + [_cell("tactile", r, c, 0.5) for r in ("hyq", "hexapod") for c in ("flat", "bars")]}
+
+
+def test_matrix_ranking_and_baseline_verdicts(tmp_path):
+    (tmp_path / "bench").mkdir()
+    (tmp_path / "bench" / "cells.json").write_text(json.dumps(_table()))
+    text = write_report(tmp_path / "bench", tmp_path / "report").read_text()
+    bars = text.split("### bars")[1].split("###")[0]
+    assert "| hyq | [1.00 (10 s, CoT 2.00)](../bench/hyq-hyq-bars.mcap) | hyq needs a depth camera; hexapod has none |" in bars
+    assert [r[0] for r in ranking(_table())] == ["hyq", "walk", "tactile"]  # tie at 0.50: lower CoT first
+    hyq, tactile = baseline_lines(_table())
+    assert hyq.startswith("- **hyq** beats `walk` on a course of its paper's obstacles (bars): **yes**, on bars on hyq "
+                          "(1.00 vs 0.50).")
+    assert "Not on: bars on hexapod: cannot run (hyq needs a depth camera; hexapod has none)" in hyq
+    assert "**no**" in tactile and "bars on hyq: 0.50 vs 0.50" in tactile
+    for png in ("success_rate.png", "cost_of_transport.png"):
+        assert (tmp_path / "report" / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
