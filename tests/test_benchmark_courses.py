@@ -164,3 +164,17 @@ def test_the_hyq_vision_trot_carried_to_titan8_walks_forward(tmp_path):
     xs = [p.pose.position.x for _, _, p in open_log(log).messages(["/robot/pose"])]
     # commanded 0.138 m/s, ramped up over 1.5 s: at least 0.3 m in 5 s, straight ahead
     assert xs[-1] - xs[0] > 0.3
+
+
+@pytest.mark.parametrize("method, robot, expected", [
+    ("walk", "hexapod", {"gait": "wave", "step_length_m": 0.05, "step_height_m": 0.03}),  # scenarios/demo.yaml
+    ("tactile", "hexapod", {"gait": "wave", "speed_mps": 0.013, "steps_per_m": 20.0, "step_height_m": 0.02}),
+    ("titan8", "titan8", {"act_distance_m": 0.6, "detour_height_m": 0.15, "climb_depth_m": 0.11}),
+    ("hyq", "hyq", {"velocity_mps": 0.25, "frequency_hz": 1.7, "step_height_m": 0.12, "vision": True}),
+    ("cpg", "aquro", {"step_length_m": 0.08, "step_height_m": 0.04, "sway_m": 0.03, "perception_hz": 30}),
+])
+def test_each_method_keeps_its_papers_parameters_on_its_own_robot(method, robot, expected):
+    data = cell_scenario(load_suite(SUITE), Cell(method, robot, "flat"), 1000)
+    params = data["controller"]["params"]
+    params = {**params, **params.get("thresholds", {})}
+    assert {k: params[k] for k in expected} == pytest.approx(expected, abs=1e-3)

@@ -159,8 +159,8 @@ _register(Method("hyq", "hyq", 240.0, _hyq_params, lambda card, p: p["velocity_m
 
 
 # ---- cpg: AQuRo's Matsuoka CPG (Table 6) with foot-force feedback; stride 8 cm and lift 4 cm
-# on its 0.46 m stance / 0.275 m standing height; DD-GNG perception when the kit has ToF sensors
-AQURO_STANCE_M, AQURO_HEIGHT_M = 0.46, 0.275
+# on its 0.42 m stance / 0.275 m standing height; DD-GNG perception when the kit has ToF sensors
+AQURO_STANCE_M, AQURO_HEIGHT_M = 0.42, 0.275
 CPG_STRIDE, CPG_LIFT, CPG_SWAY = 0.08 / AQURO_STANCE_M, 0.04 / AQURO_HEIGHT_M, 0.03 / AQURO_STANCE_M
 
 

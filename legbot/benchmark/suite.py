@@ -25,7 +25,7 @@ class Duration:
     """Time limit of a cell: ``factor`` x goal distance / the method's nominal speed on the robot,
     clamped to [min_s, max_s]."""
 
-    factor: float = field(2.0, doc="time limit as a multiple of the time the goal takes at the nominal speed",
+    factor: float = field(3.0, doc="time limit as a multiple of the time the goal takes at the nominal speed",
                           gt=0)
     min_s: float = field(20.0, doc="shortest time limit", unit="s", gt=0)
     max_s: float = field(600.0, doc="longest time limit", unit="s", gt=0)

@@ -8,5 +8,5 @@ robots: [hexapod, titan8, hyq, aquro, centauro]
 courses: [flat, scattered, low-bar, low-box, column, bars, pallet, step]
 seeds: [1000, 1001, 1002, 1003, 1004]
 scale: relative
-duration: {factor: 2.0, min_s: 20, max_s: 600}
+duration: {factor: 3.0, min_s: 20, max_s: 600}  # 3x the goal distance at the nominal speed
 recording: {transforms_rate_hz: 30, timing: true}
