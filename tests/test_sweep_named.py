@@ -49,3 +49,11 @@ def test_a_bad_mapping_is_refused_before_any_run_naming_it(tmp_path):
     assert caught.value.problems == ["cell=a-seed0: duration_s: expected a value > 0 s, found -1.0"]
     with pytest.raises(UserError, match="same log name"):
         plan_named([((("cell", "a"),), 0, {}), ((("cell", "a"),), 0, {})], tmp_path)
+
+
+def test_named_scenarios_run_as_ray_tasks(tmp_path):
+    pytest.importorskip("ray")  # the cluster extra
+    source = NamedScenarios(SCENARIOS / "demo.yaml")
+    runs = plan_named([((("cell", "a"),), 3, _mapping())], tmp_path / "out")
+    rows = run_planned(source, runs, tmp_path / "out", jobs=1, backend="ray")
+    assert [(row["cell"], row["seed"], row["error"], row["status"]) for row in rows] == [("a", 3, "", "timeout")]

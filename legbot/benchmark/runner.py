@@ -18,6 +18,7 @@ from legbot.sweep import SweepInterrupted, run_planned
 from legbot.sweep_named import NamedScenarios, check_named, plan_named
 
 CELLS_FILE = "cells.json"
+UNFINISHED = ("interrupted", "incomplete", "running")  # statuses of a run a re-run does again
 
 
 def _point(cell):
@@ -41,11 +42,11 @@ def plan_benchmark(suite, out_dir):
 
 def cell_table(suite, runs, reasons, rows):
     """The cells.json content: per cell its reason, or its runs' metrics and their aggregate.
-    ``rows``: the summary rows (their error column); a run without a readable log is listed
-    with its error only."""
+    ``rows``: the summary rows (error column and status); a failed run is listed with its
+    error only, a stopped or not yet started one is counted as pending."""
     from legbot.analysis.benchmark_metrics import cell_metrics, representative, run_metrics
 
-    errors = {row["log"]: row["error"] for row in rows}
+    summary = {row["log"]: row for row in rows}
     by_cell = {}
     for run in runs:
         by_cell.setdefault(run.point, []).append(run)
@@ -53,11 +54,13 @@ def cell_table(suite, runs, reasons, rows):
     for cell in suite.cells():
         entry = {"method": cell.method, "robot": cell.robot, "course": cell.course, "reason": reasons.get(cell)}
         if entry["reason"] is None:
-            measured, failed = [], []
+            measured, failed, pending = [], [], 0
             for run in by_cell.get(_point(cell), []):
-                error = errors.get(str(run.log_path))
-                if error is None:
-                    continue  # not run yet (a stopped benchmark)
+                row = summary.get(str(run.log_path))
+                if row is None or (not row["error"] and row.get("status") in UNFINISHED):
+                    pending += 1  # not run yet, or stopped: a re-run does it
+                    continue
+                error = row["error"]
                 if error or not run.log_path.is_file():
                     failed.append({"seed": run.seed, "log": run.log_path.name, "error": error})
                     continue
@@ -66,7 +69,7 @@ def cell_table(suite, runs, reasons, rows):
                 except UserError as exc:
                     failed.append({"seed": run.seed, "log": run.log_path.name, "error": "; ".join(exc.problems)})
             best = representative(measured)
-            entry.update(runs=measured, failed=failed, metrics=cell_metrics(measured),
+            entry.update(runs=measured, failed=failed, pending=pending, metrics=cell_metrics(measured),
                          representative_log=best["log"] if best else None)
         cells.append(entry)
     from legbot.benchmark.methods import METHODS

@@ -34,7 +34,7 @@ def _text(cell):
     metrics = cell.get("metrics")
     if metrics is None:
         failed = cell.get("failed") or []
-        return f"failed: {failed[0]['error'][:120]}" if failed else "not run yet"
+        return f"failed: {failed[0]['error'][:120].replace('|', '/')}" if failed else "not run yet"
     extra = []
     if metrics["time_to_goal_s"] is not None:
         extra.append(f"{metrics['time_to_goal_s']:.0f} s")
@@ -42,6 +42,8 @@ def _text(cell):
         extra.append(f"CoT {metrics['cost_of_transport']:.2f}")
     if cell.get("failed"):
         extra.append(f"{len(cell['failed'])} failed")
+    if cell.get("pending"):
+        extra.append(f"{cell['pending']} not run yet")
     return f"{metrics['success_rate']:.2f}" + (f" ({', '.join(extra)})" if extra else "")
 
 
@@ -174,12 +176,15 @@ def write_report(bench_dir, out):
     runs = sum(len(c.get("runs") or []) for c in table["cells"])
     failed = sum(len(c.get("failed") or []) for c in table["cells"])
     reasons = sum(1 for c in table["cells"] if c["reason"])
+    pending = sum(c.get("pending") or 0 for c in table["cells"])
     wall = bench_dir / "wall_seconds"
     wall_text = f"{int(wall.read_text())} s wall time" if wall.is_file() else "wall time not recorded"
     lines = [f"# Benchmark: {table['name']}", "",
              f"Suite `{table['suite']}`: {len(table['methods'])} methods x {len(table['robots'])} robots x "
              f"{len(table['courses'])} courses = {len(table['cells'])} cells ({reasons} cannot run), seeds "
-             f"{table['seeds']}; {runs} runs measured, {failed} failed; {wall_text}.", "",
+             f"{table['seeds']}; {runs} runs measured, {failed} failed"
+             + (f", {pending} not run yet (a stopped benchmark: run it again to finish)" if pending else "")
+             + f"; {wall_text}.", "",
              "Each cell: success rate over the seeds (goal reached, no fall), then the mean time to goal of the "
              "successful runs and the mean cost of transport (sum |tau omega| dt / (m g d), d the net "
              "displacement), linked to a representative log; or why the method cannot run on that robot. "
