@@ -44,7 +44,9 @@ def test_robot_and_controller_load_stand_step_and_log(robot, controller, tmp_pat
     assert {"/robot/pose", "/tf", "/controller/commands", "/run/status"} <= topics
 
 
-SCENARIO_FILES = sorted(p for p in SCENARIOS.rglob("*.yaml") if not p.name.startswith("sweep"))
+# scenarios/benchmark/ holds suite and course files, not scenarios (tests/test_benchmark_courses.py checks them)
+SCENARIO_FILES = sorted(p for p in SCENARIOS.rglob("*.yaml")
+                        if not p.name.startswith("sweep") and "benchmark" not in p.relative_to(SCENARIOS).parts)
 
 
 @pytest.mark.parametrize("path", SCENARIO_FILES, ids=lambda p: str(p.relative_to(SCENARIOS)))
