@@ -178,3 +178,14 @@ def test_each_method_keeps_its_papers_parameters_on_its_own_robot(method, robot,
     params = data["controller"]["params"]
     params = {**params, **params.get("thresholds", {})}
     assert {k: params[k] for k in expected} == pytest.approx(expected, abs=1e-3)
+
+
+def test_cells_are_the_same_for_the_same_seed_and_name_their_papers_courses():
+    suite = load_suite(SUITE)
+    cell = Cell("tactile", "titan8", "scattered")
+    assert cell_scenario(suite, cell, 1003) == cell_scenario(suite, cell, 1003)
+    assert cell_scenario(suite, cell, 1003)["obstacles"] != cell_scenario(suite, cell, 1004)["obstacles"]
+    assert suite.paper_courses(suite.baseline) == ()
+    for method in suite.methods:
+        if method != suite.baseline:
+            assert suite.paper_courses(method) and set(suite.paper_courses(method)) <= set(suite.courses)
