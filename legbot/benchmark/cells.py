@@ -4,8 +4,8 @@
 passed the same checks as `legbot validate` (legbot.scenario.build_scenario and
 legbot.preflight.check_runnable), or the one-line reason the method cannot run there: the first
 problem the controller's parameter schema, its own check or its constructor reports, without
-the file prefix. A problem
-of the robot card, its kit or the course is not a reason but a UserError (a broken suite).
+the file prefix. A problem of the robot card, its kit or the course is not a reason but a
+UserError (a broken suite).
 """
 
 import functools
