@@ -193,7 +193,9 @@ def write_report(bench_dir, out):
              f"Same robot, same course: a paper method's success rate against `{table['baseline']}`'s, on the "
              "courses of its paper's obstacle kinds.", "", *baseline_lines(table), "",
              "## Methods", "", *[f"- `{m}`: {table['descriptions'].get(m, '')}" for m in table["methods"]], "",
-             "## Overall ranking", "", "| rank | method | mean success rate | cells run | mean CoT |",
+             "## Overall ranking", "", "Mean over the cells each method can run, which differ between methods "
+             "(see `cells run`); ties go to the lower cost of transport.", "",
+             "| rank | method | mean success rate | cells run | mean CoT |",
              "|---|---|---|---|---|"]
     for i, (method, rate, run_cells, all_cells, cot) in enumerate(ranking(table), 1):
         lines.append(f"| {i} | {method} | {_number(rate, '.2f')} | {run_cells} of {all_cells} | {_number(cot, '.2f')} |")
