@@ -252,24 +252,41 @@ def sweep(sweep_file, jobs, out, backend, address):
       legbot sweep scenarios/hexapod/sweep.yaml --jobs 2 --out sweeps/hexapod
       legbot sweep scenarios/hexapod/sweep.yaml --backend ray --address auto --out /shared/hexapod
     """
-    from legbot.sweep import SweepInterrupted, load_sweep, run_sweep
-    from legbot.sweep_progress import FailurePrinter, SweepProgress
+    from legbot.sweep import load_sweep, run_sweep
 
-    if address and backend != "ray":
-        raise UserError("--address: only with --backend ray")
+    _check_address(backend, address)
     loaded = load_sweep(sweep_file)
     out = out or pathlib.Path("sweeps") / sweep_file.stem
-    progress = SweepProgress() if sys.stderr.isatty() else FailurePrinter(lambda line: click.echo(line, err=True))
-    interrupted = False
-    try:
-        rows = run_sweep(loaded, out, jobs=jobs, progress=progress, backend=backend, address=address)
-    except SweepInterrupted as stopped:
-        rows, interrupted = stopped.rows, True
+    rows, interrupted = _with_progress(
+        lambda progress: run_sweep(loaded, out, jobs=jobs, progress=progress, backend=backend, address=address))
     failed = sum(1 for row in rows if row.get("error"))
     stopped_runs = sum(1 for row in rows if row.get("status") == "interrupted")
     ending = f"interrupted ({stopped_runs} runs stopped, run it again to finish); " if interrupted else ""
     click.echo(f"{ending}{len(rows)} runs ({failed} failed); summary in {out / 'summary.csv'}", err=True)
     click.echo(str(out))
+    _exit_for(interrupted, failed)
+
+
+def _check_address(backend, address):
+    if address and backend != "ray":
+        raise UserError("--address: only with --backend ray")
+
+
+def _with_progress(run):
+    """(rows, interrupted) of ``run(progress)``, a sweep or benchmark shown with the sweep's
+    progress line on a terminal (only failed runs otherwise)."""
+    from legbot.sweep import SweepInterrupted
+    from legbot.sweep_progress import FailurePrinter, SweepProgress
+
+    progress = SweepProgress() if sys.stderr.isatty() else FailurePrinter(lambda line: click.echo(line, err=True))
+    try:
+        return run(progress), False
+    except SweepInterrupted as stopped:
+        return stopped.rows, True
+
+
+def _exit_for(interrupted, failed):
+    """Exit 130 after Ctrl-C, 1 when some run failed (sweeps and benchmarks alike)."""
     if interrupted:
         sys.exit(130)
     if failed:
@@ -301,19 +318,13 @@ def benchmark(suite_file, jobs, out, backend, address):
     """
     from legbot.benchmark.runner import CELLS_FILE, run_benchmark
     from legbot.benchmark.suite import load_suite
-    from legbot.sweep import SweepInterrupted
-    from legbot.sweep_progress import FailurePrinter, SweepProgress
 
-    if address and backend != "ray":
-        raise UserError("--address: only with --backend ray")
+    _check_address(backend, address)
     suite = load_suite(suite_file)
     out = out or pathlib.Path("sweeps") / suite_file.stem
-    progress = SweepProgress() if sys.stderr.isatty() else FailurePrinter(lambda line: click.echo(line, err=True))
-    interrupted = False
-    try:
-        rows, _ = run_benchmark(suite, out, jobs=jobs, progress=progress, backend=backend, address=address)
-    except SweepInterrupted as stopped:
-        rows, interrupted = stopped.rows, True
+    rows, interrupted = _with_progress(
+        lambda progress: run_benchmark(suite, out, jobs=jobs, progress=progress, backend=backend,
+                                       address=address)[0])
     failed = sum(1 for row in rows if row.get("error"))
     cells = json.loads((out / CELLS_FILE).read_text())["cells"]
     reasons = sum(1 for cell in cells if cell["reason"])
@@ -321,10 +332,7 @@ def benchmark(suite_file, jobs, out, backend, address):
     click.echo(f"{ending}{len(cells)} cells ({reasons} cannot run), {len(rows)} runs ({failed} failed); "
                f"metrics in {out / CELLS_FILE}", err=True)
     click.echo(str(out))
-    if interrupted:
-        sys.exit(130)
-    if failed:
-        sys.exit(1)
+    _exit_for(interrupted, failed)
 
 
 @cli.command()
