@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from legbot.perception.cloud_map import CloudMap
-from legbot.perception.segmentation import SegmentationParams, crop_ahead, highest_per_cell, segment
+from legbot.perception.segmentation import (SegmentationParams, crop_ahead, fit_plane, highest_per_cell,
+                                            segment)
 from legbot.readings import Reading
 
 PARAMS = SegmentationParams()
@@ -98,3 +99,17 @@ def test_scans_merge_into_the_world_frame_with_their_pose():
     for t in (0.2, 0.3):
         cloud_map.add(Reading("lidar", "lidar", t, reading.values, points=reading.points))
     assert len(cloud_map) == 2
+
+
+def test_fit_plane_finds_a_known_tilted_plane_among_outliers_and_repeats_itself():
+    rng = np.random.default_rng(3)
+    xy = rng.uniform(-1, 1, size=(3000, 2))
+    z = 0.1 * xy[:, 0] - 0.05 * xy[:, 1] + 0.4 + rng.normal(0, 0.002, 3000)  # z = 0.1 x - 0.05 y + 0.4
+    outliers = rng.uniform(-1, 1, size=(1000, 3))
+    points = np.vstack([np.column_stack([xy, z]), outliers])
+    model, inliers = fit_plane(points, 0.01, np.random.default_rng(0))
+    expected = np.array([-0.1, 0.05, 1.0, -0.4]) / np.linalg.norm([-0.1, 0.05, 1.0])
+    assert np.allclose(model, expected, atol=2e-3)
+    assert np.count_nonzero(inliers < 3000) >= 2950 and np.count_nonzero(inliers >= 3000) < 50
+    again, again_inliers = fit_plane(points, 0.01, np.random.default_rng(0))
+    assert np.array_equal(model, again) and np.array_equal(inliers, again_inliers)

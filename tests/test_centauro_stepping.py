@@ -1,16 +1,12 @@
-"""CENTAURO obstacle A in PyBullet: whichever plan the LiDAR estimate leads to, it is executed
-quasi-statically, with the centre of mass inside the support polygon at every control step and
-no link but a wheel touching the box.
-
-Not asserted: that A ends at the goal. The box estimate at the plan varies by about 1 mm
-between processes on identical LiDAR input (0.2234 / 0.2235 / 0.2242 m deep; not yet traced:
-some Open3D step), and at 0.2242 m the planner picks StepOn/StepDown instead of StepOver,
-which then times out. Same-seed determinism of this run is an open bug (issue 7)."""
+"""CENTAURO obstacle A end to end in PyBullet: the LiDAR estimate, the StepOver plan (a Reshape
+before every lift) executed quasi-statically with the centre of mass inside the support
+polygon, the robot at the goal with no fall and no link but a wheel touching the box."""
 
 import pathlib
 
 import pytest
 
+from legbot.analysis.analyze import analyze
 from legbot.recording.reader import open_log
 from legbot.scenario import load_scenario
 from legbot.sim.loop import run_scenario
@@ -23,6 +19,20 @@ WHEELS = {f"{leg}_wheel" for leg in ("FL", "FR", "HL", "HR")}
 def a_log(tmp_path_factory):
     log = tmp_path_factory.mktemp("A") / "A.mcap"
     return run_scenario(load_scenario(CENTAURO / "A.yaml"), log), log
+
+
+def test_obstacle_a_is_stepped_over_to_the_goal(a_log):
+    result, log = a_log
+    assert result.status == "goal"
+    report = analyze(log).to_json()
+    assert report["falls"] == 0 and report["final_error"]["distance_m"] < 0.15
+    plans = [p for topic, t, p in open_log(log).messages(["/controller/decisions"]) if p["kind"] == "plan"]
+    assert len(plans) == 1
+    primitives = plans[0]["primitives"]
+    steps = [k for k, p in enumerate(primitives) if p.startswith("Step")]
+    assert [primitives[k] for k in steps] == ["StepOver"] * 4
+    assert all(primitives[k - 1] == "Reshape" for k in steps)  # a Reshape before every lift
+    assert abs(plans[0]["obstacle"]["height_m"] - 0.15) < 0.01
 
 
 def test_only_wheels_touch_the_box_and_the_com_stays_inside_the_support(a_log):

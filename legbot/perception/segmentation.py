@@ -109,6 +109,32 @@ def _cloud(points):
     return cloud
 
 
+def fit_plane(points, distance_m, rng, iterations=200, batch=16):
+    """RANSAC plane of ``points``: ((a, b, c, d) with unit normal, inlier indices), like Open3D's
+    segment_plane (three-point samples, the model with most points within ``distance_m`` wins,
+    then a least-squares refit on its inliers), but with samples drawn from numpy Generator
+    ``rng`` in one thread. Open3D's multi-threaded RANSAC gives other planes from run to run
+    on the same cloud, even with its seed set (isl-org/Open3D#7270), so the same run would not
+    give the same boxes."""
+    samples = points[rng.integers(0, len(points), size=(iterations, 3))]
+    normals = np.cross(samples[:, 1] - samples[:, 0], samples[:, 2] - samples[:, 0])
+    lengths = np.linalg.norm(normals, axis=1)
+    keep = lengths > 1e-12
+    normals, origins = normals[keep] / lengths[keep, None], samples[keep, 0]
+    if not len(normals):
+        return np.array([0.0, 0.0, 1.0, -float(points[:, 2].mean())]), np.arange(len(points))
+    counts = np.concatenate([
+        (np.abs((points[None] - origins[k:k + batch, None]) @ normals[k:k + batch, :, None])[..., 0]
+         <= distance_m).sum(axis=1) for k in range(0, len(normals), batch)])
+    best = int(np.argmax(counts))
+    inliers = np.flatnonzero(np.abs((points - origins[best]) @ normals[best]) <= distance_m)
+    centroid = points[inliers].mean(axis=0)
+    normal = np.linalg.svd(points[inliers] - centroid, full_matrices=False)[2][-1]  # least-squares refit
+    normal = normal if normal[2] >= 0 else -normal
+    inliers = np.flatnonzero(np.abs((points - centroid) @ normal) <= distance_m)
+    return np.append(normal, -float(normal @ centroid)), inliers
+
+
 def crop_ahead(points, robot_xy, heading, params):
     """The points in a box ahead of the robot: x in crop_ahead_m and |y| <= crop_side_m in the
     robot's heading frame, z within crop_z_m (pass-through filter)."""
@@ -135,8 +161,9 @@ def horizontal_mask(points, params):
     return np.abs(np.asarray(cloud.normals)[:, 2]) >= math.cos(math.radians(params.horizontal_deg))
 
 
-def horizontal_planes(points, heading, params):
-    """Planar horizontal regions: Euclidean clusters of the points, a RANSAC plane per cluster."""
+def horizontal_planes(points, heading, params, rng):
+    """Planar horizontal regions: Euclidean clusters of the points, a RANSAC plane per cluster
+    (samples from numpy Generator ``rng``)."""
     if len(points) < params.cluster_min_points:
         return []
     labels = np.asarray(_cloud(points).cluster_dbscan(params.cluster_eps_m, params.cluster_min_points))
@@ -145,7 +172,7 @@ def horizontal_planes(points, heading, params):
         members = points[labels == k]
         if len(members) < 3:
             continue
-        model, inliers = _cloud(members).segment_plane(params.plane_distance_m, 3, 200)
+        model, inliers = fit_plane(members, params.plane_distance_m, rng)
         a, b, c, d = model
         if abs(c) < 1e-6:
             continue
@@ -215,12 +242,12 @@ def segment(points, robot_xy, heading, params):
     normals, horizontal planes and obstacle clusters are computed on the rest only, which keeps
     one merged scan within the paper's 10 Hz.
     """
-    o3d.utility.random.seed(params.ransac_seed)  # Open3D's RANSAC samples at random: same cloud, same boxes
+    rng = np.random.default_rng(params.ransac_seed)  # RANSAC samples at random: same cloud, same boxes
     cropped = filter_cloud(crop_ahead(points, robot_xy, heading, params), params)
     empty = Segmentation(cropped, np.full(len(cropped), -2), 0.0, (), (), (), np.zeros((0, 3)), heading)
     if len(cropped) < params.cluster_min_points:
         return empty
-    model, inliers = _cloud(cropped).segment_plane(params.plane_distance_m, 3, 200)
+    model, inliers = fit_plane(cropped, params.plane_distance_m, rng)
     if abs(model[2]) < math.cos(math.radians(params.horizontal_deg)):
         return empty  # no horizontal ground in view
     ground_pts = cropped[inliers]
@@ -232,14 +259,14 @@ def segment(points, robot_xy, heading, params):
     planes = [_plane(ground_z, ground_pts, heading)]
     flat = horizontal_mask(raised, params) if len(raised) >= params.cluster_min_points else np.zeros(0, bool)
     if len(raised) >= params.cluster_min_points:
-        planes += horizontal_planes(raised[flat], heading, params)
+        planes += horizontal_planes(raised[flat], heading, params, rng)
     cells = highest_per_cell(raised, params.cell_m)
     boxes, box_labels = [], np.full(len(cells), -1)
     if len(cells) >= params.cluster_min_points:
         # clustering on distance and height: DBSCAN on the cells' 3-D highest points
         box_labels = np.asarray(_cloud(cells).cluster_dbscan(params.cluster_eps_m, params.cluster_min_points))
     for k in range(box_labels.max() + 1 if len(box_labels) else 0):
-        box = _cluster_box(cells[box_labels == k], raised[flat], ground_z, heading, params)
+        box = _cluster_box(cells[box_labels == k], raised[flat], ground_z, heading, params, rng)
         if box is not None:
             boxes.append(box)
     origin = np.asarray(robot_xy)
@@ -250,7 +277,7 @@ def segment(points, robot_xy, heading, params):
                         cells[box_labels >= 0] if len(cells) else cells, heading)
 
 
-def _cluster_box(cells, raised, ground_z, heading, params):
+def _cluster_box(cells, raised, ground_z, heading, params, rng):
     """The Box of one cluster of highest-point cells: its top surface is the RANSAC plane of
     the raised horizontal-normal points ``raised`` over the cluster's cells (front-face points,
     with horizontal normals, stay out); the footprint is the x-y projection of the cluster's
@@ -261,7 +288,7 @@ def _cluster_box(cells, raised, ground_z, heading, params):
     candidates = near[near[:, 2] >= top_z - 3 * params.plane_distance_m]
     if len(candidates) < 3:
         return None
-    model, inliers = _cloud(candidates).segment_plane(params.top_distance_m, 3, 200)
+    model, inliers = fit_plane(candidates, params.top_distance_m, rng)
     if abs(model[2]) < math.cos(math.radians(params.horizontal_deg)) or len(inliers) < 3:
         return None  # no horizontal top surface
     top = candidates[inliers]

@@ -27,7 +27,7 @@ class SegmentationParams:
     cluster_eps_m: float = field(0.08, doc="Euclidean clustering distance (DBSCAN eps)", unit="m", gt=0)
     cluster_min_points: int = field(12, doc="smallest cluster kept", min=1)
     cell_m: float = field(0.03, doc="x-y cell of the highest-point map", unit="m", gt=0)
-    ransac_seed: int = field(0, doc="seed of Open3D's random generator, set before each segmentation", min=0)
+    ransac_seed: int = field(0, doc="seed of the RANSAC plane fits' random generator, new for each segmentation", min=0)
     min_obstacle_height_m: float = field(0.06, doc="points lower than this above the ground are ground (above "
                                          "the ~5 cm drivable height and the 99.9th percentile of a 3 cm-noise "
                                          "LiDAR's ground points after filtering)", unit="m", min=0)
