@@ -262,10 +262,12 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
                 if step % tf_every == 0:
                     recorder.transforms(t, frames.moving())
                 if control:
-                    began = time.perf_counter()
-                    command = controller.step(t, latest)
                     if timing:  # wall time: only when asked, so default logs stay deterministic
+                        began = time.perf_counter()
+                        command = controller.step(t, latest)
                         recorder.json(channels.TIMING.topic, t, {"t": t, "step_s": time.perf_counter() - began})
+                    else:
+                        command = controller.step(t, latest)
                     actuators.apply(command.joint_positions)
                     wheels.apply(command.wheel_velocities)
                     recorder.json(channels.COMMANDS.topic, t, {"joints": command.joint_positions,
