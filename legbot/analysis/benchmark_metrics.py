@@ -14,17 +14,19 @@ from legbot.analysis.analyze import analyze
 from legbot.analysis.cost_of_transport import cost_of_transport
 from legbot.analysis.outcome import outcome
 from legbot.analysis.step_timing import step_timing
+from legbot.recording.reader import shared_readers
 
 COLLISION_KINDS = {"frontal_foot": ("frontal_foot",), "leg": ("shin", "upper_leg"), "body": ("body",)}
 
 
 def run_metrics(log_path):
     """The benchmark metrics of the run at ``log_path`` (a dict; None where a value is missing)."""
-    a = analyze(log_path)
+    with shared_readers():  # analyze, the cost of transport and the timing read the log once
+        a = analyze(log_path)
+        displacement = float(np.hypot(*(a.trajectory.xy[-1] - a.trajectory.xy[0])))
+        cot = cost_of_transport(log_path, displacement) or {}
+        timing = step_timing(log_path) or {}
     metrics = outcome(a)
-    displacement = float(np.hypot(*(a.trajectory.xy[-1] - a.trajectory.xy[0])))
-    cot = cost_of_transport(log_path, displacement) or {}
-    timing = step_timing(log_path) or {}
     counts = (a.collisions or {}).get("counts")
     metrics.update(
         falls=a.falls, displacement_m=displacement, duration_s=a.duration_s,
