@@ -17,7 +17,6 @@ import bisect
 import dataclasses
 
 import numpy as np
-import yaml
 
 from legbot.analysis.frames import frame_positions
 from legbot.errors import UserError
@@ -54,8 +53,7 @@ def _card_of(log):
     """The RobotCard the log's scenario names, or None when it names none that loads."""
     from legbot.robots import load_robot
 
-    text = log.metadata.get(channels.METADATA_NAME, {}).get("scenario_yaml", "")
-    name = (yaml.safe_load(text) or {}).get("robot", {}).get("name") if text else None
+    name = log.scenario().get("robot", {}).get("name")
     try:
         return load_robot(name) if name else None
     except UserError:

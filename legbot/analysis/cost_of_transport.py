@@ -10,7 +10,6 @@ Each sample's power is held until the next sample (the sensor's rate sets dt).
 import xml.etree.ElementTree as ET
 
 import numpy as np
-import yaml
 
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -30,8 +29,7 @@ def urdf_mass_kg(log):
 
 def joint_state_topic(log):
     """The /sensors/<name> topic of the log's first joint_state sensor, or None."""
-    text = log.metadata.get(channels.METADATA_NAME, {}).get("scenario_yaml", "")
-    sensors = ((yaml.safe_load(text) or {}).get("sensors") or []) if text else []
+    sensors = log.scenario().get("sensors") or []
     for sensor in sensors:
         if isinstance(sensor, dict) and sensor.get("type") == "joint_state" and sensor.get("name"):
             return channels.SENSOR_VALUES.topic_for(sensor["name"])

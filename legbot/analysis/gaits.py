@@ -34,7 +34,6 @@ Consecutive cycles with the same label form a segment.
 import dataclasses
 
 import numpy as np
-import yaml
 
 from legbot.analysis.frames import frame_positions
 from legbot.recording import channels
@@ -242,8 +241,7 @@ def foot_heights(log, links):
 def contact_series(log):
     """(t, leg -> bool array, leg -> foot link) from the first foot_contact sensor of the log's
     scenario (its forces through hysteresis_contact); None without one."""
-    info = log.metadata.get(channels.METADATA_NAME, {})
-    scenario = yaml.safe_load(info.get("scenario_yaml", "") or "{}") or {}
+    scenario = log.scenario()
     names = [s.get("name") for s in scenario.get("sensors", []) if s.get("type") == "foot_contact"]
     if not names:
         return None

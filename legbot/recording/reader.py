@@ -12,12 +12,14 @@ import json
 import pathlib
 import struct
 
+import yaml
 from mcap.exceptions import EndOfFile, InvalidMagic
 from mcap.records import Attachment, Channel, Footer, Message, Metadata, Schema
 from mcap.stream_reader import StreamReader
 from mcap_protobuf.decoder import DecoderFactory
 
 from legbot.errors import UserError
+from legbot.recording import channels
 
 # A log's message records are read once and kept in memory by the first messages() call when
 # their payloads add up to at most this many bytes, so each further pass (analyze makes one
@@ -113,6 +115,12 @@ class LogReader:
             elif isinstance(record, Footer):
                 footer = True
         self.complete = footer
+
+    def scenario(self):
+        """The run's resolved scenario (the mapping its YAML loads to), from the log's legbot
+        metadata record; {} when the log has none."""
+        text = self.metadata.get(channels.METADATA_NAME, {}).get("scenario_yaml", "")
+        return (yaml.safe_load(text) or {}) if text else {}
 
     def messages(self, topics=None):
         """Yield (topic, t in s, payload) in file order (the Recorder writes in time order).

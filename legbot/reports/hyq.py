@@ -11,7 +11,6 @@ import json
 import pathlib
 
 import numpy as np
-import yaml
 
 from legbot.analysis.analyze import analyze
 from legbot.errors import UserError
@@ -40,7 +39,7 @@ def load_trial(path):
     """One run's summary: experiment, vision, seed, status, velocities, collisions, reactions."""
     run = analyze(path)
     log = open_log(path)
-    scenario = yaml.safe_load(log.metadata.get(channels.METADATA_NAME, {}).get("scenario_yaml", "")) or {}
+    scenario = log.scenario()
     params = scenario.get("controller", {}).get("params", {})
     reactions = []
     for _, t, decision in log.messages([channels.DECISIONS.topic]):
