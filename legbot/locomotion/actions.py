@@ -310,8 +310,8 @@ def _cross_step(rules, state, vector):
 class ActionPlanner:
     """Builds the actions A1-A4 for one robot from the crawl executor's geometry and reach.
 
-    ``executor``: a legbot.locomotion.crawl.CrawlExecutor (its geometry, timing and legs are
-    used to reach-check every candidate cycle); ``params``: ActionParams.
+    ``executor``: a legbot.locomotion.crawl_executor.CrawlExecutor (its geometry, timing and
+    legs are used to reach-check every candidate cycle); ``params``: ActionParams.
     """
 
     def __init__(self, executor, params=ActionParams()):

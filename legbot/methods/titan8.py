@@ -18,7 +18,7 @@ import numpy as np
 from legbot.config import field
 from legbot.errors import UserError
 from legbot.locomotion.actions import ActionParams, ActionPlanner, ObstacleBox, PlanError
-from legbot.locomotion.crawl import CrawlExecutor
+from legbot.locomotion.crawl_executor import CrawlExecutor
 from legbot.methods.base import CONTROLLERS, Command, Controller
 from legbot.methods.titan8_selection import DEFAULT, SelectionThresholds, select_action
 from legbot.perception.obstacle_image import measure_obstacle
