@@ -230,15 +230,15 @@ def check_runs(sweep, runs):
 def run_is_done(path):
     """True when ``path`` is a complete log whose run ended on its own (not interrupted, not an
     error): such a run is skipped when the sweep is run again."""
-    from legbot.analysis.analyze import analyze
+    from legbot.sweep_analysis import load_analysis
 
     if not path.is_file():
         return False
     try:
-        result = analyze(path)
+        result = load_analysis(path)
     except UserError:
         return False
-    return result.complete and result.status not in ("incomplete", "running", "interrupted", "error")
+    return result["complete"] and result["status"] not in ("incomplete", "running", "interrupted", "error")
 
 
 class _Events:
@@ -320,9 +320,11 @@ def execute(sweep, run, log_path):
     (the run's log path made absolute, so that every backend records the same); returns the
     error text or None."""
     from legbot.sim.loop import run_scenario
+    from legbot.sweep_analysis import analyse_after_run
 
     try:
         run_scenario(sweep.scenario_of(run), log_path, extra_metadata=sweep.metadata_of(run))
+        analyse_after_run(log_path)  # here, in parallel, not in the sweep process afterwards
         return None
     except UserError as exc:
         return "; ".join(exc.problems)
@@ -340,8 +342,9 @@ def _flatten(prefix, value, into):
 
 def summary_rows(runs, errors):
     """One row per run that has a log or an error: its grid point, seed, log, error and the
-    flattened `analyze --json` result. Runs that never started (a stopped sweep) have none."""
-    from legbot.analysis.analyze import analyze
+    flattened `analyze --json` result (as JSON values: kept beside the log by the worker, see
+    legbot.sweep_analysis). Runs that never started (a stopped sweep) have none."""
+    from legbot.sweep_analysis import load_analysis
 
     rows = []
     for run in runs:
@@ -351,9 +354,10 @@ def summary_rows(runs, errors):
         row.update(seed=run.seed, log=str(run.log_path), error=errors.get(run.log_path, ""))
         if run.log_path.is_file():
             try:
-                _flatten("", analyze(run.log_path).to_json(), row)
+                _flatten("", load_analysis(run.log_path), row)
             except UserError as exc:
                 row["error"] = row["error"] or "; ".join(exc.problems)
+            row["log"] = str(run.log_path)  # the path as this sweep names it, not the worker's
         rows.append(row)
     return rows
 

@@ -187,3 +187,23 @@ def test_how_a_dead_worker_is_described(exitcode, expected):
     from legbot.sweep_backends import died
 
     assert died(exitcode) == expected
+
+
+def test_workers_keep_each_runs_analysis_beside_its_log(sweep_file, tmp_path, monkeypatch):
+    out = tmp_path / "out"
+    first_rows = run_sweep(load_sweep(sweep_file), out, jobs=2)
+    kept = sorted(out.glob("*.analysis.json"))
+    assert len(kept) == 4 and all(p.with_name(p.name.replace(".analysis.json", ".mcap")).is_file() for p in kept)
+
+    def no_analysis(path):
+        raise AssertionError(f"{path} analysed again")
+
+    import legbot.analysis.analyze
+    monkeypatch.setattr(legbot.analysis.analyze, "analyze", no_analysis)
+    again = run_sweep(load_sweep(sweep_file), out, jobs=2)  # every run done: nothing re-read
+    assert again == first_rows
+
+    log = sorted(out.glob("*.mcap"))[0]
+    log.write_bytes(log.read_bytes()[: log.stat().st_size // 2])  # another log under that name
+    with pytest.raises(AssertionError, match="analysed again"):
+        run_sweep(load_sweep(sweep_file), out, jobs=2)
