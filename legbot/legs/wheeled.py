@@ -124,21 +124,13 @@ class WheeledLeg:
         check_limits(self, candidates[0], where)
 
     def track(self, points, near, max_jump=JUMP_RAD):
-        """The joint angles along ``points`` (m, base frame, consecutive points close together)
-        following one IK branch from ``near`` (steering ignored), or None where the leg cannot
-        follow: a point out of reach, or the nearest solution within the limits more than
-        ``max_jump`` rad away on some joint (a flip between branches, e.g. of the knee)."""
-        path, q = [], near
-        for point in points:
-            try:
-                new = self.ik(point, heading=None, near=q)
-            except ValueError:
-                return None
-            if q is not None and max(abs(a - b) for a, b in zip(new[:4], q[:4])) > max_jump:
-                return None
-            path.append(new)
-            q = new
-        return path
+        """The joint angles (n, 5) along ``points`` (m, base frame, consecutive points close
+        together) following one IK branch from ``near`` (steering ignored), or None where the leg
+        cannot follow: a point out of reach, or the nearest solution within the limits more than
+        ``max_jump`` rad away on some joint (a flip between branches, e.g. of the knee). Point by
+        point this is ``ik(point, heading=None, near=previous)``, evaluated on all points at once."""
+        tracks = track_paths([(self, points, near)], max_jump)
+        return tracks.path(0) if tracks.followed(0) else None
 
     def roll_heading(self, hip_yaws, direction):
         """The heading (rad, base frame) of a wheel rolling along ``direction`` (rad) or its
@@ -162,6 +154,175 @@ class WheeledLeg:
         """Ankle-yaw angle (rad) that points the wheel along ``heading`` (rad, base frame) with
         the steering axis vertical and the hip yaw at ``q_hip_yaw``."""
         return math.remainder(heading - q_hip_yaw, math.tau)
+
+
+def _wrap(angles):
+    """``math.remainder(angle, 2 pi)`` of an array of angles, in place (exact for |angle| < 4 pi)."""
+    angles -= math.tau * np.round(angles / math.tau)
+    return angles
+
+
+def _constants(leg):
+    """The numbers ``ik`` computes with, as one row: hip x, y, z, pitch offset x, z, lateral
+    offset, its bound, thigh, shank, lower, reach bounds, thigh^2, shank^2, 2 thigh shank."""
+    thigh, shank, lower = leg.lengths
+    return [*leg.hip_xyz, leg.pitch_offset[0], leg.pitch_offset[2], leg.lateral_m, abs(leg.lateral_m) + 1e-9,
+            thigh, shank, lower, abs(thigh - shank) - 1e-9, thigh + shank + 1e-9, thigh * thigh, shank * shank,
+            2 * thigh * shank]
+
+
+def _table(legs):
+    """The numbers of ``legs`` that ``branches`` computes with, remembered per tuple of legs:
+    the rows of ``_constants`` (15, L), the joint limits (rad, with the 1e-9 tolerance of
+    ``ik``) as lower and upper (4, L), and whether the steering may stand at 0 (L,)."""
+    key = tuple(id(leg) for leg in legs)
+    if key not in _TABLES:
+        bounds = np.array([[(lim.lower - 1e-9, lim.upper + 1e-9) for lim in leg.limits] for leg in legs])
+        steer_ok = (bounds[:, 4, 0] <= 0.0) & (0.0 <= bounds[:, 4, 1])  # a lifted wheel's steering at 0
+        _TABLES[key] = (legs, np.array([_constants(leg) for leg in legs]).T.copy(), bounds[:, :4, 0].T.copy(),
+                        bounds[:, :4, 1].T.copy(), steer_ok)
+    return _TABLES[key][1:]
+
+
+_TABLES = {}
+
+
+def branches(legs, which, points):
+    """Every IK solution of ``WheeledLeg.ik`` (steering at 0, which does not move the wheel) for
+    many contact points at once, point k of leg ``legs[which[k]]``, by the same formulas:
+    angles (4 joints: hip yaw, hip pitch, knee, ankle pitch; 4 branches; N points) and whether
+    each branch exists within the leg's reach and joint limits (4, N). Branch 2 i + j: hip yaw
+    i (0: turned towards the wheel), knee j (0: bent forward)."""
+    p = np.asarray(points, float).reshape(-1, 3)
+    n = len(p)
+    table, low, high, steer_ok = _table(legs)
+    if len(legs) == 1:  # one leg: its numbers as scalars
+        which = np.zeros(1, int)
+    hx, hy, hz, ox, oz, lateral, lateral_bound, thigh, shank, lower, reach_min, reach_max, tt, ss, tts = table[:, which]
+    dx, dy = p[:, 0] - hx, p[:, 1] - hy
+    radial = np.hypot(dx, dy)
+    outside = radial > lateral_bound  # else within the lateral offset of the hip-yaw axis
+    tilt = np.arcsin(lateral / np.maximum(radial, lateral_bound))
+    phi = np.arctan2(dy, dx)
+    yaw = np.empty((2, n))  # the two hip yaws
+    np.subtract(phi, tilt, out=yaw[0])
+    np.add(phi - math.pi, tilt, out=yaw[1])
+    _wrap(yaw)
+    sx = np.cos(yaw) * dx + np.sin(yaw) * dy - ox  # the ankle, from the hip pitch
+    sz = p[:, 2] - hz - oz + lower
+    reach = np.hypot(sx, sz)
+    ok = (reach_min <= reach) & (reach <= reach_max)
+    ok &= outside & steer_ok[which]
+    cos_knee = (reach * reach - tt - ss) / tts
+    bend = np.arccos(np.minimum(np.maximum(cos_knee, -1.0), 1.0))
+    base = np.arctan2(-sx, -sz)
+    offset = np.arctan2(shank * np.sin(bend), thigh + shank * np.cos(bend))
+    q = np.empty((4, 2, 2, n))  # [joint, hip yaw, knee forward/back, point]
+    q[0] = yaw[:, None, :]
+    np.subtract(base, offset, out=q[1, :, 0])
+    np.add(base, offset, out=q[1, :, 1])
+    _wrap(q[1])
+    q[2, :, 0] = bend
+    np.negative(bend, out=q[2, :, 1])
+    np.add(q[1], q[2], out=q[3])
+    np.negative(q[3], out=q[3])  # the steering axis vertical
+    q = q.reshape(4, 4, n)
+    valid = np.repeat(ok, 2, axis=0)
+    for joint in range(4):
+        valid &= (low[joint, which] <= q[joint]) & (q[joint] <= high[joint, which])
+    return q, valid
+
+
+@dataclasses.dataclass
+class Tracks:
+    """What ``track_paths`` found: per path how many of its points the leg followed
+    (``reached``; ``lengths`` when all) and the joint angles (rad) there."""
+
+    q: np.ndarray  # (M, 4): the angles of the followed branch at every point of the concatenated paths
+    starts: np.ndarray
+    lengths: np.ndarray
+    reached: np.ndarray
+
+    def followed(self, k):
+        """Whether the leg follows all of path ``k``."""
+        return bool(self.reached[k] == self.lengths[k])
+
+    def path(self, k):
+        """(reached, 5) joint angles along the followed part of path ``k`` (steering 0)."""
+        q = self.q[self.starts[k]:self.starts[k] + self.reached[k]]
+        return np.concatenate([q, np.zeros((len(q), 1))], axis=1)
+
+    def last(self, k):
+        """The joint angles (5,) at the last followed point of path ``k``."""
+        return np.append(self.q[self.starts[k] + self.reached[k] - 1], 0.0)
+
+
+def track_paths(paths, max_jump=JUMP_RAD):
+    """``WheeledLeg.track`` of many (leg, points, near) paths, of any legs, in one vectorised IK
+    evaluation (``near`` None: the IK's first choice at the path's first point). Returns Tracks."""
+    legs = list({id(leg): leg for leg, _, _ in paths}.values())
+    index = {id(leg): k for k, leg in enumerate(legs)}
+    lengths = np.array([len(points) for _, points, _ in paths], int)
+    starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(int)
+    points = np.concatenate([np.asarray(points, float).reshape(-1, 3) for _, points, _ in paths])
+    q, valid = branches(legs, np.repeat([index[id(leg)] for leg, _, _ in paths], lengths), points)
+    nears = np.array([_start(leg, points, near) for leg, points, near in paths])
+    return _chase(q, valid, starts, lengths, nears, max_jump)
+
+
+def _start(leg, points, near):
+    """The first four joint angles a path starts from: ``near``, or the IK's first choice at its
+    first point; NaN where there is none."""
+    if near is None:
+        try:
+            near = leg.ik(points[0], heading=None)
+        except ValueError:
+            return np.full(4, np.nan)
+    return np.asarray(near[:4], float)
+
+
+def _chase(q, valid, starts, lengths, nears, max_jump):
+    """Follow the IK branches of ``branches`` along concatenated paths as ``ik(near=previous)``
+    does point by point: at each point the valid solution nearest the previous angles (at a
+    path's first point: nearest ``nears[k]``), stopping where none is valid or the nearest moves
+    a joint more than ``max_jump``. Vectorised on the assumption that a path stays on the branch
+    it enters; point by point only from where it changes branch."""
+    n, rows = q.shape[2], np.arange(q.shape[2])
+    entry, entry_ok = _nearest(q[:, :, starts], valid[:, starts], nears.T, max_jump)
+    label = np.repeat(entry, lengths)
+    taken, ok = _nearest(q, valid, q[:, label, rows - 1], max_jump)
+    stay = (taken == label) & ok
+    stay[starts] = entry_ok
+    broken = np.append(np.flatnonzero(~stay), n)
+    first_broken = broken[np.searchsorted(broken, starts)]
+    reached = np.minimum(first_broken - starts, lengths)
+    changes = (first_broken < starts + lengths) & (first_broken > starts)
+    changes[changes] = ok[first_broken[changes]]  # else the leg stops there
+    for k in np.flatnonzero(changes):
+        i, end = int(first_broken[k]), int(starts[k] + lengths[k])
+        label[i] = taken[i]  # the leg changes branch here: follow it point by point from there
+        i += 1
+        while i < end:
+            b, b_ok = _nearest(q[:, :, i:i + 1], valid[:, i:i + 1], q[:, label[i - 1], i - 1:i], max_jump)
+            if not b_ok[0]:
+                break
+            label[i] = b[0]
+            i += 1
+        reached[k] = i - starts[k]
+    return Tracks(q[:, label, rows].T, starts, lengths, reached)
+
+
+def _nearest(q, valid, previous, max_jump):
+    """Per point, the valid branch of ``q`` (4 joints, 4 branches, N) nearest the angles
+    ``previous`` (4, N), and whether it exists and moves no joint more than ``max_jump`` (NaN
+    angles: never)."""
+    difference = q - previous[:, None, :]
+    distance = difference[0] ** 2 + difference[1] ** 2 + difference[2] ** 2 + difference[3] ** 2
+    distance[~valid] = np.inf
+    best = distance.argmin(axis=0)
+    cols = np.arange(q.shape[2])
+    jump = np.abs(difference[:, best, cols]).max(axis=0)
+    return best, (jump <= max_jump) & valid[best, cols]
 
 
 def _check_layout(joints, where, urdf, problems):

@@ -33,15 +33,37 @@ def support_margin(points_xy, com_xy):
     com = np.asarray(com_xy, float)
     if len(pts) < 3:
         return -float(min(np.linalg.norm(pts - com, axis=1))) if len(pts) else -math.inf
-    centre = pts.mean(axis=0)
-    order = np.argsort(np.arctan2(pts[:, 1] - centre[1], pts[:, 0] - centre[0]))
-    pts = pts[order]
+    pts = _around(pts)
     margin = math.inf
     for a, b in zip(pts, np.roll(pts, -1, axis=0)):
         edge = b - a
         cross = edge[0] * (com[1] - a[1]) - edge[1] * (com[0] - a[0])  # > 0: left of a -> b (inside)
         margin = min(margin, cross / float(np.linalg.norm(edge)))
     return float(margin)
+
+
+def _around(pts):
+    """The points (n, 2) of a convex polygon in counter-clockwise order around their mean."""
+    centre = pts.mean(axis=0)
+    return pts[np.argsort(np.arctan2(pts[:, 1] - centre[1], pts[:, 0] - centre[0]))]
+
+
+def support_margins(points_xy, coms_xy):
+    """``support_margin`` of many centres of mass (n, 2) over one polygon, at once (the same
+    arithmetic, element by element)."""
+    pts = np.asarray(points_xy, float)
+    coms = np.asarray(coms_xy, float).reshape(-1, 2)
+    if len(pts) < 3:
+        if not len(pts):
+            return np.full(len(coms), -math.inf)
+        return -np.linalg.norm(pts[None, :, :] - coms[:, None, :], axis=2).min(axis=1)
+    pts = _around(pts)
+    margins = np.full(len(coms), math.inf)
+    for a, b in zip(pts, np.roll(pts, -1, axis=0)):
+        edge = b - a
+        cross = edge[0] * (coms[:, 1] - a[1]) - edge[1] * (coms[:, 0] - a[0])  # > 0: left of a -> b (inside)
+        margins = np.minimum(margins, cross / float(np.linalg.norm(edge)))
+    return margins
 
 
 class Stance:
@@ -244,28 +266,28 @@ def roll_feet(stance, targets, dt, speed=0.08):
 
 
 def swing_points(points, spacing_m=0.01):
-    """Points every ``spacing_m`` (m) along the polyline through ``points``."""
-    out = []
-    for a, b in zip(points, points[1:]):
-        a, b = np.asarray(a, float), np.asarray(b, float)
-        n = max(1, int(math.ceil(np.linalg.norm(b - a) / spacing_m)))
-        out += [a + (b - a) * k / n for k in range(n)]
-    return out + [np.asarray(points[-1], float)]
+    """Points (n, 3) every ``spacing_m`` (m) along the polyline through ``points``: each segment
+    a -> b in ceil(|b - a| / spacing) equal steps, then the last point."""
+    corners = np.asarray(points, float)
+    parts = []
+    for a, b in zip(corners[:-1], corners[1:]):
+        delta = b - a
+        n = max(1, int(math.ceil(math.sqrt(delta.dot(delta)) / spacing_m)))  # |delta| as np.linalg.norm
+        parts.append(a + delta * np.arange(n)[:, None] / n)
+    parts.append(corners[-1:])
+    return np.concatenate(parts)
 
 
 def swing_margin(stance, name, points, spacing_m=0.05):
     """The smallest support margin (m) of the other grounded wheels while wheel ``name`` moves
     along the body-frame polyline ``points`` (the leg's mass moves the centre of mass)."""
     others = stance.grounded - {name}
-    keep = stance.feet[name]
-    try:
-        margins = []
-        for point in swing_points(points, spacing_m):
-            stance.feet[name] = point
-            margins.append(stance.margin(others))
-    finally:
-        stance.feet[name] = keep
-    return min(margins)
+    path = swing_points(points, spacing_m)
+    moment = np.zeros((len(path), 2))
+    for leg_name, leg in stance.legs.items():  # Stance.com_xy with the lifted wheel at each point
+        foot = path[:, :2] if leg_name == name else stance.feet[leg_name][:2]
+        moment += stance.leg_mass[leg_name] * (np.asarray(leg.hip_xyz[:2]) + foot) / 2
+    return float(support_margins([stance.feet[n][:2] for n in sorted(others)], moment / stance.total_mass).min())
 
 
 def swing_foot(stance, name, path, dt, min_margin_m, min_swing_margin_m=0.0, speed=0.2, pause_s=0.6):

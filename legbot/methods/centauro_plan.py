@@ -14,15 +14,11 @@ rolls under the pelvis, sec. 2.2, Fig. 6) precedes every lift.
 """
 
 import dataclasses
-import math
-
-import numpy as np
 
 from legbot.config import field
 from legbot.errors import UserError
-from legbot.legs.wheeled import JUMP_RAD
-from legbot.locomotion.wheeled_motion import Stance, swing_points
-from legbot.methods.centauro_replay import unexecutable
+from legbot.methods.centauro_geometry import Geometry, reshape_target, side_y, swing_path  # noqa: F401 (Geometry: the planner's API)
+from legbot.methods.centauro_replay import executable, unexecutable
 
 PRIMITIVES = ("Drive", "StepOver", "StepOn", "StepDown", "Reshape", "DriveAround")
 
@@ -107,123 +103,8 @@ class Plan:
     reason: str
 
 
-class Geometry:
-    """What the planner needs of a wheeled robot card: front/rear leg pairs (left first), the
-    standing height, the wheel radius and the IK-checked reach of each leg."""
-
-    def __init__(self, card):
-        self.card = card
-        legs = sorted(card.legs, key=lambda leg: (-leg.neutral_foot_xyz[0], -leg.neutral_foot_xyz[1]))
-        self.front = tuple(leg.name for leg in legs[:2])
-        self.rear = tuple(leg.name for leg in legs[2:])
-        self.height = card.standing_height_m
-        self.radius = card.legs[0].wheel_radius_m
-        self.home = {leg.name: tuple(leg.neutral_foot_xyz[:2]) for leg in card.legs}
-        self.stance = Stance(card)  # its centre-of-mass model checks each lift's support margin
-        self._reach = {}
-        self._branch = {}
-        self._memo = {}
-        self._tracks = {}
-
-    def forget(self):
-        """Drop what the last plan remembered (the reach scan of ``precompute`` stays)."""
-        self._branch, self._memo, self._tracks = {}, {}, {}
-
-    def memo(self, function, *args):
-        """``function(self, *args)``, remembered (the planner tries the same swings at several
-        stances and heights)."""
-        key = (function.__name__, *(round(float(a), 4) if isinstance(a, float) else a for a in args))
-        if key not in self._memo:
-            self._memo[key] = function(self, *args)
-        return self._memo[key]
-
-    def reachable(self, name, x, y, z):
-        """Whether leg ``name`` reaches the body-frame contact point (x, y, z)."""
-        try:
-            self.card.leg(name).ik((x, y, z))
-            return True
-        except ValueError:
-            return False
-
-    def branch_at(self, name, point):
-        """The joint angles of leg ``name`` at ``point`` (body frame) on the IK branch of its home
-        stance (reached from home up or down, then across), or None; remembered per point."""
-        key = (name, *(round(float(v), 4) for v in point))
-        if key not in self._branch:
-            leg = self.card.leg(name)
-            home = (*self.home[name], -self.height)
-            x, y, z = (float(v) for v in point)
-            path = leg.track(swing_points([home, (home[0], home[1], z), (x, y, z)], spacing_m=0.02),
-                             leg.ik(home, heading=None))
-            self._branch[key] = None if path is None else path[-1]
-        return self._branch[key]
-
-    def track(self, name, points, q):
-        """legbot.legs.wheeled.WheeledLeg.track of leg ``name``, remembered (the planner checks
-        the same moves in the plans it tries at several stances and heights)."""
-        key = (name, tuple(round(float(a), 4) for a in q), tuple(tuple(round(float(v), 4) for v in p) for p in points))
-        if key not in self._tracks:
-            self._tracks[key] = self.card.leg(name).track(points, q)
-        return self._tracks[key]
-
-    def follow(self, name, points):
-        """The joint path of leg ``name`` along ``points`` (body frame) on the IK branch of its
-        home stance, or None (legbot.legs.wheeled.WheeledLeg.track)."""
-        start = self.branch_at(name, points[0])
-        return None if start is None else self.track(name, points, start)
-
-    def precompute(self, params):
-        """Scan the ground-level reach of both leg pairs at every stepping height once, so that
-        planning itself only looks it up."""
-        for height in params.body_heights_m:
-            self.reach_x(self.front[0], params.step_half_track_m, -height)
-            self.reach_x(self.rear[0], params.step_half_track_m, -height)
-
-    def reach_x(self, name, y, z, step=0.005):
-        """(min, max) body x (m) that leg ``name`` reaches at (y, z), scanning in ``step``
-        (remembered per leg, y and z)."""
-        key = (name, round(y, 4), round(z, 4))
-        if key not in self._reach:
-            xs = [x for x in np.arange(-1.0, 1.0, step) if self.reachable(name, x, y, z)]
-            self._reach[key] = (min(xs), max(xs)) if xs else (math.nan, math.nan)
-        return self._reach[key]
-
-
 def _side(name, geometry):
-    return math.copysign(1.0, geometry.home[name][1])
-
-
-def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, slack_m, free_m=0.10):
-    """The body-frame waypoints (after the start, ending at the target) of a swing of ``leg``
-    from (x_from, z_from) to (x_to, z_to) at y = +-``y``: straight up to ``apex_z`` beside the
-    obstacle when the leg reaches that, else up to the highest z no lower than ``side_z`` and
-    on to ``apex_z`` over the middle (a knee cannot fold a wheel high right under its hip, nor
-    the ankle keep the steering axis vertical there), over and down the same way. The lift
-    and set-down points may shift along x, at most ``slack_m`` towards the obstacle (the wheel
-    must not touch a face) or ``free_m`` away; every point is followed on one joint
-    configuration. None when no such swing exists."""
-    side = _side(leg, geometry) * y
-    shifts = sorted(np.arange(-free_m, free_m + 1e-9, 0.01), key=abs)
-    heights = np.arange(apex_z, min(side_z, apex_z) - 1e-9, -0.01)
-
-    def corners(x, z, toward):
-        """Per height (highest first), the nearest-x lift point the leg reaches from (x, z)."""
-        for height in heights:
-            dx = next((dx for dx in shifts if toward * dx <= slack_m and geometry.follow(
-                leg, swing_points([(x, side, z), (x + dx, side, height)], spacing_m=0.02)) is not None), None)
-            if dx is not None:
-                yield (float(x + dx), side, float(height))
-
-    ups = list(corners(x_from, z_from, 1.0))
-    for over in corners(x_to, z_to, -1.0):
-        for up in ups:
-            path = [up]
-            if min(up[2], over[2]) < apex_z - 1e-9:
-                path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
-            path += [over, (float(x_to), side, float(z_to))]
-            if geometry.follow(leg, swing_points([(x_from, side, z_from), *path], spacing_m=0.02)) is not None:
-                return tuple(path)
-    return None
+    return side_y(geometry, name)
 
 
 def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, side_z, y, geometry, slack_m):
@@ -244,40 +125,6 @@ def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, side_
                                 apex_z=apex_z, path=path),
                          Action("reshape", None, leg=partner, target=(partner_x, _side(partner, geometry) * y))]
     return True
-
-
-def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
-    """Where the Reshape rolls wheel ``leg`` from (x, y) (body frame): towards under the pelvis
-    (y = 0), along the straight roll that gets nearest to it followed on one joint configuration
-    with the steering inside its limits (the hip-yaw axis and the joint limits leave holes in
-    the workspace), ending at most ``slack_m`` towards the obstacle (``toward`` +1: it lies
-    ahead, -1: behind) or ``free_m`` away from it; the start itself when the wheel cannot roll
-    inwards (whether the support triangle is large enough is checked on the whole plan); None
-    when the leg cannot stand at the start."""
-    best = None
-    card_leg = geometry.card.leg(leg)
-    if geometry.branch_at(leg, (x, y, z)) is None:
-        return None
-    for dx in sorted((dx for dx in np.arange(-free_m, free_m + 1e-9, 0.01) if toward * dx <= slack_m + 1e-9), key=abs):
-        reached, q, yaws = None, geometry.branch_at(leg, (x, y, z)), []
-        for f in np.linspace(0.0, 1.0, max(2, int(math.hypot(dx, y) / 0.01) + 1)):  # as finely as the executor checks
-            point = (x + dx * f, y * (1 - f), z)
-            try:
-                new = card_leg.ik(point, heading=None, near=q)
-            except ValueError:
-                break
-            if q is not None and max(abs(a - b) for a, b in zip(new[:4], q[:4])) > JUMP_RAD:
-                break  # the leg would flip to another joint configuration
-            yaws.append(yaws[-1] + math.remainder(new[0] - yaws[-1], math.tau) if yaws else new[0])  # unwrapped
-            if card_leg.roll_heading([yaws[0], min(yaws), max(yaws)], math.atan2(-y, dx)) is None:
-                break  # no steering keeps inside its limits on the way here
-            reached, q = point, new
-        if reached is not None and (best is None or abs(reached[1]) < abs(best[1]) - 1e-9):
-            best = reached
-        if best is not None and abs(best[1]) < 1e-9:
-            break
-    best = best or (x, y, z)
-    return (float(best[0]), float(best[1]))
 
 
 def _drive(plan, pair, u):
@@ -427,15 +274,19 @@ def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None
                                  ("StepOn/StepDown", step_on, {"StepOn", "StepDown", "Reshape"})):
         if needs & disabled:
             continue
-        why = "no swing of the legs clears it"
+        rejected = None
         # the pelvis height and the support polygon are regulated too: the lowest, least reshaped that works
         for height, tuck in ((height, tuck) for height in params.body_heights_m for tuck in params.tucks_m):
-            plan = planner(box, geometry, params, height, tuck)
+            def build():
+                return planner(box, geometry, params, height, tuck)
+
+            plan = build() if geometry.prefetch(build) else None  # the plan's leg searches run together
             if plan is not None:
-                why = unexecutable(plan, geometry, params, start_q)
-                if why is None:
+                if executable(plan, geometry, params, start_q):
                     plan.reason += f"; pelvis {height:.3f} m up, support polygon shortened by {tuck:.2f} m"
                     return plan
+                rejected = plan
+        why = "no swing of the legs clears it" if rejected is None else unexecutable(rejected, geometry, params, start_q)
         tried.append(f"{name}: {why} at pelvis heights {list(params.body_heights_m)} m")
     if not prefer_around and "DriveAround" not in disabled and around_possible():
         return Plan(["DriveAround"], [Action("around", "DriveAround")], "no stepping plan: drive around")

@@ -1,69 +1,115 @@
 """Whether a centauro plan can be executed: its rolls, height changes and swings replayed on
 the legs' IK at 1 cm steps from the real joint angles, with the quasi-static support rule
 (paper sec. 2.2). Pure: no simulator; the planner (legbot.methods.centauro_plan) calls it on
-every candidate plan before it accepts one."""
+every candidate plan before it accepts one.
+
+The replay is done per leg, not action by action: where the wheels go follows from the plan
+alone, so each leg's moves are chained into one path and all four legs are followed in one
+vectorised IK call (legbot.legs.wheeled.track_paths); the support margins are checked first,
+as they need no IK. A failure's place (action, then its step) orders the failures, so that the
+reason given is the one of the first action that fails, as when replaying in order."""
 
 import math
 
 import numpy as np
 
+from legbot.legs.wheeled import track_paths
 from legbot.locomotion.wheeled_motion import swing_margin, swing_points
 
 
 def _line(a, b, spacing_m=0.01):
+    """Points (n + 1, 3) from ``a`` to ``b`` in n = ceil(|b - a| / spacing) equal steps."""
     a, b = np.asarray(a, float), np.asarray(b, float)
-    n = max(1, int(math.ceil(np.linalg.norm(b - a) / spacing_m)))
-    return [a + (b - a) * k / n for k in range(n + 1)]
+    delta = b - a
+    n = max(1, int(math.ceil(math.sqrt(delta.dot(delta)) / spacing_m)))  # |delta| as np.linalg.norm
+    return a + delta * np.arange(n + 1)[:, None] / n
 
 
-def unexecutable(plan, geometry, params, start_q=None):
-    """Why ``plan`` cannot be executed from the home stance with joint angles ``start_q`` (leg
-    -> angles; default the IK's first choice at home), or None: every roll, height change and
+def _moves(plan, geometry):
+    """The plan's leg motions in order: ((action index, place in the action), leg, body-frame
+    points, whether the wheel rolls), and the wheel positions before each step action."""
+    feet = {n: np.array([*xy, -geometry.height]) for n, xy in geometry.home.items()}
+    moves, lifts = [], []
+    for a, action in enumerate(plan.actions):
+        todo = []
+        if action.kind == "height":
+            todo = [(n, _line(f, (*f[:2], -action.u)), False) for n, f in feet.items()]
+        elif action.kind == "stance":
+            todo = [(n, _line(feet[n], (*xy, feet[n][2])), True) for n, xy in action.feet.items()]
+        elif action.kind == "reshape":
+            todo = [(action.leg, _line(feet[action.leg], (*action.target, feet[action.leg][2])), True)]
+        elif action.kind == "step":
+            lifts.append((a, action, {n: f.copy() for n, f in feet.items()}))
+            todo = [(action.leg, swing_points([feet[action.leg], *action.path]), False)]
+        for k, (name, points, roll) in enumerate(todo):
+            if np.linalg.norm(points[-1] - points[0]) < 1e-4:
+                continue
+            moves.append(((a, k + 1), name, points, roll))
+            feet[name] = np.asarray(points[-1], float)
+    return moves, lifts
+
+
+def _support_failures(lifts, geometry, params):
+    """(place, reason) of every lift that leaves the centre of mass less than the planner's
+    margins inside the other wheels' support triangle, at the lift or during the swing."""
+    for a, action, feet in lifts:
+        geometry.stance.feet = feet
+        geometry.stance.grounded = set(feet)
+        lift = geometry.stance.margin(set(feet) - {action.leg})
+        swing = swing_margin(geometry.stance, action.leg, [feet[action.leg], *action.path])
+        if lift < params.min_support_margin_m or swing < params.min_swing_margin_m:
+            # quasi-static: the CoM stays inside the support polygon (sec. 2.2)
+            yield (a, 0), (f"lifting {action.leg} leaves the centre of mass {lift:.3f} m (during the swing "
+                           f"{swing:.3f} m) inside the support triangle")
+
+
+def _leg_failures(moves, geometry, start_q):
+    """(place, reason) of the first move of each leg that it cannot follow on one joint
+    configuration from its joint angles ``start_q``, and of every roll before it whose steering
+    would pass its limits."""
+    legs = {n: [m for m in moves if m[1] == n] for n in geometry.home}
+    legs = {n: m for n, m in legs.items() if m}
+    if not legs:
+        return
+    tracks = track_paths([(geometry.card.leg(n), np.concatenate([m[2] for m in leg_moves]), start_q[n])
+                          for n, leg_moves in legs.items()])
+    for k, (name, leg_moves) in enumerate(legs.items()):
+        yaws, offset = tracks.q[tracks.starts[k]:tracks.starts[k] + tracks.reached[k], 0], 0
+        for place, _, points, roll in leg_moves:
+            a, b = np.round(points[0], 3).tolist(), np.round(points[-1], 3).tolist()
+            if offset + len(points) > len(yaws):
+                yield place, f"leg {name} cannot follow {a} -> {b}"
+                break
+            delta = points[-1] - points[0]
+            if roll and geometry.card.leg(name).roll_heading(list(yaws[offset:offset + len(points)]),
+                                                              math.atan2(delta[1], delta[0])) is None:
+                yield place, f"leg {name}: no steering rolls {a} -> {b}"
+            offset += len(points)
+
+
+def failures(plan, geometry, params, start_q=None):
+    """Every reason why ``plan`` cannot be executed from the home stance with joint angles
+    ``start_q`` (leg -> angles; default the IK's first choice at home), as (place, reason) with
+    place = (action index, step in it), the cheap checks first: every roll, height change and
     swing is followed on one joint configuration (no flip between IK branches), every rolling
     wheel keeps its steering inside the limits, and the centre of mass is at least
     ``params.min_support_margin_m`` inside the other wheels' support triangle when a wheel
     lifts and ``params.min_swing_margin_m`` all along its swing (wheeled_motion checks the same
-    before it lifts)."""
-    feet = {n: np.array([*xy, -geometry.height]) for n, xy in geometry.home.items()}
-    legs = {n: geometry.card.leg(n) for n in feet}
-    q = {n: (start_q or {}).get(n) for n in feet}
-    for n in feet:
-        if q[n] is None:
-            q[n] = legs[n].ik(feet[n], heading=None)
+    before it lifts). After a leg's first failure its later moves are not checked."""
+    moves, lifts = _moves(plan, geometry)
+    yield from _support_failures(lifts, geometry, params)
+    start = {n: (start_q or {}).get(n) for n in geometry.home}
+    start = {n: geometry.home_q[n] if q is None else q for n, q in start.items()}
+    yield from _leg_failures(moves, geometry, start)
 
-    def follow(name, points, roll=False):
-        path = geometry.track(name, points, q[name])
-        if path is None:
-            return f"leg {name} cannot follow {np.round(points[0], 3).tolist()} -> {np.round(points[-1], 3).tolist()}"
-        if roll:
-            delta = points[-1] - points[0]
-            if legs[name].roll_heading([a[0] for a in path], math.atan2(delta[1], delta[0])) is None:
-                return f"leg {name}: no steering rolls {np.round(points[0], 3).tolist()} -> {np.round(points[-1], 3).tolist()}"
-        q[name], feet[name] = path[-1], np.asarray(points[-1], float)
-        return None
 
-    for action in plan.actions:
-        moves = []
-        if action.kind == "height":
-            moves = [(n, _line(f, (*f[:2], -action.u)), False) for n, f in feet.items()]
-        elif action.kind == "stance":
-            moves = [(n, _line(feet[n], (*xy, feet[n][2])), True) for n, xy in action.feet.items()]
-        elif action.kind == "reshape":
-            moves = [(action.leg, _line(feet[action.leg], (*action.target, feet[action.leg][2])), True)]
-        elif action.kind == "step":
-            moves = [(action.leg, swing_points([feet[action.leg], *action.path]), False)]
-            geometry.stance.feet = {n: f.copy() for n, f in feet.items()}
-            geometry.stance.grounded = set(feet)
-            lift = geometry.stance.margin(set(feet) - {action.leg})
-            swing = swing_margin(geometry.stance, action.leg, [feet[action.leg], *action.path])
-            if lift < params.min_support_margin_m or swing < params.min_swing_margin_m:
-                # quasi-static: the CoM stays inside the support polygon (sec. 2.2)
-                return (f"lifting {action.leg} leaves the centre of mass {lift:.3f} m (during the swing "
-                        f"{swing:.3f} m) inside the support triangle")
-        for name, points, roll in moves:
-            if np.linalg.norm(points[-1] - points[0]) < 1e-4:
-                continue
-            why = follow(name, points, roll)
-            if why:
-                return why
-    return None
+def executable(plan, geometry, params, start_q=None):
+    """Whether ``plan`` can be executed (``failures`` finds none; it stops at the first)."""
+    return next(failures(plan, geometry, params, start_q), None) is None
+
+
+def unexecutable(plan, geometry, params, start_q=None):
+    """Why ``plan`` cannot be executed (the reason of the first action in the plan that fails,
+    ``failures``), or None."""
+    found = min(failures(plan, geometry, params, start_q), default=None)
+    return None if found is None else found[1]

@@ -1,0 +1,293 @@
+"""What the centauro planner asks of the wheeled legs (paper sec. 2.2: the primitives'
+parameters are regulated from the obstacle estimate; here each is also checked on the leg IK):
+the reach of each leg, the joint angles of its home IK branch at a point, a swing over the
+obstacle and the Reshape roll of a partner wheel, each followed on one joint configuration.
+
+The searches are generators: each yields a list of paths, (leg, points, start angles), and
+receives per path the joint angles along the part the leg follows. ``Geometry.run`` drives many
+searches side by side and evaluates all the paths they yield in one round with one vectorised
+IK call (legbot.legs.wheeled.track_paths), so the searches of a candidate plan cost a few numpy
+calls instead of thousands of IK calls. Body frame: x forward, y left, z up (m).
+"""
+
+import math
+
+import numpy as np
+
+from legbot.legs.wheeled import branches, track_paths
+from legbot.locomotion.wheeled_motion import Stance, swing_points
+
+PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
+
+
+class Geometry:
+    """What the planner needs of a wheeled robot card: front/rear leg pairs (left first), the
+    standing height, the wheel radius, the IK-checked reach of each leg and the searches of
+    this module, remembered per plan (``forget``)."""
+
+    def __init__(self, card):
+        self.card = card
+        legs = sorted(card.legs, key=lambda leg: (-leg.neutral_foot_xyz[0], -leg.neutral_foot_xyz[1]))
+        self.front = tuple(leg.name for leg in legs[:2])
+        self.rear = tuple(leg.name for leg in legs[2:])
+        self.height = card.standing_height_m
+        self.radius = card.legs[0].wheel_radius_m
+        self.home = {leg.name: tuple(leg.neutral_foot_xyz[:2]) for leg in card.legs}
+        self.stance = Stance(card)  # its centre-of-mass model checks each lift's support margin
+        # the legs and the home stance never change: their IK at home is the start of every branch search
+        self.home_q = {leg.name: leg.ik((*self.home[leg.name], -self.height), heading=None) for leg in card.legs}
+        self._reach = {}
+        self._branch = {}
+        self._memo = {}
+        self._collecting = None
+
+    def forget(self):
+        """Drop what the last plan remembered (the reach scans of ``precompute`` stay)."""
+        self._branch, self._memo = {}, {}
+
+    def run(self, searches):
+        """The results of the search generators ``searches``, run side by side (``together``),
+        the paths of each round followed together (``follow``)."""
+        driver = together(searches)
+        try:
+            paths = next(driver)
+            while True:
+                paths = driver.send(self.follow(paths))
+        except StopIteration as done:
+            return done.value
+
+    def follow(self, paths, chunk=16):
+        """Per (leg, points, start angles) of ``paths``, the joint angles (n, 4) along the part
+        of the points the leg follows (legbot.legs.wheeled.track_paths): all paths together,
+        ``chunk`` points of each per vectorised IK call, a path dropped where the leg stops (as
+        the point-by-point IK would), the same path asked twice followed once."""
+        keys = [(name, np.asarray(points).tobytes(), np.asarray(start).tobytes()) for name, points, start in paths]
+        unique = {}
+        for key, (name, points, start) in zip(keys, paths):
+            unique.setdefault(key, (name, np.asarray(points, float), start))
+        todo = list(unique.values())
+        done, near, parts = [0] * len(todo), [start for _, _, start in todo], [[] for _ in todo]
+        active = list(range(len(todo)))
+        while active:
+            tracks = track_paths([(self.card.leg(todo[k][0]), todo[k][1][done[k]:done[k] + chunk], near[k])
+                                  for k in active])
+            going = []
+            for j, k in enumerate(active):
+                q = tracks.q[tracks.starts[j]:tracks.starts[j] + tracks.reached[j]]
+                parts[k].append(q)
+                done[k] += len(q)
+                if tracks.followed(j) and done[k] < len(todo[k][1]):
+                    near[k] = q[-1]
+                    going.append(k)
+            active = going
+        followed = {key: np.concatenate(part) for key, part in zip(unique, parts)}
+        return [followed[key] for key in keys]
+
+    def memo(self, search, *args):
+        """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
+        collects, a search not yet run is noted and PENDING returned instead."""
+        key = (search.__name__, *(round(float(a), 4) if isinstance(a, float) else a for a in args))
+        if key not in self._memo:
+            if self._collecting is not None:
+                self._collecting.setdefault(key, (search, args))
+                return PENDING
+            self._memo[key] = self.run([search(self, *args)])[0]
+        return self._memo[key]
+
+    def prefetch(self, build, groups=(2, 6)):
+        """Call ``build()`` once to collect the searches it asks ``memo`` for, and run them
+        together, so that calling it again finds them remembered: the first ``groups[0]``, then
+        the next ``groups[1]``, then the rest, stopping after a group in which one fails.
+        Returns False when one failed: ``build`` then fails too (it needs all of them, and which
+        it asks for does not depend on their results), so it need not be called again."""
+        self._collecting = {}
+        try:
+            build()
+        finally:
+            collected, self._collecting = list(self._collecting.items()), None
+        start = 0
+        for size in (*groups, len(collected)):
+            group = collected[start:start + size]
+            results = self.run([search(self, *args) for _, (search, args) in group])
+            self._memo.update(zip((key for key, _ in group), results))
+            start += size
+            if any(result is None for result in results):
+                return False
+            if start >= len(collected):
+                return True
+        return True
+
+    def branch_search(self, items):
+        """Search: the joint angles of each (leg, point) of ``items`` (body frame) on the IK
+        branch of the leg's home stance (reached from home straight up or down, then across at
+        2 cm steps), or None; remembered per point."""
+        keys = [(name, *(round(float(v), 4) for v in point)) for name, point in items]
+        missing = {}
+        for key, (name, point) in zip(keys, items):
+            if key not in self._branch:
+                home = (*self.home[name], -self.height)
+                x, y, z = (float(v) for v in point)
+                missing[key] = (name, swing_points([home, (home[0], home[1], z), (x, y, z)], spacing_m=0.02),
+                                self.home_q[name])
+        if missing:
+            followed = yield list(missing.values())
+            for key, (_, points, _), q in zip(missing, missing.values(), followed):
+                self._branch[key] = q[-1] if len(q) == len(points) else None
+        return [self._branch[key] for key in keys]
+
+    def follow_search(self, name, paths):
+        """Search: per point sequence of ``paths``, whether leg ``name`` follows it on one joint
+        configuration from the home branch at its first point (``branch_search``)."""
+        starts = yield from self.branch_search([(name, points[0]) for points in paths])
+        todo = [(points, q) for points, q in zip(paths, starts) if q is not None]
+        followed = iter((yield [(name, points, q) for points, q in todo]) if todo else [])
+        return [q is not None and len(next(followed)) == len(points) for points, q in zip(paths, starts)]
+
+    def precompute(self, params):
+        """Scan the ground-level reach of both leg pairs at every stepping height once, so that
+        planning itself only looks it up."""
+        for height in params.body_heights_m:
+            self.reach_x(self.front[0], params.step_half_track_m, -height)
+            self.reach_x(self.rear[0], params.step_half_track_m, -height)
+
+    def reach_x(self, name, y, z, step=0.005):
+        """(min, max) body x (m) that leg ``name`` reaches at (y, z) (some IK solution within the
+        limits), scanning in ``step`` (remembered per leg, y and z)."""
+        key = (name, round(y, 4), round(z, 4))
+        if key not in self._reach:
+            xs = np.arange(-1.0, 1.0, step)
+            points = np.column_stack([xs, np.full(len(xs), y), np.full(len(xs), z)])
+            reached = xs[branches([self.card.leg(name)], np.zeros(len(xs), int), points)[1].any(axis=0)]
+            self._reach[key] = (float(reached.min()), float(reached.max())) if len(reached) else (math.nan, math.nan)
+        return self._reach[key]
+
+
+def together(searches):
+    """Search: run the search generators ``searches`` side by side, yielding each round the
+    paths all of them ask for and handing each its share of the answers; returns their results."""
+    results, asked = [None] * len(searches), {}
+
+    def advance(k, answer):
+        try:
+            while True:
+                paths = searches[k].send(answer)
+                if paths:
+                    asked[k] = paths
+                    return
+                answer = []  # a search that asks for nothing goes on at once
+        except StopIteration as done:
+            results[k] = done.value
+
+    for k in range(len(searches)):
+        advance(k, None)
+    while asked:
+        order = list(asked)
+        answers = yield [path for k in order for path in asked[k]]
+        shares, start = {}, 0
+        for k in order:
+            shares[k], start = answers[start:start + len(asked[k])], start + len(asked[k])
+        asked = {}
+        for k in order:
+            advance(k, shares[k])
+    return results
+
+
+def side_y(geometry, name):
+    """+1 for a left leg, -1 for a right one."""
+    return math.copysign(1.0, geometry.home[name][1])
+
+
+def first_in_order(search, count, option):
+    """Search helper: the index of the first of the point sequences ``option(k)``, k < ``count``,
+    that the follow search ``search(list) -> generator`` follows, or None: the first alone
+    (mostly it is followed), then all the others together (one at a time would take one IK call
+    each; Geometry.follow drops each where it stops)."""
+    for chunk in (range(min(1, count)), range(1, count)):
+        if len(chunk):
+            followed = yield from search([option(k) for k in chunk])
+            hit = next((k for k, ok in zip(chunk, followed) if ok), None)
+            if hit is not None:
+                return hit
+    return None
+
+
+def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, slack_m, free_m=0.10):
+    """Search: the body-frame waypoints (after the start, ending at the target) of a swing of
+    ``leg`` from (x_from, z_from) to (x_to, z_to) at y = +-``y``: straight up to ``apex_z``
+    beside the obstacle when the leg reaches that, else up to the highest z no lower than
+    ``side_z`` and on to ``apex_z`` over the middle (a knee cannot fold a wheel high right under
+    its hip, nor the ankle keep the steering axis vertical there), over and down the same way.
+    The lift and set-down points may shift along x, at most ``slack_m`` towards the obstacle
+    (the wheel must not touch a face) or ``free_m`` away; every point is followed on one joint
+    configuration (2 cm steps). None when no such swing exists."""
+    side = side_y(geometry, leg) * y
+    shifts = sorted(np.arange(-free_m, free_m + 1e-9, 0.01), key=abs)
+    heights = np.arange(apex_z, min(side_z, apex_z) - 1e-9, -0.01)
+
+    def corners(x, z, toward):
+        """Search: per height (highest first), the nearest-x lift point the leg reaches from (x, z)."""
+        start = (x, side, z)
+        usable = [dx for dx in shifts if toward * dx <= slack_m]
+        found = yield from together([first_in_order(
+            lambda lines: geometry.follow_search(leg, lines), len(usable),
+            lambda k, height=height: swing_points([start, (x + usable[k], side, height)], spacing_m=0.02))
+            for height in heights])
+        return [(float(x + usable[k]), side, float(height)) for k, height in zip(found, heights) if k is not None]
+
+    yield from geometry.branch_search([(leg, (x_from, side, z_from)), (leg, (x_to, side, z_to))])  # once for all lines
+    ups, overs = yield from together([corners(x_from, z_from, 1.0), corners(x_to, z_to, -1.0)])
+    candidates = []
+    for over in overs:  # the highest set-down corner first, then the highest lift corner
+        for up in ups:
+            path = [up]
+            if min(up[2], over[2]) < apex_z - 1e-9:
+                path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
+            candidates.append(tuple(path + [over, (float(x_to), side, float(z_to))]))
+    hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, paths), len(candidates),
+                                    lambda k: swing_points([(x_from, side, z_from), *candidates[k]], spacing_m=0.02))
+    return None if hit is None else candidates[hit]
+
+
+def roll_prefix(card_leg, hip_yaws, direction):
+    """How many leading points of a roll (hip yaws in rad along it, rolling along ``direction``
+    rad or its reverse) keep one steering within the ankle-yaw limits from the first point to
+    each (WheeledLeg.roll_heading of every prefix, at once)."""
+    unwrapped = hip_yaws[0] + np.concatenate([[0.0], np.cumsum(np.remainder(np.diff(hip_yaws) + math.pi, math.tau)
+                                                                - math.pi)])
+    low = np.minimum.accumulate(unwrapped) - unwrapped[0]
+    high = np.maximum.accumulate(unwrapped) - unwrapped[0]
+    limit = card_leg.limits[4]
+    fits = np.zeros(len(hip_yaws), bool)
+    for option in (math.remainder(direction, math.tau), math.remainder(direction + math.pi, math.tau)):
+        start = math.remainder(option - unwrapped[0], math.tau)
+        fits |= np.minimum(start - high - limit.lower, limit.upper - (start - low)) >= 0
+    return int(np.argmin(fits)) if not fits.all() else len(fits)
+
+
+def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
+    """Search: where the Reshape rolls wheel ``leg`` from (x, y) (body frame): towards under the
+    pelvis (y = 0), along the straight roll that gets nearest to it followed on one joint
+    configuration (1 cm steps, as finely as the executor checks) with the steering inside its
+    limits (the hip-yaw axis and the joint limits leave holes in the workspace), ending at most
+    ``slack_m`` towards the obstacle (``toward`` +1: it lies ahead, -1: behind) or ``free_m``
+    away from it; the start itself when the wheel cannot roll inwards (whether the support
+    triangle is large enough is checked on the whole plan); None when the leg cannot stand at
+    the start."""
+    (start,) = yield from geometry.branch_search([(leg, (x, y, z))])
+    if start is None:
+        return None
+    card_leg = geometry.card.leg(leg)
+    dxs = sorted((dx for dx in np.arange(-free_m, free_m + 1e-9, 0.01) if toward * dx <= slack_m + 1e-9), key=abs)
+    fractions = [np.linspace(0.0, 1.0, max(2, int(math.hypot(dx, y) / 0.01) + 1)) for dx in dxs]
+    rolls = [np.column_stack([x + dx * f, y * (1 - f), np.full(len(f), z)]) for dx, f in zip(dxs, fractions)]
+    best = None
+    for chunk in (range(0, 1), range(1, len(dxs))):  # the straight roll first: it may reach under the pelvis
+        followed = yield [(leg, rolls[k], start) for k in chunk]
+        for k, q in zip(chunk, followed):
+            count = min(len(q), roll_prefix(card_leg, q[:, 0], math.atan2(-y, dxs[k])) if len(q) else 0)
+            if count and (best is None or abs(rolls[k][count - 1][1]) < abs(best[1]) - 1e-9):
+                best = rolls[k][count - 1]
+            if best is not None and abs(best[1]) < 1e-9:
+                return (float(best[0]), float(best[1]))
+    best = (x, y, z) if best is None else best
+    return (float(best[0]), float(best[1]))
