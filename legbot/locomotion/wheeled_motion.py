@@ -278,6 +278,27 @@ def swing_points(points, spacing_m=0.01):
     return np.concatenate(parts)
 
 
+def polylines(polys, spacing_m=0.01):
+    """``swing_points`` of each polyline of ``polys`` (sequences of corner points), built at
+    once (the same arithmetic): a list of (n, 3) arrays."""
+    corners = [np.asarray(poly, float) for poly in polys]
+    flat = np.concatenate(corners)
+    last = np.cumsum([len(c) for c in corners]) - 1  # each polyline's last corner in ``flat``
+    a, delta = flat[:-1], flat[1:] - flat[:-1]
+    steps = np.array([max(1, int(math.ceil(math.sqrt(d.dot(d)) / spacing_m))) for d in delta], int)  # as norm
+    steps[last[:-1]] = 1  # from one polyline's last corner to the next one's first: that corner alone
+    if len(last):
+        steps = np.append(steps, 1)  # and the very last corner
+        a = np.concatenate([a, flat[-1:]])
+        delta = np.concatenate([delta, np.zeros((1, 3))])
+    segment = np.repeat(np.arange(len(steps)), steps)
+    k = np.arange(len(segment)) - np.repeat(np.cumsum(steps) - steps, steps)
+    points = a[segment] + delta[segment] * k[:, None] / steps[segment][:, None]
+    ends = np.cumsum(steps)[last]
+    points[ends - 1] = flat[last]  # the corner itself, untouched by the arithmetic
+    return np.split(points, ends[:-1])
+
+
 def swing_margin(stance, name, points, spacing_m=0.05):
     """The smallest support margin (m) of the other grounded wheels while wheel ``name`` moves
     along the body-frame polyline ``points`` (the leg's mass moves the centre of mass)."""

@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from legbot.legs.wheeled import branches, track_paths
-from legbot.locomotion.wheeled_motion import Stance, swing_points
+from legbot.locomotion.wheeled_motion import Stance, polylines, swing_points
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
 
@@ -60,12 +60,8 @@ class Geometry:
         """Per (leg, points, start angles) of ``paths``, the joint angles (n, 4) along the part
         of the points the leg follows (legbot.legs.wheeled.track_paths): all paths together,
         ``chunk`` points of each per vectorised IK call, a path dropped where the leg stops (as
-        the point-by-point IK would), the same path asked twice followed once."""
-        keys = [(name, np.asarray(points).tobytes(), np.asarray(start).tobytes()) for name, points, start in paths]
-        unique = {}
-        for key, (name, points, start) in zip(keys, paths):
-            unique.setdefault(key, (name, np.asarray(points, float), start))
-        todo = list(unique.values())
+        the point-by-point IK would)."""
+        todo = [(name, np.asarray(points, float), start) for name, points, start in paths]
         done, near, parts = [0] * len(todo), [start for _, _, start in todo], [[] for _ in todo]
         active = list(range(len(todo)))
         while active:
@@ -80,8 +76,7 @@ class Geometry:
                     near[k] = q[-1]
                     going.append(k)
             active = going
-        followed = {key: np.concatenate(part) for key, part in zip(unique, parts)}
-        return [followed[key] for key in keys]
+        return [part[0] if len(part) == 1 else np.concatenate(part) for part in parts]
 
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
@@ -94,17 +89,19 @@ class Geometry:
             self._memo[key] = self.run([search(self, *args)])[0]
         return self._memo[key]
 
-    def prefetch(self, build, groups=(2, 6)):
+    def prefetch(self, build, groups=(1, 3, 4)):
         """Call ``build()`` once to collect the searches it asks ``memo`` for, and run them
-        together, so that calling it again finds them remembered: the first ``groups[0]``, then
-        the next ``groups[1]``, then the rest, stopping after a group in which one fails.
-        Returns False when one failed: ``build`` then fails too (it needs all of them, and which
-        it asks for does not depend on their results), so it need not be called again."""
+        together, so that calling it again finds them remembered. Returns False as soon as one
+        fails: ``build`` then fails too (it needs all of them, and which it asks for does not
+        depend on their results), so it need not be called again. The swings run first (they
+        fail most: a leg that cannot lift over the box), the first ``groups[0]``, then the next
+        ``groups[1]``, ..., then the rest."""
         self._collecting = {}
         try:
             build()
         finally:
             collected, self._collecting = list(self._collecting.items()), None
+        collected.sort(key=lambda item: item[1][0] is not swing_path)  # stable: else in the plan's order
         start = 0
         for size in (*groups, len(collected)):
             group = collected[start:start + size]
@@ -197,17 +194,19 @@ def side_y(geometry, name):
     return math.copysign(1.0, geometry.home[name][1])
 
 
-def first_in_order(search, count, option):
-    """Search helper: the index of the first of the point sequences ``option(k)``, k < ``count``,
-    that the follow search ``search(list) -> generator`` follows, or None: the first alone
-    (mostly it is followed), then all the others together (one at a time would take one IK call
-    each; Geometry.follow drops each where it stops)."""
-    for chunk in (range(min(1, count)), range(1, count)):
-        if len(chunk):
-            followed = yield from search([option(k) for k in chunk])
-            hit = next((k for k, ok in zip(chunk, followed) if ok), None)
-            if hit is not None:
-                return hit
+def first_in_order(search, count, options):
+    """Search helper: the index of the first of ``count`` point sequences (``options(ks)``: those
+    of the indices ``ks``) that the follow search ``search(list) -> generator`` follows, or None:
+    the first alone (mostly it is followed), then the next 2, 4, ... together (one at a time
+    would take one IK call each; Geometry.follow drops each where it stops)."""
+    start, size = 0, 1
+    while start < count:
+        chunk = range(start, min(count, start + size))
+        followed = yield from search(options(chunk))
+        hit = next((k for k, ok in zip(chunk, followed) if ok), None)
+        if hit is not None:
+            return hit
+        start, size = chunk.stop, 2 * size
     return None
 
 
@@ -230,7 +229,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
         usable = [dx for dx in shifts if toward * dx <= slack_m]
         found = yield from together([first_in_order(
             lambda lines: geometry.follow_search(leg, lines), len(usable),
-            lambda k, height=height: swing_points([start, (x + usable[k], side, height)], spacing_m=0.02))
+            lambda ks, height=height: polylines([(start, (x + usable[k], side, height)) for k in ks], spacing_m=0.02))
             for height in heights])
         return [(float(x + usable[k]), side, float(height)) for k, height in zip(found, heights) if k is not None]
 
@@ -243,25 +242,34 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             if min(up[2], over[2]) < apex_z - 1e-9:
                 path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
             candidates.append(tuple(path + [over, (float(x_to), side, float(z_to))]))
-    hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, paths), len(candidates),
-                                    lambda k: swing_points([(x_from, side, z_from), *candidates[k]], spacing_m=0.02))
+    hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, paths), len(candidates), lambda ks: (
+        polylines([((x_from, side, z_from), *candidates[k]) for k in ks], spacing_m=0.02)))
     return None if hit is None else candidates[hit]
 
 
-def roll_prefix(card_leg, hip_yaws, direction):
-    """How many leading points of a roll (hip yaws in rad along it, rolling along ``direction``
-    rad or its reverse) keep one steering within the ankle-yaw limits from the first point to
-    each (WheeledLeg.roll_heading of every prefix, at once)."""
-    unwrapped = hip_yaws[0] + np.concatenate([[0.0], np.cumsum(np.remainder(np.diff(hip_yaws) + math.pi, math.tau)
-                                                                - math.pi)])
-    low = np.minimum.accumulate(unwrapped) - unwrapped[0]
-    high = np.maximum.accumulate(unwrapped) - unwrapped[0]
+def roll_prefixes(card_leg, hip_yaws, directions):
+    """Per roll, how many of its leading points keep one steering within the ankle-yaw limits
+    from its first point to each (WheeledLeg.roll_heading of every prefix): ``hip_yaws`` (rad)
+    along each roll, each rolling along ``directions[k]`` (rad) or its reverse."""
+    lengths = [len(yaws) for yaws in hip_yaws]
+    if not any(lengths):
+        return [0] * len(lengths)
+    padded = np.array([np.pad(yaws, (0, max(lengths) - len(yaws)), mode="edge") if len(yaws) else
+                       np.zeros(max(lengths)) for yaws in hip_yaws])  # the last yaw repeated: the extremes stay
+    steps = np.remainder(np.diff(padded, axis=1) + math.pi, math.tau) - math.pi  # the hip yaw turns continuously
+    unwrapped = padded[:, :1] + np.concatenate([np.zeros((len(padded), 1)), np.cumsum(steps, axis=1)], axis=1)
+    low = np.minimum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
+    high = np.maximum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
     limit = card_leg.limits[4]
-    fits = np.zeros(len(hip_yaws), bool)
-    for option in (math.remainder(direction, math.tau), math.remainder(direction + math.pi, math.tau)):
-        start = math.remainder(option - unwrapped[0], math.tau)
+    fits = np.zeros(padded.shape, bool)
+    for turn in (0.0, math.pi):  # along the direction or against it
+        option = np.array([math.remainder(direction + turn, math.tau) for direction in directions])
+        start = option - unwrapped[:, 0]
+        start = (start - math.tau * np.round(start / math.tau))[:, None]
         fits |= np.minimum(start - high - limit.lower, limit.upper - (start - low)) >= 0
-    return int(np.argmin(fits)) if not fits.all() else len(fits)
+    fits[:, 0] &= np.array(lengths) > 0
+    counts = np.where(fits.all(axis=1), fits.shape[1], fits.argmin(axis=1))
+    return [int(min(c, n)) for c, n in zip(counts, lengths)]
 
 
 def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
@@ -283,8 +291,8 @@ def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     best = None
     for chunk in (range(0, 1), range(1, len(dxs))):  # the straight roll first: it may reach under the pelvis
         followed = yield [(leg, rolls[k], start) for k in chunk]
-        for k, q in zip(chunk, followed):
-            count = min(len(q), roll_prefix(card_leg, q[:, 0], math.atan2(-y, dxs[k])) if len(q) else 0)
+        counts = roll_prefixes(card_leg, [q[:, 0] for q in followed], [math.atan2(-y, dxs[k]) for k in chunk])
+        for k, count in zip(chunk, counts):
             if count and (best is None or abs(rolls[k][count - 1][1]) < abs(best[1]) - 1e-9):
                 best = rolls[k][count - 1]
             if best is not None and abs(best[1]) < 1e-9:
