@@ -1,0 +1,151 @@
+"""The centauro planner's choices on boxes of many sizes stay those of the point-by-point IK
+replay it had before it was vectorised (primitive sequence, pelvis height, support shortening,
+the first swing and Reshape; recorded with that planner), its rejection reasons stay the same,
+and the vectorised IK pieces it uses agree with their point-by-point definitions."""
+
+import math
+
+import numpy as np
+import pytest
+
+from legbot.errors import UserError
+from legbot.legs.wheeled import JUMP_RAD, track_paths
+from legbot.locomotion.wheeled_motion import Stance, polylines, support_margin, support_margins, swing_margin, \
+    swing_points
+from legbot.methods import centauro_plan as cp
+from legbot.perception.segmentation import Box
+from legbot.robots import load_robot
+
+PARAMS = cp.PlannerParams()
+OVER = "V R O R O V R O R O V"  # Drive, Reshape, StepOver, ...
+ON_DOWN = "V R N R N V R D R D V R N R N V R D R D V"  # front pair on, front down, rear on, rear down
+ALL_ON = "V R N R N V R N R N V R D R D V R D R D V"  # all four wheels on top, then down
+NAMES = {"V": "Drive", "R": "Reshape", "O": "StepOver", "N": "StepOn", "D": "StepDown", "A": "DriveAround"}
+
+
+@pytest.fixture(scope="module")
+def geometry():
+    geometry = cp.Geometry(load_robot("centauro"))
+    geometry.precompute(PARAMS)
+    return geometry
+
+
+# depth, width, height (m), disabled, detour possible -> primitives, pelvis height (m), shortening (m),
+# first swing (leg, set-down target, apex z, waypoints), first Reshape (leg, target)
+CASES = [
+    ((0.20, 1.0, 0.15), (), True, OVER, 0.740, 0.00,
+     ("FL", (0.57, 0.35, -0.74), -0.52, ((0.124, 0.35, -0.52), (0.57, 0.35, -0.52), (0.57, 0.35, -0.74))),
+     ("FR", (0.1389, -0.09))),  # scenario A
+    ((0.40, 1.0, 0.15), (), True, ON_DOWN, 0.740, 0.25,
+     ("FL", (0.382, 0.35, -0.59), -0.52, ((0.164, 0.35, -0.52), (0.382, 0.35, -0.52), (0.382, 0.35, -0.59))),
+     ("FR", (0.1486, -0.08))),  # scenario B
+    ((1.50, 0.8, 0.15), (), True, ALL_ON, 0.760, 0.00,
+     ("FL", (0.382, 0.325, -0.61), -0.54, ((0.164, 0.325, -0.54), (0.382, 0.325, -0.54), (0.382, 0.325, -0.61))),
+     ("FR", (0.149, -0.0813))),  # scenario C
+    ((0.20, 1.0, 0.15), ("StepOver",), True, ON_DOWN, 0.740, 0.25, None, None),  # A without StepOver
+    ((0.15, 0.45, 0.19), (), False, OVER, 0.780, 0.00,
+     ("FL", (0.53, 0.35, -0.78), -0.52, ((0.134, 0.35, -0.52), (0.53, 0.35, -0.52), (0.53, 0.35, -0.78))),
+     None),  # scenario D when no detour exists
+    ((0.11, 1.0, 0.15), (), True, OVER, 0.760, 0.10, None, ("FR", (0.1396, -0.09))),  # the course's partial B
+    ((0.12, 1.3, 0.10), (), True, OVER, 0.760, 0.00,
+     ("FL", (0.555, 0.35, -0.76), -0.59, ((0.189, 0.35, -0.59), (0.555, 0.35, -0.59), (0.555, 0.35, -0.76))),
+     None),
+    ((1.60, 1.0, 0.12), (), True, ALL_ON, 0.719, 0.00,
+     ("FL", (0.402, 0.35, -0.599), -0.529, ((0.184, 0.35, -0.529), (0.402, 0.35, -0.529), (0.402, 0.35, -0.599))),
+     ("FR", (0.1469, -0.09))),
+    ((0.50, 1.2, 0.14), (), True, ON_DOWN, 0.719, 0.20, None, None),
+    ((0.10, 1.0, 0.13), (), True, OVER, 0.780, 0.00, None, None),
+    ((0.25, 1.0, 0.17), (), True, "A", None, None, None, None),  # no stepping plan: drive around
+]
+
+
+@pytest.mark.parametrize("size, disabled, around, primitives, height, shortening, swing, reshape", CASES)
+def test_planner_choices_on_boxes_of_many_sizes(geometry, size, disabled, around, primitives, height, shortening,
+                                                 swing, reshape):
+    box = Box(*size, (2.0, 0.0), 0.0, size[2], 200)
+    plan = cp.plan_crossing(box, geometry, PARAMS, disabled, lambda: around)
+    assert plan.primitives == [NAMES[p] for p in primitives.split()]
+    if height is not None:
+        assert plan.reason.endswith(f"pelvis {height:.3f} m up, support polygon shortened by {shortening:.2f} m")
+    if swing is not None:
+        step = next(a for a in plan.actions if a.kind == "step")
+        leg, target, apex, path = swing
+        assert step.leg == leg and step.apex_z == pytest.approx(apex, abs=1e-6)
+        assert np.allclose(step.target, target, atol=1e-6) and np.allclose(step.path, path, atol=1e-6)
+    if reshape is not None:
+        first = next(a for a in plan.actions if a.kind == "reshape")
+        assert first.leg == reshape[0] and np.allclose(first.target, reshape[1], atol=1e-4)
+
+
+def test_a_box_no_swing_clears_fails_with_the_reasons(geometry):
+    box = Box(0.5, 0.7, 0.12, (2.0, 0.0), 0.0, 0.12, 200)
+    with pytest.raises(UserError, match=r"StepOver: no swing of the legs clears it at pelvis heights \[0.719, "
+                                        r"0.74, 0.76, 0.78\] m; StepOn/StepDown: no swing"):
+        cp.plan_crossing(box, geometry, PARAMS, (), lambda: False)
+
+
+def test_rejection_reasons_name_the_first_failing_action(geometry):
+    geometry.forget()
+    box = Box(0.4, 1.0, 0.15, (2.0, 0.0), 0.0, 0.15, 200)
+    plan = cp.step_on(box, geometry, PARAMS, 0.74, 0.0)  # B without shortening the support polygon
+    assert cp.unexecutable(plan, geometry, PARAMS) == ("lifting HR leaves the centre of mass -0.006 m (during "
+                                                       "the swing -0.006 m) inside the support triangle")
+    assert not cp.executable(plan, geometry, PARAMS)
+    far = cp.Plan([], [cp.Action("stance", feet={"FL": (1.2, 0.35)})], "")
+    assert cp.unexecutable(far, geometry, PARAMS) == "leg FL cannot follow [0.35, 0.35, -0.719] -> [1.2, 0.35, -0.719]"
+
+
+def _point_by_point(leg, points, near):
+    """How far WheeledLeg.ik(near=previous) follows ``points`` on one branch, and the angles."""
+    path, q = [], near
+    for point in points:
+        try:
+            new = leg.ik(point, heading=None, near=q)
+        except ValueError:
+            break
+        if q is not None and max(abs(a - b) for a, b in zip(new[:4], q[:4])) > JUMP_RAD:
+            break
+        path.append(new)
+        q = new
+    return path
+
+
+def test_vectorised_track_follows_the_branch_the_ik_follows_point_by_point():
+    card = load_robot("centauro")
+    rng = np.random.default_rng(7)
+    paths = []
+    for leg in card.legs:
+        home = np.array([*leg.neutral_foot_xyz[:2], -card.standing_height_m])
+        for k in range(60):  # lines through the workspace and past its borders (flips, limits, out of reach)
+            a, b = home + rng.uniform([-0.4, -0.4, -0.1], [0.4, 0.4, 0.35], (2, 3))
+            n = int(rng.integers(2, 50))
+            near = None if k % 6 == 0 else leg.ik(home, heading=None)
+            paths.append((leg, a + (b - a) * np.arange(n)[:, None] / (n - 1), near))
+    tracks = track_paths(paths)
+    stopped = changed = 0
+    for k, (leg, points, near) in enumerate(paths):
+        expected = _point_by_point(leg, points, near)
+        assert tracks.reached[k] == len(expected)
+        if expected:
+            assert np.allclose(tracks.path(k), np.array(expected), rtol=0, atol=1e-12)  # numpy's arccos: last bit
+            changed += len({(round(q[0], 1), q[2] > 0) for q in expected}) > 1
+        stopped += len(expected) < len(points)
+    assert stopped > 20 and changed > 0  # the lines did leave the workspace and change branch
+
+
+def test_polylines_margins_and_swing_margin_match_their_point_by_point_forms():
+    rng = np.random.default_rng(3)
+    polys = [[tuple(rng.uniform(-1, 1, 3)) for _ in range(int(rng.integers(1, 5)))] for _ in range(30)]
+    polys.append([(0.1, 0.35, -0.7), (0.1, 0.35, -0.48)])  # a length that is a whole number of steps
+    for got, poly in zip(polylines(polys, 0.02), polys):
+        assert np.array_equal(got, swing_points(poly, 0.02))
+    triangle, coms = [(0.3, 0.3), (-0.3, 0.3), (0.0, -0.4)], rng.uniform(-0.5, 0.5, (50, 2))
+    assert np.array_equal(support_margins(triangle, coms), [support_margin(triangle, c) for c in coms])
+    stance = Stance(load_robot("centauro"))
+    path = [stance.feet["FL"].copy(), (0.5, 0.35, -0.5), (0.6, 0.35, -0.7)]
+    margins = []
+    for point in swing_points(path, 0.05):
+        stance.feet["FL"] = np.asarray(point)
+        margins.append(stance.margin(stance.grounded - {"FL"}))
+    stance.feet["FL"] = np.asarray(path[0])
+    assert swing_margin(stance, "FL", path) == min(margins) and not math.isnan(min(margins))
