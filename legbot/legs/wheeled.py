@@ -158,7 +158,7 @@ class WheeledLeg:
 
 def _wrap(angles):
     """``math.remainder(angle, 2 pi)`` of an array of angles, in place (exact for |angle| < 4 pi)."""
-    angles -= math.tau * np.round(angles / math.tau)
+    angles -= math.tau * np.rint(angles / math.tau)
     return angles
 
 
@@ -265,7 +265,7 @@ def track_paths(paths, max_jump=JUMP_RAD):
     lengths = np.array([len(points) for _, points, _ in paths], int)
     starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(int)
     points = np.concatenate([np.asarray(points, float).reshape(-1, 3) for _, points, _ in paths])
-    q, valid = branches(legs, np.repeat([index[id(leg)] for leg, _, _ in paths], lengths), points)
+    q, valid = branches(legs, np.repeat(np.array([index[id(leg)] for leg, _, _ in paths]), lengths), points)
     nears = np.array([_start(leg, points, near) for leg, points, near in paths])
     return _chase(q, valid, starts, lengths, nears, max_jump)
 

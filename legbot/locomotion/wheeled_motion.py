@@ -296,7 +296,7 @@ def polylines(polys, spacing_m=0.01):
     points = a[segment] + delta[segment] * k[:, None] / steps[segment][:, None]
     ends = np.cumsum(steps)[last]
     points[ends - 1] = flat[last]  # the corner itself, untouched by the arithmetic
-    return np.split(points, ends[:-1])
+    return [points[start:end] for start, end in zip(np.concatenate([[0], ends[:-1]]), ends)]
 
 
 def swing_margin(stance, name, points, spacing_m=0.05):

@@ -76,15 +76,19 @@ def _leg_failures(moves, geometry, start_q):
     for k, (name, leg_moves) in enumerate(legs.items()):
         yaws, offset = tracks.q[tracks.starts[k]:tracks.starts[k] + tracks.reached[k], 0], 0
         for place, _, points, roll in leg_moves:
-            a, b = np.round(points[0], 3).tolist(), np.round(points[-1], 3).tolist()
             if offset + len(points) > len(yaws):
-                yield place, f"leg {name} cannot follow {a} -> {b}"
+                yield place, f"leg {name} cannot follow {_span(points)}"
                 break
             delta = points[-1] - points[0]
             if roll and geometry.card.leg(name).roll_heading(list(yaws[offset:offset + len(points)]),
                                                               math.atan2(delta[1], delta[0])) is None:
-                yield place, f"leg {name}: no steering rolls {a} -> {b}"
+                yield place, f"leg {name}: no steering rolls {_span(points)}"
             offset += len(points)
+
+
+def _span(points):
+    """'[x, y, z] -> [x, y, z]' (mm) of a move's first and last point."""
+    return f"{np.round(points[0], 3).tolist()} -> {np.round(points[-1], 3).tolist()}"
 
 
 def failures(plan, geometry, params, start_q=None):
