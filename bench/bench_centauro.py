@@ -46,13 +46,15 @@ def merged_map(scenario_path, body_x, n_scans=10):
 
 
 def timed(fn, repeat):
-    """Median and max wall time (ms) of ``repeat`` calls of ``fn``."""
-    times = []
+    """Median and max wall time (ms) of ``repeat`` calls of ``fn``, and their median CPU time
+    (ms; on a shared machine the wall time also counts the other jobs)."""
+    times, cpu = [], []
     for _ in range(repeat):
-        started = time.perf_counter()
+        started, started_cpu = time.perf_counter(), time.process_time()
         fn()
         times.append((time.perf_counter() - started) * 1e3)
-    return statistics.median(times), max(times)
+        cpu.append((time.process_time() - started_cpu) * 1e3)
+    return statistics.median(times), max(times), statistics.median(cpu)
 
 
 def main():
@@ -62,7 +64,7 @@ def main():
     args = parser.parse_args()
     points = merged_map(ROOT / "scenarios" / "centauro" / "A.yaml", body_x=0.6)
     params = SegmentationParams()
-    median, worst = timed(lambda: segment(points, (0.6, 0.0), 0.0, params), args.repeat)
+    median, worst, _ = timed(lambda: segment(points, (0.6, 0.0), 0.0, params), args.repeat)
     print(f"segmentation          {median:.1f} ms median, {worst:.1f} ms max  ({len(points):,} merged points; "
           f"target <= 50 ms)")
     geometry = Geometry(load_robot("centauro"))
@@ -70,10 +72,11 @@ def main():
     geometry.precompute(planner)  # as the controller does at start-up
     for name, (d, w, h) in BOXES.items():
         box = Box(d, w, h, (2.0, 0.0), 0.0, h, 200)
-        median, worst = timed(lambda: plan_crossing(box, geometry, planner, (), lambda: True), args.repeat)
-        print(f"planning {name}            {median:.2f} ms median, {worst:.2f} ms max  (target <= 5 ms)")
+        median, worst, cpu = timed(lambda: plan_crossing(box, geometry, planner, (), lambda: True), args.repeat)
+        print(f"planning {name}            {median:.2f} ms median, {worst:.2f} ms max, {cpu:.2f} ms CPU  "
+              f"(target <= 5 ms)")
     cells = np.array([(2.0 + dx, dy) for dx in np.arange(-0.075, 0.075, 0.03) for dy in np.arange(-0.225, 0.225, 0.03)])
-    median, worst = timed(lambda: astar(build_grid(cells, (-2.0, -2.0), (5.6, 2.0), 0.08, (0.55, 0.53)),
+    median, worst, _ = timed(lambda: astar(build_grid(cells, (-2.0, -2.0), (5.6, 2.0), 0.08, (0.55, 0.53)),
                                         (0.0, 0.0), (3.6, 0.0)), max(3, args.repeat // 4))
     print(f"A* detour (obstacle D) {median:.1f} ms median, {worst:.1f} ms max")
 
