@@ -11,6 +11,7 @@ speed along its heading); a lifted wheel does not turn. The support margin is th
 (m) of the estimated centre of mass inside the support polygon of the grounded wheels.
 """
 
+import itertools
 import math
 
 import numpy as np
@@ -283,20 +284,21 @@ def polylines(polys, spacing_m=0.01):
     once (the same arithmetic): a list of (n, 3) arrays."""
     corners = [np.asarray(poly, float) for poly in polys]
     flat = np.concatenate(corners)
-    last = np.cumsum([len(c) for c in corners]) - 1  # each polyline's last corner in ``flat``
-    a, delta = flat[:-1], flat[1:] - flat[:-1]
-    steps = np.array([max(1, int(math.ceil(math.sqrt(d.dot(d)) / spacing_m))) for d in delta], int)  # as norm
-    steps[last[:-1]] = 1  # from one polyline's last corner to the next one's first: that corner alone
-    if len(last):
-        steps = np.append(steps, 1)  # and the very last corner
-        a = np.concatenate([a, flat[-1:]])
-        delta = np.concatenate([delta, np.zeros((1, 3))])
+    last = np.array(list(itertools.accumulate(len(c) for c in corners))) - 1  # each one's last corner in ``flat``
+    a = flat  # segment k runs from corner k to corner k + 1; a polyline's last corner is a segment of one point
+    delta = np.zeros_like(flat)
+    delta[:-1] = flat[1:] - flat[:-1]
+    steps = [max(1, int(math.ceil(math.sqrt(d.dot(d)) / spacing_m))) for d in delta[:-1]] + [1]  # |d| as norm
+    steps = np.array(steps)
+    steps[last] = 1
+    delta[last] = 0.0
+    ends = np.cumsum(steps)
     segment = np.repeat(np.arange(len(steps)), steps)
-    k = np.arange(len(segment)) - np.repeat(np.cumsum(steps) - steps, steps)
+    k = np.arange(ends[-1]) - (ends - steps)[segment]
     points = a[segment] + delta[segment] * k[:, None] / steps[segment][:, None]
-    ends = np.cumsum(steps)[last]
+    ends = ends[last]
     points[ends - 1] = flat[last]  # the corner itself, untouched by the arithmetic
-    return [points[start:end] for start, end in zip(np.concatenate([[0], ends[:-1]]), ends)]
+    return [points[start:end] for start, end in zip([0, *ends[:-1]], ends)]
 
 
 def swing_margin(stance, name, points, spacing_m=0.05):

@@ -10,6 +10,7 @@ IK call (legbot.legs.wheeled.track_paths), so the searches of a candidate plan c
 calls instead of thousands of IK calls. Body frame: x forward, y left, z up (m).
 """
 
+import functools
 import math
 
 import numpy as np
@@ -272,6 +273,12 @@ def roll_prefixes(card_leg, hip_yaws, directions):
     return [int(min(c, n)) for c, n in zip(counts, lengths)]
 
 
+@functools.lru_cache(maxsize=None)
+def _fractions(n):
+    """``np.linspace(0, 1, n)`` (the same few n come up again and again; do not modify it)."""
+    return np.linspace(0.0, 1.0, n)
+
+
 def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     """Search: where the Reshape rolls wheel ``leg`` from (x, y) (body frame): towards under the
     pelvis (y = 0), along the straight roll that gets nearest to it followed on one joint
@@ -286,7 +293,7 @@ def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
         return None
     card_leg = geometry.card.leg(leg)
     dxs = sorted((dx for dx in np.arange(-free_m, free_m + 1e-9, 0.01) if toward * dx <= slack_m + 1e-9), key=abs)
-    fractions = [np.linspace(0.0, 1.0, max(2, int(math.hypot(dx, y) / 0.01) + 1)) for dx in dxs]
+    fractions = [_fractions(max(2, int(math.hypot(dx, y) / 0.01) + 1)) for dx in dxs]
     rolls = [np.column_stack([x + dx * f, y * (1 - f), np.full(len(f), z)]) for dx, f in zip(dxs, fractions)]
     best = None
     for chunk in (range(0, 1), range(1, len(dxs))):  # the straight roll first: it may reach under the pelvis
