@@ -17,7 +17,8 @@ import dataclasses
 
 from legbot.config import field
 from legbot.errors import UserError
-from legbot.methods.centauro_geometry import Geometry, reshape_target, side_y, swing_path  # noqa: F401 (Geometry: the planner's API)
+# Geometry (what the planner needs of the robot card) is part of the planner's API: the controller builds one
+from legbot.methods.centauro_geometry import Geometry, reshape_target, side_y, swing_path  # noqa: F401
 from legbot.methods.centauro_replay import executable, unexecutable
 
 PRIMITIVES = ("Drive", "StepOver", "StepOn", "StepDown", "Reshape", "DriveAround")
