@@ -225,13 +225,20 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
     heights = np.arange(apex_z, min(side_z, apex_z) - 1e-9, -0.01)
 
     def corners(x, z, toward):
-        """Search: per height (highest first), the nearest-x lift point the leg reaches from (x, z)."""
+        """Search: per height (highest first), the nearest-x lift point the leg reaches from (x, z):
+        the first shift of ``usable`` whose line the leg follows, the shifts tried 1, 2, 4, ... at a
+        time, all heights side by side (``first_in_order`` for all heights at once)."""
         start = (x, side, z)
         usable = [dx for dx in shifts if toward * dx <= slack_m]
-        found = yield from together([first_in_order(
-            lambda lines: geometry.follow_search(leg, lines), len(usable),
-            lambda ks, height=height: polylines([(start, (x + usable[k], side, height)) for k in ks], spacing_m=0.02))
-            for height in heights])
+        found, todo, tried, size = [None] * len(heights), list(range(len(heights))), 0, 1
+        while todo and tried < len(usable):
+            ks = range(tried, min(len(usable), tried + size))
+            lines = polylines([(start, (x + usable[k], side, heights[h])) for h in todo for k in ks], spacing_m=0.02)
+            followed = yield from geometry.follow_search(leg, lines)
+            for i, h in enumerate(todo):
+                found[h] = next((k for j, k in enumerate(ks) if followed[i * len(ks) + j]), None)
+            todo = [h for h in todo if found[h] is None]
+            tried, size = ks.stop, 2 * size
         return [(float(x + usable[k]), side, float(height)) for k, height in zip(found, heights) if k is not None]
 
     yield from geometry.branch_search([(leg, (x_from, side, z_from)), (leg, (x_to, side, z_to))])  # once for all lines
