@@ -133,7 +133,7 @@ def test_a_scenario_without_lidar_fails_with_one_line(tmp_path):
     path = tmp_path / "nolidar.yaml"
     base = (CENTAURO / "base.yaml").read_text().replace("  - {name: lidar, type: lidar", "  - {name: lidar2, type: imu")
     base = base.replace("rpy_deg: [0, 40, 0], rate_hz: 10, n_beams: 16,\n     vertical_fov_deg: 30, horizontal_fov_deg: 120, "
-                        "horizontal_resolution_deg: 0.2,\n     min_range_m: 0.3, max_range_m: 8.0, range_noise_std_m: 0.015}",
+                        "horizontal_resolution_deg: 0.2,\n     min_range_m: 0.3, max_range_m: 8.0, range_noise_std_m: 0.03}",
                         "rate_hz: 10}")
     (tmp_path / "base.yaml").write_text(base)
     path.write_text(text)

@@ -4,16 +4,23 @@ robot (the centauro paper, sec. 2).
 The mission: stand and scan (the paper's scanning phase), segment the merged cloud (Open3D,
 legbot.perception.segmentation), take the nearest obstacle on the way to the goal, plan its
 crossing with the finite-state planner (legbot.methods.centauro_plan), execute the primitives
-quasi-statically (legbot.locomotion.wheeled_motion), reset the map and scan again; with no
-obstacle ahead, drive to the goal (stopping to plan when an obstacle comes within
-``plan_distance_m``). Every plan is a decision {"kind": "plan", "primitives", "obstacle",
-"planning_ms"}; the box estimate it used goes to /perception/obstacle_estimates (box form,
-scored by `legbot analyze` as ``estimation``); sensor ``centauro_segmented`` (frame ``world``)
-carries the segmented cloud (.../points), the planes and obstacle boxes (.../scene) and the
-inflated occupancy grid (.../grid) of every plan.
+quasi-statically (legbot.locomotion.wheeled_motion) and scan again; with no obstacle ahead,
+drive to the goal (stopping to plan when an obstacle comes within ``plan_distance_m``). The
+map is a window of the last scans (legbot.perception.cloud_map: the paper resets it after each
+crossing; a window forgets by itself and keeps the views taken on the way, crossings included).
+An obstacle is planned only once the LiDAR saw where it ends, near and far
+(legbot.perception.edge_evidence; a partial view makes a box thin): until then the robot
+looks again, moving back along its own path (near edge unseen, e.g. below the beams when it
+stands close) or on towards the obstacle (far edge unseen); each check is a decision {"kind":
+"view", "obstacle", "near_edge_seen", "far_edge_seen"}. Every plan is a decision {"kind":
+"plan", "primitives", "obstacle", "planning_ms"}; the box estimate it used goes to
+/perception/obstacle_estimates (box form, scored by `legbot analyze` as ``estimation``); sensor
+``centauro_segmented`` (frame ``world``) carries the segmented cloud (.../points), the planes
+and obstacle boxes (.../scene) and the inflated occupancy grid (.../grid) of every plan.
 The support margin of the centre of mass is in the state of every control step.
 """
 
+import collections
 import dataclasses
 import math
 import time
@@ -26,6 +33,7 @@ from legbot.locomotion import wheeled_motion as motion
 from legbot.methods.base import CONTROLLERS, Command, Controller
 from legbot.methods.centauro_plan import Geometry, PlannerParams, check_disabled, plan_crossing
 from legbot.perception.cloud_map import CloudMap
+from legbot.perception.edge_evidence import edge_coverage
 from legbot.perception.segmentation_params import SegmentationParams
 from legbot.planning.occupancy import astar, build_grid, thin_path
 from legbot.readings import GridMap, Reading, first_of_kind
@@ -40,10 +48,23 @@ class CentauroParams:
                       "the first body_pose sensor)")
     disabled_primitives: tuple[str, ...] = field((), doc="primitives the planner may not use, e.g. [StepOver]")
     scan_s: float = field(1.0, doc="standing scan before each plan", unit="s", gt=0)
-    map_scans: int = field(20, doc="scans kept in the merged map", min=1)
+    map_scans: int = field(30, doc="scans kept in the merged map", min=1)
+    scans_per_view: int = field(5, doc="scans kept from one sensor pose (a robot standing still sees the same "
+                                "lines again; the map keeps the views taken on the way)", min=1)
     plan_distance_m: float = field(1.3, doc="stop and plan when an obstacle's nearest point is this close "
                                    "ahead of the body", unit="m", gt=0)
     watch_every_scans: int = field(3, doc="while driving, segment every n-th new scan to watch for obstacles", min=1)
+    edge_bracket_m: float = field(0.06, doc="an obstacle is planned only when rays passed its top's height "
+                                  "within this of its near and its far edge (legbot.perception.edge_evidence)",
+                                  unit="m", gt=0)
+    edge_coverage: float = field(0.5, doc="... along at least this fraction of each edge's length", gt=0, max=1)
+    look_speed_mps: float = field(0.1, doc="speed of the moves that look again at an obstacle not fully "
+                                  "observed (back when its near edge was not seen, on when its far edge was not)",
+                                  unit="m/s", gt=0)
+    look_back_m: float = field(0.6, doc="farthest a look moves back", unit="m", gt=0)
+    look_min_distance_m: float = field(0.8, doc="a look moving on stops when the obstacle's nearest point is this "
+                                       "close ahead of the body", unit="m", gt=0)
+    max_looks: int = field(4, doc="looks at one obstacle before the run ends for want of a full view", min=0)
     corridor_half_width_m: float = field(0.7, doc="obstacles within this of the line to the goal are on "
                                          "the way", unit="m", gt=0)
     drive_speed_mps: float = field(0.25, doc="driving speed", unit="m/s", gt=0)
@@ -53,6 +74,10 @@ class CentauroParams:
     inflation_margin_m: float = field(0.12, doc="occupancy inflation beyond the wheel footprint", unit="m", min=0)
     planner: PlannerParams = field(doc="thresholds of the primitive planner", factory=PlannerParams)
     segmentation: SegmentationParams = field(doc="the Open3D segmentation pipeline", factory=SegmentationParams)
+
+
+TRAIL_SPACING_M, TRAIL_POINTS = 0.05, 60  # the body's path, kept for looks that move back along it
+LOOK_WAYPOINT_M = 0.2  # a look moving back follows that path through points this far apart
 
 
 @CONTROLLERS.register("centauro")
@@ -72,10 +97,11 @@ class Centauro(Controller):
         self.stance = motion.Stance(robot)
         self.geometry = Geometry(robot)
         self.geometry.precompute(params.planner)
-        self.map = CloudMap(params.map_scans)
+        self.map = CloudMap(params.map_scans, params.scans_per_view)
         self.dt = context.control_dt
         self.heading = math.atan2(context.goal_xy[1] - context.start_xy[1], context.goal_xy[0] - context.start_xy[0])
         self.pose_xyyaw = (*context.start_xy, context.start_yaw)
+        self.trail = collections.deque([tuple(context.start_xy)], maxlen=TRAIL_POINTS)  # body x-y, newest last
         self.new_scan = False
         self.scans_seen = 0
         self.mission = None
@@ -93,6 +119,8 @@ class Centauro(Controller):
         if pose is None or pose.kind != "body_pose":
             raise UserError(f"controller.params.pose: no body_pose sensor named {self.params.pose!r}")
         self.pose_xyyaw = (pose.values["position"][0], pose.values["position"][1], pose.values["yaw"])
+        if math.dist(self.trail[-1], self.pose_xyyaw[:2]) >= TRAIL_SPACING_M:
+            self.trail.append(self.pose_xyyaw[:2])
         lidar = readings.get(self.params.lidar) or first_of_kind(readings, "lidar")
         if lidar is None or lidar.kind != "lidar":
             raise UserError(f"controller.params.lidar: no lidar sensor named {self.params.lidar!r}")
@@ -130,17 +158,28 @@ class Centauro(Controller):
     def _mission(self):
         """Scan, plan and cross obstacle after obstacle, then drive to the goal."""
         goal = self.context.goal_xy
+        looks = 0
         while True:
             yield from self._scan()
             box = self._obstacle_ahead()
             if box is None or self._distance_ahead(box) > self.params.plan_distance_m:
                 self.phase = "drive"
+                looks = 0
                 arrived = yield from self._drive_watching(goal)
                 if arrived:
                     return
                 continue
+            unseen = self._unseen_edge(box, log=True)
+            if unseen is not None:
+                if looks >= self.params.max_looks:
+                    raise UserError(f"controller centauro: the {unseen} edge of the obstacle at "
+                                    f"({box.center_xy[0]:.2f}, {box.center_xy[1]:.2f}) was not seen after {looks} looks (controller.params."
+                                    f"max_looks); no plan is made for a box of unknown depth")
+                looks += 1
+                yield from self._look(-1.0 if unseen == "near" else 1.0)
+                continue
+            looks = 0
             yield from self._cross(box)
-            self.map.clear()
 
     def _scan(self):
         self.phase = "scan"
@@ -175,6 +214,40 @@ class Centauro(Controller):
                     and across.max() > -self.params.corridor_half_width_m:
                 return box
         return None
+
+    def _unseen_edge(self, box, log=False):
+        """"near" or "far" when rays have not bracketed that edge of ``box`` (its depth is then
+        unknown: a partial view makes a box thin), else None; ``log``: a "view" decision."""
+        near, far = edge_coverage(box, self.map.points(), self.map.ray_origins(), self.params.edge_bracket_m)
+        if log:
+            self.outbox.append({"kind": "view", "obstacle": box.to_values(), "near_edge_seen": round(near, 3),
+                                "far_edge_seen": round(far, 3)})
+        if near < self.params.edge_coverage:
+            return "near"
+        return "far" if far < self.params.edge_coverage else None
+
+    def _look(self, sign):
+        """Move back (``sign`` -1: along the body's own path, which the LiDAR ahead does not see
+        but the robot has just driven through, up to look_back_m) or on (+1: along the heading
+        until the obstacle is look_min_distance_m ahead) at look speed, merging scans, until the
+        obstacle ahead is fully observed."""
+        self.phase = "look"
+        x, y, _ = self.pose_xyyaw
+        if sign < 0:
+            waypoints = path_back(self.trail, (x, y), self.params.look_back_m)
+        else:
+            waypoints = [(x + self.params.plan_distance_m * math.cos(self.heading),
+                          y + self.params.plan_distance_m * math.sin(self.heading))]
+        for waypoint in waypoints:
+            for _ in motion.drive_to(self.stance, self._pose, waypoint, self.heading, self.dt,
+                                     self.params.look_speed_mps, tolerance_m=0.04):
+                if self.new_scan:
+                    box = self._obstacle_ahead()
+                    if box is None or self._unseen_edge(box) is None:
+                        return
+                    if sign > 0 and self._distance_ahead(box) <= self.params.look_min_distance_m:
+                        return
+                yield
 
     def _distance_ahead(self, box):
         x, y, yaw = self.pose_xyyaw
@@ -221,6 +294,8 @@ class Centauro(Controller):
             yield from self._execute(action, box)
         if plan.primitives == ["Drive"]:
             yield from self._drive_over(box)
+        if any(action.kind == "step" for action in plan.actions):  # a look never backs over a stepped obstacle
+            self.trail = collections.deque([self.pose_xyyaw[:2]], maxlen=TRAIL_POINTS)
 
     def _frame(self, box):
         yaw = math.radians(box.yaw_deg)
@@ -297,6 +372,22 @@ class Centauro(Controller):
         lo = np.minimum(here, goal) - 2.0
         hi = np.maximum(here, goal) + 2.0
         return build_grid(cells, lo, hi, self.params.grid_cell_m, (half_x, half_y))
+
+
+def path_back(trail, here, length_m, spacing_m=LOOK_WAYPOINT_M):
+    """Waypoints back along ``trail`` (x-y points, newest last) from ``here``, about
+    ``spacing_m`` apart, ending ``length_m`` along it or at the trail's oldest point."""
+    waypoints, travelled, last = [], 0.0, tuple(here)
+    for point in reversed(trail):
+        travelled += math.dist(last, point)
+        last = point
+        if travelled >= length_m or math.dist(waypoints[-1] if waypoints else here, point) >= spacing_m:
+            waypoints.append(point)
+        if travelled >= length_m:
+            return waypoints
+    if trail and (not waypoints or waypoints[-1] != trail[0]):
+        waypoints.append(trail[0])
+    return waypoints
 
 
 def _inflated_map(grid, z):

@@ -2,15 +2,23 @@
 
 The paper (centauro, sec. 2.1) merges rotating-LiDAR scans with SLAM (octomap); here the pose
 stored in each LiDAR reading (the simulator's, like motion capture) places the scan in the
-world frame. The map keeps the last ``max_scans`` scans, so the robot's own motion never
-smears it and old views fade out.
+world frame. The map keeps the last ``max_scans`` scans, so old views fade out. A robot that
+stands still sees the same lines again and again: beyond ``scans_per_view`` scans from one
+sensor pose (within STILL_M and STILL_RAD of it) a scan is left out, so that the window keeps
+the views taken on the way, which see the ground and obstacles from other places (a box's
+near edge, close to the robot, is below the beams of the last view). Each scan keeps its
+sensor origin, so that the rays that went through free space can be told
+(legbot.perception.edge_evidence).
 """
 
 import collections
+import math
 
 import numpy as np
 
 from legbot.sensors.frames import rotation_matrix
+
+STILL_M, STILL_RAD = 0.01, math.radians(0.5)  # a sensor that moved less than this is still at the same view
 
 
 def scan_to_world(reading):
@@ -20,27 +28,53 @@ def scan_to_world(reading):
 
 
 class CloudMap:
-    """World-frame points of the last ``max_scans`` LiDAR scans."""
+    """World-frame points of the last ``max_scans`` LiDAR scans, at most ``scans_per_view``
+    (None: all) of them from one sensor pose."""
 
-    def __init__(self, max_scans):
+    def __init__(self, max_scans, scans_per_view=None):
         self.scans = collections.deque(maxlen=max_scans)
+        self.origins = collections.deque(maxlen=max_scans)
+        self.scans_per_view = scans_per_view
+        self.view = None  # (position, rotation, scans kept) of the last view
         self.last_t = None
 
     def add(self, reading):
-        """Merge a LiDAR reading not seen before; returns True when it was new."""
+        """Merge a LiDAR reading not seen before; returns True when it was new (also when it
+        was left out as one more scan of a view that has its scans)."""
         if reading.t == self.last_t:
             return False
         self.last_t = reading.t
-        self.scans.append(scan_to_world(reading))
+        position = np.asarray(reading.values["position"], dtype=np.float64)
+        rotation = rotation_matrix(reading.values["orientation"])
+        if self.view is not None and self._same_view(position, rotation):
+            if self.scans_per_view is not None and self.view[2] >= self.scans_per_view:
+                return True
+            self.view = (*self.view[:2], self.view[2] + 1)
+        else:
+            self.view = (position, rotation, 1)
+        self.scans.append(reading.points.astype(np.float64) @ rotation.T + position)  # scan_to_world
+        self.origins.append(position)
         return True
 
+    def _same_view(self, position, rotation):
+        turned = math.acos(max(-1.0, min(1.0, (float(np.trace(rotation @ self.view[1].T)) - 1) / 2)))
+        return float(np.linalg.norm(position - self.view[0])) < STILL_M and turned < STILL_RAD
+
     def clear(self):
-        """Forget every scan (the paper resets the perception after each crossing)."""
+        """Forget every scan."""
         self.scans.clear()
+        self.origins.clear()
+        self.view = None
 
     def points(self):
         """All merged points, (N, 3) float64 in the world frame."""
         return np.concatenate(self.scans) if self.scans else np.zeros((0, 3))
+
+    def ray_origins(self):
+        """The sensor position of the scan of each point of ``points()``, (N, 3) world frame."""
+        if not self.scans:
+            return np.zeros((0, 3))
+        return np.concatenate([np.broadcast_to(o, s.shape) for o, s in zip(self.origins, self.scans)])
 
     def __len__(self):
         return len(self.scans)

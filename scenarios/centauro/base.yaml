@@ -18,7 +18,7 @@ controller:
 sensors:
   - {name: lidar, type: lidar, link: lidar_mount, rpy_deg: [0, 40, 0], rate_hz: 10, n_beams: 16,
      vertical_fov_deg: 30, horizontal_fov_deg: 120, horizontal_resolution_deg: 0.2,
-     min_range_m: 0.3, max_range_m: 8.0, range_noise_std_m: 0.015}
+     min_range_m: 0.3, max_range_m: 8.0, range_noise_std_m: 0.03}
   - {name: pose, type: body_pose, rate_hz: 60}
 termination:
   stuck: false  # the robot stands still while it scans and while it steps
