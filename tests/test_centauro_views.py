@@ -100,3 +100,13 @@ def test_the_map_keeps_a_few_scans_per_view_and_the_views_on_the_way():
         assert cloud_map.add(Reading("lidar", "lidar", 0.1 * k, values, points=points))
     assert cloud_map.points()[:, 0] == pytest.approx([1.0, 1.1, 1.2, 1.2])  # 2 of 4 standing scans, then 3
     assert cloud_map.ray_origins()[:, 0] == pytest.approx([0.0, 0.1, 0.2, 0.2])
+
+
+def test_older_scans_stay_as_keyframes_one_per_spacing_of_the_path():
+    cloud_map = CloudMap(max_scans=2, keyframes=2, keyframe_m=0.1)
+    points = np.array([[1.0, 0.0, -1.0]], np.float32)
+    for k, x in enumerate((0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35)):
+        cloud_map.add(Reading("lidar", "lidar", 0.1 * k, {"position": [x, 0.0, 1.4], "orientation": [0, 0, 0, 1]},
+                              points=points))
+    # keyframes: 0.1 and 0.2 (0.0 went when 0.2 came, 0.05 / 0.15 / 0.25 were too near), the latest 0.3 and 0.35
+    assert cloud_map.ray_origins()[:, 0] == pytest.approx([0.1, 0.2, 0.3, 0.35])

@@ -33,7 +33,7 @@ from legbot.locomotion import wheeled_motion as motion
 from legbot.methods.base import CONTROLLERS, Command, Controller
 from legbot.methods.centauro_plan import Geometry, PlannerParams, check_disabled, plan_crossing
 from legbot.perception.cloud_map import CloudMap
-from legbot.perception.edge_evidence import edge_coverage
+from legbot.perception.edge_evidence import edge_coverage, refine_box
 from legbot.perception.segmentation_params import SegmentationParams
 from legbot.planning.occupancy import astar, build_grid, thin_path
 from legbot.readings import GridMap, Reading, first_of_kind
@@ -48,7 +48,10 @@ class CentauroParams:
                       "the first body_pose sensor)")
     disabled_primitives: tuple[str, ...] = field((), doc="primitives the planner may not use, e.g. [StepOver]")
     scan_s: float = field(1.0, doc="standing scan before each plan", unit="s", gt=0)
-    map_scans: int = field(30, doc="scans kept in the merged map", min=1)
+    map_scans: int = field(30, doc="the latest scans kept in the merged map", min=1)
+    map_keyframes: int = field(40, doc="older scans kept in the map, one per map_keyframe_m of the LiDAR's path "
+                               "(the views on the way: a box near the robot was seen from farther back)", min=0)
+    map_keyframe_m: float = field(0.1, doc="spacing of the map's keyframes along the LiDAR's path", unit="m", gt=0)
     scans_per_view: int = field(5, doc="scans kept from one sensor pose (a robot standing still sees the same "
                                 "lines again; the map keeps the views taken on the way)", min=1)
     plan_distance_m: float = field(1.3, doc="stop and plan when an obstacle's nearest point is this close "
@@ -61,7 +64,7 @@ class CentauroParams:
     look_speed_mps: float = field(0.1, doc="speed of the moves that look again at an obstacle not fully "
                                   "observed (back when its near edge was not seen, on when its far edge was not)",
                                   unit="m/s", gt=0)
-    look_back_m: float = field(0.6, doc="farthest a look moves back", unit="m", gt=0)
+    look_back_m: float = field(1.5, doc="farthest a look moves back", unit="m", gt=0)
     look_min_distance_m: float = field(0.8, doc="a look moving on stops when the obstacle's nearest point is this "
                                        "close ahead of the body", unit="m", gt=0)
     max_looks: int = field(4, doc="looks at one obstacle before the run ends for want of a full view", min=0)
@@ -97,7 +100,7 @@ class Centauro(Controller):
         self.stance = motion.Stance(robot)
         self.geometry = Geometry(robot)
         self.geometry.precompute(params.planner)
-        self.map = CloudMap(params.map_scans, params.scans_per_view)
+        self.map = CloudMap(params.map_scans, params.scans_per_view, params.map_keyframes, params.map_keyframe_m)
         self.dt = context.control_dt
         self.heading = math.atan2(context.goal_xy[1] - context.start_xy[1], context.goal_xy[0] - context.start_xy[0])
         self.pose_xyyaw = (*context.start_xy, context.start_yaw)
@@ -195,7 +198,8 @@ class Centauro(Controller):
         return self.segmentation
 
     def _obstacle_ahead(self):
-        """The nearest segmented box on the way to the goal (within the corridor, before the goal)."""
+        """The nearest segmented box on the way to the goal (within the corridor, before the goal),
+        its depth re-measured from the rays (legbot.perception.edge_evidence.refine_box)."""
         x, y, _ = self.pose_xyyaw
         goal = np.asarray(self.context.goal_xy)
         here = np.array([x, y])
@@ -212,7 +216,7 @@ class Centauro(Controller):
             across = (corners - here) @ [-direction[1], direction[0]]
             if along.max() > 0 and along.min() < length and across.min() < self.params.corridor_half_width_m \
                     and across.max() > -self.params.corridor_half_width_m:
-                return box
+                return refine_box(box, self.map.points(), self.map.ray_origins())
         return None
 
     def _unseen_edge(self, box, log=False):
@@ -227,10 +231,11 @@ class Centauro(Controller):
         return "far" if far < self.params.edge_coverage else None
 
     def _look(self, sign):
-        """Move back (``sign`` -1: along the body's own path, which the LiDAR ahead does not see
-        but the robot has just driven through, up to look_back_m) or on (+1: along the heading
-        until the obstacle is look_min_distance_m ahead) at look speed, merging scans, until the
-        obstacle ahead is fully observed."""
+        """Look again at the obstacle ahead, merging scans on the way at look speed: back
+        (``sign`` -1, its near edge unseen: along the body's own path, which the LiDAR ahead
+        does not see but the robot has just driven through) until the obstacle is
+        plan_distance_m ahead or look_back_m is covered; on (+1, its far edge unseen: along the
+        heading) until its far edge is seen or it is look_min_distance_m ahead."""
         self.phase = "look"
         x, y, _ = self.pose_xyyaw
         if sign < 0:
@@ -243,9 +248,12 @@ class Centauro(Controller):
                                      self.params.look_speed_mps, tolerance_m=0.04):
                 if self.new_scan:
                     box = self._obstacle_ahead()
-                    if box is None or self._unseen_edge(box) is None:
+                    if box is None:
                         return
-                    if sign > 0 and self._distance_ahead(box) <= self.params.look_min_distance_m:
+                    distance = self._distance_ahead(box)
+                    if sign < 0 and distance >= self.params.plan_distance_m:
+                        return
+                    if sign > 0 and (distance <= self.params.look_min_distance_m or self._unseen_edge(box) is None):
                         return
                 yield
 

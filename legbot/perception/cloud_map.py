@@ -2,13 +2,13 @@
 
 The paper (centauro, sec. 2.1) merges rotating-LiDAR scans with SLAM (octomap); here the pose
 stored in each LiDAR reading (the simulator's, like motion capture) places the scan in the
-world frame. The map keeps the last ``max_scans`` scans, so old views fade out. A robot that
-stands still sees the same lines again and again: beyond ``scans_per_view`` scans from one
-sensor pose (within STILL_M and STILL_RAD of it) a scan is left out, so that the window keeps
-the views taken on the way, which see the ground and obstacles from other places (a box's
-near edge, close to the robot, is below the beams of the last view). Each scan keeps its
-sensor origin, so that the rays that went through free space can be told
-(legbot.perception.edge_evidence).
+world frame. The map keeps the last ``max_scans`` scans, and of the older ones a keyframe
+every ``keyframe_m`` of the sensor's path, up to ``keyframes`` of them, so that the views
+taken on the way stay (a box's near edge, close to the robot, is below the beams of the last
+views; it was seen from farther back) while old views fade out. A robot that stands still
+sees the same lines again and again: beyond ``scans_per_view`` scans from one sensor pose
+(within STILL_M and STILL_RAD of it) a scan is left out. Each scan keeps its sensor origin,
+so that the rays that went through free space can be told (legbot.perception.edge_evidence).
 """
 
 import collections
@@ -18,7 +18,7 @@ import numpy as np
 
 from legbot.sensors.frames import rotation_matrix
 
-STILL_M, STILL_RAD = 0.01, math.radians(0.5)  # a sensor that moved less than this is still at the same view
+STILL_M, STILL_RAD = 0.02, math.radians(1.0)  # a sensor that moved less than this is still at the same view
 
 
 def scan_to_world(reading):
@@ -29,11 +29,13 @@ def scan_to_world(reading):
 
 class CloudMap:
     """World-frame points of the last ``max_scans`` LiDAR scans, at most ``scans_per_view``
-    (None: all) of them from one sensor pose."""
+    (None: all) of them from one sensor pose, and up to ``keyframes`` older scans taken
+    ``keyframe_m`` or more apart."""
 
-    def __init__(self, max_scans, scans_per_view=None):
-        self.scans = collections.deque(maxlen=max_scans)
-        self.origins = collections.deque(maxlen=max_scans)
+    def __init__(self, max_scans, scans_per_view=None, keyframes=0, keyframe_m=0.1):
+        self.scans, self.origins = collections.deque(), collections.deque()
+        self.max_scans, self.keyframes, self.keyframe_m = max_scans, keyframes, keyframe_m
+        self.n_keyframes = 0  # the oldest n_keyframes scans are keyframes, the rest the recent window
         self.scans_per_view = scans_per_view
         self.view = None  # (position, rotation, scans kept) of the last view
         self.last_t = None
@@ -52,9 +54,24 @@ class CloudMap:
             self.view = (*self.view[:2], self.view[2] + 1)
         else:
             self.view = (position, rotation, 1)
+        if len(self.scans) - self.n_keyframes >= self.max_scans:
+            self._retire_oldest_recent()
         self.scans.append(reading.points.astype(np.float64) @ rotation.T + position)  # scan_to_world
         self.origins.append(position)
         return True
+
+    def _retire_oldest_recent(self):
+        """The oldest recent scan leaves the window: kept as a keyframe when it lies keyframe_m
+        or more from the last keyframe (the oldest keyframe goes when there are too many)."""
+        k = self.n_keyframes
+        last = self.origins[k - 1] if k else None
+        if self.keyframes and (last is None or float(np.linalg.norm(self.origins[k] - last)) >= self.keyframe_m):
+            if k == self.keyframes:
+                del self.scans[0], self.origins[0]
+            else:
+                self.n_keyframes += 1
+        else:
+            del self.scans[k], self.origins[k]
 
     def _same_view(self, position, rotation):
         turned = math.acos(max(-1.0, min(1.0, (float(np.trace(rotation @ self.view[1].T)) - 1) / 2)))
@@ -64,6 +81,7 @@ class CloudMap:
         """Forget every scan."""
         self.scans.clear()
         self.origins.clear()
+        self.n_keyframes = 0
         self.view = None
 
     def points(self):

@@ -12,6 +12,7 @@ its origin crosses the plane of the top at one x-y point; an edge is observed wh
 crossings lie within ``bracket_m`` of it along most of its length. Pure numpy, lengths in m.
 """
 
+import dataclasses
 import math
 
 import numpy as np
@@ -49,3 +50,69 @@ def edge_coverage(box, points, origins, bracket_m=0.06, drop_m=0.05, bin_m=0.1, 
         n_free, n_hit = counts
         coverage.append(float(np.mean(n_free >= np.maximum(1, min_free * (n_free + n_hit)))))
     return tuple(coverage)
+
+
+def _split(u_hit, u_free):
+    """The position beyond the rays that ended on the top (``u_hit``) and before those that
+    passed it free (``u_free``) that misclassifies the fewest of them (midway between the two
+    nearest rays there), or None without both kinds of ray."""
+    if len(u_hit) == 0 or len(u_free) == 0:
+        return None
+    values = np.concatenate([u_hit, u_free])
+    hit = np.concatenate([np.ones(len(u_hit), bool), np.zeros(len(u_free), bool)])
+    order = np.argsort(values, kind="stable")
+    values, hit = values[order], hit[order]
+    hits_below = np.concatenate([[0], np.cumsum(hit)])  # among the first i rays, i = 0..n
+    free_below = np.arange(len(values) + 1) - hits_below
+    i = int(np.argmin(free_below + (len(u_hit) - hits_below)))
+    return None if i in (0, len(values)) else float(values[i - 1] + values[i]) / 2
+
+
+def refine_box(box, points, origins, band_m=0.03, cell_m=0.01, quantile=0.05, inset_m=0.05, face_m=0.1,
+               min_face=30, window_m=0.25):
+    """``box`` with its depth and centre along the depth axis re-measured from the rays. Range
+    noise moves a point along its ray: the top's hits near its far edge land beyond it, and the
+    hits on the near face just below the top edge land in front of it and high enough to pass
+    for the top (the voxel grid keeps both). The far edge: a ray that ended on the top (a map
+    point within ``band_m`` of it, more than ``inset_m`` inside the side edges) crossed the
+    plane z = top where it hit, so the top's extent is that of these crossings, thinned to one
+    per ``cell_m`` square (a LiDAR's hits are denser near it), their ``quantile`` to 1 -
+    ``quantile`` range scaled as for crossings spread evenly (as in
+    legbot.perception.segmentation.oriented_box), and its far end is where the hits give way
+    to rays that crossed the plane free (lower than 2 ``band_m`` below it: the ground behind)
+    within ``window_m`` beyond, midway between the last hit and the first free ray when both
+    were seen (the LiDAR's lines on the top are centimetres apart). The near edge: the median position of the
+    near face's points (between 4 cm above the ground and ``band_m`` below the top, within
+    ``face_m`` of the edge), noisy as far in as out, when at least ``min_face`` were seen,
+    else the crossings' near end. The box as it is with too few hits."""
+    top, ground = box.top_z, box.top_z - box.height_m
+    yaw = math.radians(box.yaw_deg)
+    axis, across = np.array([math.cos(yaw), math.sin(yaw)]), np.array([-math.sin(yaw), math.cos(yaw)])
+    reach = (points[:, 2] < top + band_m) & (origins[:, 2] > top + band_m)
+    p, o = points[reach], origins[reach]
+    t = (o[:, 2] - top) / (o[:, 2] - p[:, 2])
+    rel = o[:, :2] + t[:, None] * (p[:, :2] - o[:, :2]) - np.asarray(box.center_xy)
+    u, v = rel @ axis, rel @ across
+    hit, free = np.abs(p[:, 2] - top) <= band_m, p[:, 2] < top - 2 * band_m
+    inside = np.abs(v) <= box.width_m / 2 - inset_m
+    on_top = hit & inside & (np.abs(u) <= box.depth_m / 2 + face_m)
+    cells = np.unique(np.floor(np.stack([u[on_top], v[on_top]], 1) / cell_m).astype(np.int64), axis=0)
+    if len(cells) < 20:
+        return box
+    low, high = np.percentile((cells[:, 0] + 0.5) * cell_m, [quantile * 100, 100 - quantile * 100])
+    spread = (high - low) * quantile / (1 - 2 * quantile)  # from the inner percentiles out to the edges
+    near, far = low - spread, high + spread
+    beyond = inside & (u > (low + high) / 2) & (u < far + window_m)
+    split = _split(u[beyond & hit], u[beyond & free])
+    if split is not None:
+        far = split
+    rel = points[:, :2] - np.asarray(box.center_xy)
+    pu, pv = rel @ axis, rel @ across
+    face = ((points[:, 2] > ground + 0.04) & (points[:, 2] < top - band_m) & (np.abs(pv) <= box.width_m / 2 - inset_m)
+            & (np.abs(pu + box.depth_m / 2) <= face_m))
+    if face.sum() >= min_face:
+        near = float(np.median(pu[face]))
+    if far - near <= 0:
+        return box
+    centre = np.asarray(box.center_xy) + (near + far) / 2 * axis
+    return dataclasses.replace(box, depth_m=float(far - near), center_xy=(float(centre[0]), float(centre[1])))
