@@ -10,7 +10,7 @@ import pytest
 
 from legbot.methods.centauro import path_back
 from legbot.perception.cloud_map import CloudMap
-from legbot.perception.edge_evidence import edge_coverage, ray_crossings
+from legbot.perception.edge_evidence import edge_coverage, ray_crossings, refine_box
 from legbot.perception.segmentation import SegmentationParams, segment
 from legbot.readings import Reading
 from legbot.sensors.rays import spin_directions
@@ -32,21 +32,22 @@ def _cast(origin, directions, size, center):
     return np.minimum(box, ground)
 
 
-def _scans(pelvis_x, n, seed=0, noise=0.03):
-    """``n`` noisy scans merged into a CloudMap, the robot at x = ``pelvis_x`` facing +x."""
+def _scans(pelvis_x, n, seed=0, noise=0.03, box=BOX, cloud_map=None):
+    """``n`` noisy scans merged into ``cloud_map`` (default a new CloudMap), the robot at x =
+    ``pelvis_x`` facing +x, the box ``box`` (size, centre) on the ground."""
     rng = np.random.default_rng(seed)
     local = spin_directions(16, math.radians(30), math.radians(120), math.radians(0.2))
     c, s = math.cos(PITCH), math.sin(PITCH)
     world = local @ np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]]).T  # pitched nose down
     origin = np.array([pelvis_x + MOUNT[0], MOUNT[1], MOUNT[2]])
-    ranges = _cast(origin, world, *BOX)
+    ranges = _cast(origin, world, *box)
     hit = np.isfinite(ranges) & (ranges < 8.0)
-    cloud_map = CloudMap(max_scans=n)
+    cloud_map = CloudMap(max_scans=n) if cloud_map is None else cloud_map
     for k in range(n):
         noisy = ranges[hit] + rng.normal(0.0, noise, int(hit.sum()))
         points = (world[hit] * noisy[:, None]).astype(np.float32)  # world axes: identity orientation
-        cloud_map.add(Reading("lidar", "lidar", 0.1 * k, {"position": origin.tolist(), "orientation": [0, 0, 0, 1]},
-                              points=points))
+        values = {"position": origin.tolist(), "orientation": [0, 0, 0, 1]}
+        cloud_map.add(Reading("lidar", "lidar", pelvis_x + 0.1 * k, values, points=points))  # t: new per pose
     return cloud_map
 
 
@@ -75,6 +76,21 @@ def test_a_box_cut_short_of_its_true_far_edge_is_not_seen_to_end_there():
     short = dataclasses.replace(box, depth_m=box.depth_m - 0.2, center_xy=(box.center_xy[0] - 0.1, box.center_xy[1]))
     near, far = edge_coverage(short, cloud_map.points(), cloud_map.ray_origins())
     assert near > 0.5 and far == 0.0  # the rays there hit the top: no free space beside that edge
+
+
+@pytest.mark.parametrize("size, center", [((0.40, 1.0, 0.15), (2.0, 0.0)), ((0.15, 0.45, 0.19), (2.1, 0.2)),
+                                          ((0.27, 0.8, 0.11), (1.9, -0.1))])
+def test_depth_from_the_rays_is_not_stretched_by_range_noise(size, center):
+    cloud_map = CloudMap(max_scans=20)
+    for gap in np.arange(1.6, 1.24, -0.025):  # one scan every 2.5 cm, driving up to the box
+        pelvis_x = center[0] - size[0] / 2 - gap
+        _scans(pelvis_x, 1, seed=int(gap * 1000), box=(size, center), cloud_map=cloud_map)
+    box = segment(cloud_map.points(), (pelvis_x, 0.0), 0.0, SegmentationParams()).boxes[0]
+    assert box.depth_m > size[0] + 0.03  # noisy hits beyond both edges, kept by the voxel grid
+    refined = refine_box(box, cloud_map.points(), cloud_map.ray_origins())
+    assert refined.depth_m == pytest.approx(size[0], abs=0.015)
+    assert refined.center_xy[0] == pytest.approx(center[0], abs=0.015)
+    assert refined.width_m == box.width_m and refined.height_m == box.height_m
 
 
 def test_ray_crossings_of_a_plane():

@@ -1,4 +1,5 @@
-"""Whether the LiDAR has seen where an obstacle box ends along its depth (near and far edge).
+"""Where an obstacle box ends along its depth, from the LiDAR's rays: whether its near and far
+edges were seen (edge_coverage), and their positions re-measured (refine_box).
 
 A segmented box (legbot.perception.segmentation) spans only the top points the LiDAR hit: a top
 whose near part lay in the sensor's blind cone close to the robot, or whose far part was hidden
@@ -9,7 +10,10 @@ just beside that edge and went on down (to the ground in front of or behind the 
 box's own front face). Had the top gone on there, they would have hit it. Map points therefore
 carry the origin of the scan they came from; for each point lower than the top, the ray from
 its origin crosses the plane of the top at one x-y point; an edge is observed when such
-crossings lie within ``bracket_m`` of it along most of its length. Pure numpy, lengths in m.
+crossings lie within ``bracket_m`` of it along most of its length. The same crossings place
+the edges without the range noise (refine_box). Beyond the paper (sec. 2.1 takes the box of the
+top surface's points), needed with a 3 cm-noise LiDAR whose views are merged: the noise smears
+points along their rays past both edges. Pure numpy, lengths in m.
 """
 
 import dataclasses
