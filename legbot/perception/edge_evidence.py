@@ -31,27 +31,30 @@ def ray_crossings(points, origins, z, drop_m=0.0):
     return o[:, :2] + t[:, None] * (p[:, :2] - o[:, :2])
 
 
-def edge_coverage(box, points, origins, bracket_m=0.06, drop_m=0.05, bin_m=0.1, min_free=0.2):
+def edge_coverage(box, points, origins, bracket_m=0.06, drop_m=0.03, bin_m=0.1, min_free=0.3):
     """(near, far): the fraction of ``bin_m`` bins along the box's near and far edge (the faces
-    across its depth axis ``yaw_deg``, near = towards -depth) where the rays that met the top's
-    height within ``bracket_m`` of the edge (inside or outside it) went on down by more than
-    ``drop_m`` at least ``min_free`` of the time, instead of ending on the top (within
-    ``drop_m`` of it: range noise puts a few hits on the top lower, and a strip that lies on
-    the top has a hit for nearly every ray). ``points``: (N, 3) world map points; ``origins``:
-    (N, 3) the sensor position of each."""
-    free = ray_crossings(points, origins, box.top_z, drop_m)
-    hits = points[np.abs(points[:, 2] - box.top_z) <= drop_m, :2]
+    across its depth axis ``yaw_deg``, near = towards -depth) where, of the rays that met the
+    top's plane within ``bracket_m`` outside the edge, at least ``min_free`` went on down by
+    more than ``drop_m`` instead of ending on the top (within ``drop_m`` of it). A ray's
+    crossing of the plane is where it hit the top (range noise moves the point along its ray,
+    not the crossing), so beyond a real edge there are no hits, while a strip that lies on
+    the top has a hit for nearly every ray (noise puts a few hits lower). ``points``: (N, 3)
+    world map points; ``origins``: (N, 3) the sensor position of each."""
+    top = box.top_z
+    reach = (points[:, 2] < top + drop_m) & (origins[:, 2] > top + drop_m)
+    p, o = points[reach], origins[reach]
+    t = (o[:, 2] - top) / (o[:, 2] - p[:, 2])
+    rel = o[:, :2] + t[:, None] * (p[:, :2] - o[:, :2]) - np.asarray(box.center_xy)
     yaw = math.radians(box.yaw_deg)
-    axes = np.array([[math.cos(yaw), math.sin(yaw)], [-math.sin(yaw), math.cos(yaw)]]).T
+    u, v = rel @ [math.cos(yaw), math.sin(yaw)], rel @ [-math.sin(yaw), math.cos(yaw)]
+    free, hit = p[:, 2] < top - drop_m, np.abs(p[:, 2] - top) <= drop_m
     half_d, half_w = box.depth_m / 2, box.width_m / 2
     bins = np.linspace(-half_w, half_w, max(1, int(round(box.width_m / bin_m))) + 1)
     coverage = []
     for sign in (-1.0, 1.0):
-        counts = []
-        for xy in (free, hits):
-            u, v = ((xy - np.asarray(box.center_xy)) @ axes).T
-            counts.append(np.histogram(v[np.abs(sign * u - half_d) <= bracket_m], bins)[0])
-        n_free, n_hit = counts
+        outside = (sign * u - half_d >= 0) & (sign * u - half_d <= bracket_m)
+        n_free = np.histogram(v[outside & free], bins)[0]
+        n_hit = np.histogram(v[outside & hit], bins)[0]
         coverage.append(float(np.mean(n_free >= np.maximum(1, min_free * (n_free + n_hit)))))
     return tuple(coverage)
 
