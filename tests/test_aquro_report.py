@@ -17,6 +17,7 @@ def test_report_from_a_ramp_log(tmp_path):
     text = write_report(logs, tmp_path / "out").read_text()
     assert "## Gaits along the S_STIM ramp" in text and "Scenario aquro-ramp (seed 0)" in text
     assert "| gait | start (s)" in text
+    assert "lowest mean duty factor" in text  # what an amble (duty < 0.5) would need, from the log
     assert (tmp_path / "out" / "ramp.png").stat().st_size > 5000
 
 

@@ -1,11 +1,12 @@
 """The AQuRo CPG network (paper eqs 1-7, Table 6) without physics: gains, rhythm, spikes."""
 
+import itertools
 import math
 
 import numpy as np
 import pytest
 
-from legbot.analysis.gaits import label_quadruped
+from legbot.analysis.gaits import cycles, label_quadruped
 from legbot.locomotion.cpg_network import LEG_ORDER, W_RG, CpgConstants, CpgNetwork, gain_a, gain_b
 
 
@@ -85,3 +86,28 @@ def test_an_injured_leg_gets_no_swing_and_the_other_three_keep_stepping(leg, s_s
     assert len(onsets[hurt]) == 0
     counts = [len(onsets[i]) for i in range(4) if i != hurt]
     assert min(counts) >= 6, counts
+
+
+def _ramp_gaits(order, swing_s=0.3, steps=4800):
+    """gaits.py's labels of the idealised network's cycles along the paper's ramp (S_STIM =
+    step / 1200, to 4) with the paper's legs 1-4 read as ``order``."""
+    net, left, swings = CpgNetwork(seed=0), np.zeros(4), []
+    for k in range(steps):
+        swing = (left > 0).astype(float)
+        stance = 1 - swing
+        spikes = net.step(k / 1200, stance / max(1, stance.sum()), swing, np.zeros(4))
+        left = np.where(spikes & (left <= 0), swing_s, left - 0.01)
+        swings.append(swing)
+    swings, t = np.array(swings), np.arange(steps) * 0.01
+    return {c.gait for c in cycles(t, {leg: swings[:, i] == 0 for i, leg in enumerate(order)})[1]}
+
+
+def test_no_leg_order_gives_both_a_pace_and_a_trot():
+    # W_SR's large weights pair legs 1-3 and 2-4, so the swing feedback can make one two-beat
+    # gait only: a pace in our order, a trot in e.g. LH, LF, RF, RH, never both on one ramp.
+    # (Swapping legs 1<->4 and 2<->3 maps Table 6 onto itself up to 2.059 vs 1.987: an order and its
+    # reverse are one reading.)
+    seen = {order: _ramp_gaits(order) for order in itertools.permutations(LEG_ORDER) if order <= order[::-1]}
+    assert not [order for order, found in seen.items() if {"pace", "trot"} <= found]
+    assert {"walk", "pace"} <= seen[LEG_ORDER]
+    assert {"walk", "trot"} <= seen[("LH", "LF", "RF", "RH")]

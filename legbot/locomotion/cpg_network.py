@@ -37,6 +37,17 @@ Readings of the OCR'd text (aquro-cat-cpg-ddgng.txt), where it is ambiguous:
   so 1.32 is used (DIGEST: "probably 1.32 by symmetry").
 - Eq 7 prints h(t) = (gamma h(t-1) - R) / (gamma h(t-1)) if P(t-1) = 1: read as the spike's
   refractory reference h(t) = gamma h(t-1) - R after a spike and gamma h(t-1) otherwise.
+
+What S_STIM can change in healthy legs (measured with an idealised body, tests/test_cpg_network.py):
+- the rhythm: eqs 1-2 scale time by tau_f S_STIM, so without feedback the period is ~9.5 s / S_STIM;
+  once G_STIM,A switches on (S_STIM ~ 1.9) the excitatory swing term (up to 3 x 2.059 on alpha)
+  drives the bursts to y ~ 6, and the period stops following 1 / S_STIM: 1.8-2.8 s for
+  S_STIM 2-4, longer the longer the swing (at S_STIM 3: 1.8 s with 0.4 s swings, 2.5 s with 1.0 s);
+- the phases: W_SR's large weights pair legs 1-3 and 2-4 and W_RG's strongest inhibition pairs
+  1-4 and 2-3, so the feedback can form one two-beat gait only. With our order it is a pace;
+  read as LH, LF, RF, RH the same network walks in lateral sequence and then trots. No order of
+  the legs gives both a pace and a trot on one ramp; the paper's fourth gait is not in eqs 1-5 as
+  printed for healthy legs (G_STIM,B only acts through the nociceptor of an injured leg).
 """
 
 import dataclasses

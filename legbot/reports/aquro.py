@@ -85,13 +85,24 @@ def _injury_text(log_path, analysis, window_s=10.0):
     return " ".join(out)
 
 
-def _run_section(name, analysis, out_dir, log_path):
+def _cycle_text(gaits):
+    """The shortest cycle and the lowest mean duty factor of a cycle (what an amble or a trot needs)."""
+    full = [c for c in gaits["cycles"] if c["gait"] not in ("three-legged", "irregular")]
+    if not full:
+        return ""
+    duty = min(float(np.mean(list(c["duty"].values()))) for c in full)
+    period = min(c["end"] - c["start"] for c in full)
+    return (f"Over its {len(full)} four-legged cycles: shortest {period:.2f} s, lowest mean duty factor {duty:.2f} "
+            f"(an amble needs < 0.5; the cpg controller lifts a paw only while two healthy paws stand).")
+
+
+def _run_section(name, analysis, out_dir, log_path, cycles=False):
     a = analysis
     png = f"{name}.png"
     _gait_figure(a, out_dir / png)
-    injury = _injury_text(log_path, a)
+    notes = " ".join(t for t in (_injury_text(log_path, a), _cycle_text(a.legged["gaits"]) if cycles else "") if t)
     return (f"Scenario {a.scenario} (seed {a.seed}): {a.status}, {a.duration_s:.1f} s, path {a.path_length_m:.2f} m, "
-            f"falls {a.falls}.{' ' + injury if injury else ''}\n\n{_segments_table(a.legged['gaits'])}\n\n"
+            f"falls {a.falls}.{' ' + notes if notes else ''}\n\n{_segments_table(a.legged['gaits'])}\n\n"
             f"![{name}]({png})\n")
 
 
@@ -106,7 +117,8 @@ def write_report(log_dir, out_dir):
     lines = [f"# AQuRo (CPG gaits, DD-GNG attention, affordances, ladder rungs), reproduced\n",
              f"Logs: `{log_dir}`. Everything below is computed from the logs (`legbot analyze`).\n"]
     lines.append(f"## Gaits along the S_STIM ramp\n\nPaper: {PAPER['ramp']}.\n")
-    lines += [_run_section(n, runs[n], out_dir, logs[n]) for n in runs if n.startswith("ramp") and runs[n].legged["gaits"]]
+    lines += [_run_section(n, runs[n], out_dir, logs[n], cycles=True) for n in runs
+              if n.startswith("ramp") and runs[n].legged["gaits"]]
     lines.append(f"## Injured legs\n\nPaper: {PAPER['injured']}.\n")
     lines += [_run_section(n, runs[n], out_dir, logs[n]) for n in runs
               if n.startswith("injured") and runs[n].legged["gaits"]]
