@@ -34,6 +34,11 @@ on the swinging legs' landing points (legbot.perception.tof_map); when unsafe no
 ``redirect_clearance_m`` of a landing point in two map updates running, the landing point moves
 to the nearest clear safe node within ``max_redirect_m`` (a ``swing_redirect`` decision), and
 with ``detect_rungs`` the map's ladder rungs are a ``ladder_rungs`` decision.
+
+Goal (``stop_at_goal``, not in the paper, whose runs have no goal): once the body_pose sensor
+puts the body within ``goal_stop_fraction`` of the goal tolerance, or past the goal along the
+start heading (the CPG does not steer), no new swing starts; swings under way land, the stance
+feet hold, and the command is ``finished`` once every paw is down (a ``cpg_stop`` decision).
 """
 
 import dataclasses
@@ -104,6 +109,10 @@ class CpgParams:
     obstacle_min_height_m: float = field(0.01, doc="unsafe nodes lower than this above the ground around a landing "
                                                    "point do not redirect its swing", unit="m", min=0)
     max_redirect_m: float = field(0.08, doc="farthest a swing's landing point may move", unit="m", gt=0)
+    stop_at_goal: bool = field(True, doc="stop stepping at the goal (from the body_pose sensor, if any) and "
+                                         "finish once every paw is down")
+    goal_stop_fraction: float = field(0.5, doc="stop once closer to the goal than this fraction of its tolerance "
+                                               "(the swings under way still carry the body on)", gt=0, max=1)
 
 
 def stimulus(params, cpg_step):
@@ -170,6 +179,7 @@ class Cpg(Controller):
         self.n_rungs = 0
         self.shift = np.zeros(2)  # the feet's balance shift now (m, base x-y)
         self.grounded = {}  # leg -> paw measured on the ground at the last step
+        self.stopping = False  # at the goal: no new swings
         # centre of mass over the centroid of the neutral feet (how the cards place the feet)
         self.com_xy = np.mean([leg.neutral_foot_xyz[:2] for leg in self.legs], axis=0)
 
@@ -341,9 +351,31 @@ class Cpg(Controller):
         decisions.append({"kind": "swing_redirect", "leg": leg.name, "from_xy": [float(v) for v in target[:2]],
                           "to_xy": [float(choice[0]), float(choice[1])]})
 
+    def _goal_stop(self, readings):
+        """Why stepping should stop now (inside the goal's stop radius, or past the goal along
+        the start heading), or None; None without a body_pose reading."""
+        pose = first_of_kind(readings, "body_pose")
+        if pose is None:
+            return None
+        x, y = pose.values["position"][:2]
+        (sx, sy), (gx, gy) = self.context.start_xy, self.context.goal_xy
+        if math.hypot(gx - x, gy - y) < self.params.goal_stop_fraction * self.context.goal_tolerance_m:
+            return "inside the goal tolerance"
+        heading = (math.cos(self.context.start_yaw), math.sin(self.context.start_yaw))
+        if (x - sx) * heading[0] + (y - sy) * heading[1] >= (gx - sx) * heading[0] + (gy - sy) * heading[1]:
+            return "past the goal along the start heading"
+        return None
+
     def step(self, t, readings):
         """Joint targets from the CPG; see the module docstring."""
         decisions = []
+        if self.params.stop_at_goal and not self.stopping:
+            why = self._goal_stop(readings)
+            if why:
+                self.stopping = True
+                for state in self.state.values():
+                    state.pending = False
+                decisions.append({"kind": "cpg_stop", "reason": why, "cpg_step": self.cpg_step})
         if not self.targets:
             decisions.append({"kind": "cpg_start", "stimulus": dataclasses.asdict(self.params.stimulus),
                               "step_length_m": self.params.step_length_m, "dt": self.constants.dt})
@@ -359,7 +391,7 @@ class Cpg(Controller):
             in_swing = np.maximum(swing, [1.0 if self.state[n].swinging else 0.0 for n in LEG_ORDER])
             spikes = self.network.step(s_stim, force, in_swing * (1 - injured), injured)
             for i, name in enumerate(LEG_ORDER):
-                if spikes[i] and not self.state[name].injured and not self.state[name].swinging:
+                if spikes[i] and not self.stopping and not self.state[name].injured and not self.state[name].swinging:
                     self.state[name].pending = True
             for name in LEG_ORDER:
                 if self.state[name].pending and self._legs_down(name) >= 2:
@@ -367,10 +399,11 @@ class Cpg(Controller):
                     self._start_swing(name, self.cpg_step * self.constants.dt, s_stim, decisions)
             self.cpg_step += 1
         perception = self._perceive(t, readings, decisions) if self.map is not None else []
+        held = self.stopping and not any(state.swinging for state in self.state.values())
         for leg in self.legs:
-            if not self.state[leg.name].injured or not self.targets:
+            if not held and (not self.state[leg.name].injured or not self.targets):
                 self._move(leg.name, t, self.context.control_dt)
-        sway = self._sway(t, self.context.control_dt)
+        sway = self.shift if held else self._sway(t, self.context.control_dt)
         for leg in self.legs:
             state = self.state[leg.name]  # an injured leg's offsets stay where the CPG left them
             target = np.array(leg.neutral_foot_xyz) + [state.dx + sway[0], state.dy + sway[1], state.dz]
@@ -381,4 +414,4 @@ class Cpg(Controller):
                      "swing": {n: self.state[n].swinging for n in LEG_ORDER},
                      "force": {n: float(f) for n, f in zip(LEG_ORDER, force)}}
         return Command(joint_positions=dict(self.targets), decisions=decisions, state=cpg_state,
-                       perception=perception)
+                       perception=perception, finished=held)
