@@ -8,7 +8,7 @@ import pytest
 
 from legbot.benchmark import kits
 from legbot.benchmark.cells import cell_scenario
-from legbot.benchmark.courses import course_lengths, load_course, robot_lengths
+from legbot.benchmark.courses import course_lengths, load_course, robot_lengths, shorten
 from legbot.benchmark.matrix import cell_outcomes, main as matrix_main, method_robot_rows
 from legbot.benchmark.suite import Cell, load_suite
 from legbot.errors import UserError
@@ -91,6 +91,9 @@ def test_every_cell_of_the_full_suite_is_a_runnable_scenario_or_one_line_reason(
     assert len({r for m, r in runs if m == "walk"}) >= 4
     # the paper methods carried to robots other than their own (robot-card driven)
     assert {("tactile", "titan8"), ("hyq", "titan8"), ("cpg", "hyq"), ("cpg", "titan8")} <= runs
+    # through the sensors their kits carry: plates, a depth camera, camera + rangers
+    assert {("tactile", "aquro"), ("hyq", "aquro"), ("titan8", "aquro"), ("titan8", "hyq")} <= runs
+    assert len({r for m, r in runs if m != "centauro"}) >= 4
 
 
 def test_a_method_that_cannot_run_says_why_from_the_controller():
@@ -189,3 +192,53 @@ def test_cells_are_the_same_for_the_same_seed_and_name_their_papers_courses():
     for method in suite.methods:
         if method != suite.baseline:
             assert suite.paper_courses(method) and set(suite.paper_courses(method)) <= set(suite.courses)
+
+
+def _box(at, depth, height=0.1):
+    return {"type": "box", "position": [at, 0.0], "size": [depth, 1.0, height], "yaw_deg": 0.0}
+
+
+def test_a_shortened_course_keeps_its_obstacles_whole_and_in_the_path():
+    laid = {"goal": {"position": [6.0, 0.0], "tolerance_m": 0.4}, "max_obstacle_height_m": 0.1,
+            "obstacles": [_box(2.0, 0.2), _box(3.0, 0.4)]}  # free path: 1.9 before, 2.8 after
+    short = shorten(laid, 0.5, 0.5)
+    xs = [o["position"][0] for o in short["obstacles"]]
+    assert xs == pytest.approx([1.05, 2.05])  # run-up 0.95: the same gap between the obstacles
+    assert [o["size"] for o in short["obstacles"]] == [o["size"] for o in laid["obstacles"]]
+    assert short["goal"]["position"][0] == pytest.approx(2.25 + 1.4)  # run-out 2.8 -> 1.4
+    assert short["goal"]["tolerance_m"] == 0.4 and laid["goal"]["position"][0] == 6.0  # input untouched
+    tight = shorten(laid, 0.1, 0.5)  # never shorter than the minimum, never longer than it was
+    assert tight["obstacles"][0]["position"][0] - 0.1 == pytest.approx(0.5)
+    assert tight["goal"]["position"][0] - (tight["obstacles"][1]["position"][0] + 0.2) == pytest.approx(0.5)
+    assert shorten(laid, 0.1, 5.0)["obstacles"][0]["position"][0] == 2.0
+    flat = {"goal": {"position": [5.0, 0.0], "tolerance_m": 0.4}, "obstacles": [], "max_obstacle_height_m": 0}
+    assert shorten(flat, 0.3, 1.0)["goal"]["position"][0] == pytest.approx(1.5)
+
+
+def test_a_suites_free_scale_shortens_every_cell_but_keeps_the_obstacle(tmp_path):
+    full = load_suite(_write(tmp_path, "a.yaml", _suite_text()))
+    short = load_suite(_write(tmp_path, "b.yaml", _suite_text(free_scale=0.3, min_free=0.75)))
+    for robot in ("hexapod", "hyq"):
+        a, b = (cell_scenario(s, Cell("walk", robot, "low-bar"), 1000) for s in (full, short))
+        stance = robot_lengths(load_robot(robot))["stance_length"]
+        assert b["obstacles"][0]["size"] == a["obstacles"][0]["size"]
+        assert b["obstacles"][0]["position"][0] - b["obstacles"][0]["size"][0] / 2 == pytest.approx(0.75 * stance)
+        assert b["obstacles"][0]["position"][0] < b["goal"]["position"][0] < a["goal"]["position"][0]
+
+
+def test_a_suite_caps_the_rates_of_the_sensor_types_it_names(tmp_path):
+    suite = load_suite(_write(tmp_path, "s.yaml", _suite_text(**{"max_rate_hz": "{camera: 5}"})))
+    rates = {s["name"]: s["rate_hz"] for s in cell_scenario(suite, Cell("walk", "hyq", "low-bar"), 1000)["sensors"]}
+    assert rates["head_camera"] == 5 and rates["feet"] == 120 and rates["pose"] == 240
+    with pytest.raises(UserError, match="max_rate_hz: camera: expected a rate in Hz > 0"):
+        load_suite(_write(tmp_path, "bad.yaml", _suite_text(**{"max_rate_hz": "{camera: 0}"})))
+
+
+def test_the_titan8_rule_sizes_obstacles_with_the_kits_camera_at_its_body_mount():
+    suite = load_suite(SUITE)
+    params = {r: cell_scenario(suite, Cell("titan8", r, "flat"), 1000)["controller"]["params"]
+              for r in ("titan8", "aquro", "hyq")}
+    assert (params["titan8"]["camera"], params["titan8"]["camera_link"]) == ("camera", "camera_link")
+    assert (params["aquro"]["camera"], params["aquro"]["camera_link"]) == ("head_camera", "head")
+    # hyq's camera_link sits on the pan-tilt unit, which is fixed to the trunk
+    assert (params["hyq"]["camera"], params["hyq"]["camera_link"]) == ("head_camera", "ptu_link")

@@ -12,7 +12,7 @@ import functools
 import math
 import re
 
-from legbot.benchmark.courses import check_units, course_lengths, load_course
+from legbot.benchmark.courses import check_units, course_lengths, load_course, shorten
 from legbot.benchmark.kits import load_kit
 from legbot.benchmark.methods import METHODS, within_limits
 from legbot.errors import UserError
@@ -54,8 +54,12 @@ def cell_data(suite, cell, seed):
     card = load_robot(cell.robot)
     course = _course(suite.course_path(cell.course))
     check_units(suite, course)
-    sensors = load_kit(card.name)
-    laid = course.instantiate(course_lengths(suite, card), seed)
+    sensors = [dict(s, rate_hz=min(s["rate_hz"], suite.max_rate_hz[s.get("type")]))
+               if s.get("type") in suite.max_rate_hz and "rate_hz" in s else s for s in load_kit(card.name)]
+    lengths = course_lengths(suite, card)
+    laid = course.instantiate(lengths, seed)
+    if suite.free_scale != 1.0:
+        laid = shorten(laid, suite.free_scale, suite.min_free * lengths[course.spec.units.length])
     goal = laid["goal"]
     goal["position"] = [round(goal["position"][0] * suite.goal_scale, 5), 0.0]
     params = within_limits(method.controller, method.params(card, sensors, laid))

@@ -134,6 +134,30 @@ def _r(x):
     return round(float(x), 5)
 
 
+def shorten(laid, scale, min_free_m):
+    """An instantiated course (``Course.instantiate``) with its free path shortened: the run-up
+    before the first obstacle's near edge and the run-out from the last obstacle's far edge to
+    the goal each become ``scale`` of themselves, never shorter than ``min_free_m`` (nor longer
+    than they were); obstacles keep their sizes, spacings and order. A course without obstacles
+    keeps ``scale`` of its goal distance."""
+    goal = dict(laid["goal"])
+    gx = goal["position"][0]
+    if not laid["obstacles"]:
+        goal["position"] = [_r(gx * scale), goal["position"][1]]
+        return dict(laid, goal=goal)
+    near, far = math.inf, -math.inf
+    for o in laid["obstacles"]:
+        yaw = math.radians(o.get("yaw_deg", 0.0))
+        half = abs(o["size"][0] / 2 * math.cos(yaw)) + abs(o["size"][1] / 2 * math.sin(yaw))
+        near, far = min(near, o["position"][0] - half), max(far, o["position"][0] + half)
+    shift = near - min(near, max(min_free_m, near * scale))
+    obstacles = [dict(o, position=[_r(o["position"][0] - shift), o["position"][1]]) for o in laid["obstacles"]]
+    run_out = max(0.0, gx - far)
+    run_out = min(run_out, max(min_free_m, run_out * scale))
+    goal["position"] = [_r(far - shift + run_out if gx > far else gx - shift), goal["position"][1]]
+    return dict(laid, goal=goal, obstacles=obstacles)
+
+
 def _field(spec, ln, h, seed):
     """Ellipsoids of a scattered field (hexapod paper sec. 2.2 in robot units), drawn from ``seed``."""
     rng = np.random.default_rng([seed, 1729])

@@ -122,12 +122,30 @@ TITAN8_DETOUR = 0.15 / TITAN8_HEIGHT_M  # detour height per standing height
 TITAN8_CLIMB = 0.11 / TITAN8_STANCE_M  # climb depth per stance length
 
 
+def base_mount(card, link):
+    """The link fixed to ``card``'s base that carries ``link`` (itself when it is fixed to the base;
+    else its nearest ancestor fixed to the base, e.g. hyq's pan-tilt unit for its camera_link)."""
+    from legbot.legs.common import Urdf
+
+    urdf = Urdf(card.urdf_path)
+    while link != card.base_link and urdf.fixed_child_joint(card.base_link, link) is None:
+        parent = next((urdf.parent(j) for j in urdf.joints.values() if urdf.child(j) == link), None)
+        if parent is None or parent == card.base_link:
+            break
+        link = parent
+    return link
+
+
 def _titan8_params(card, sensors, course):
     lengths = robot_lengths(card)
     ranges = [s.get("max_range_m", 0.6) for s in sensors if s.get("type") == "ultrasonic"]
-    return {"thresholds": {"act_distance_m": min(ranges, default=0.6),
-                           "detour_height_m": round(TITAN8_DETOUR * lengths["standing_height"], 4),
-                           "climb_depth_m": round(TITAN8_CLIMB * lengths["stance_length"], 4)}}
+    params = {"thresholds": {"act_distance_m": min(ranges, default=0.6),
+                             "detour_height_m": round(TITAN8_DETOUR * lengths["standing_height"], 4),
+                             "climb_depth_m": round(TITAN8_CLIMB * lengths["stance_length"], 4)}}
+    camera = next((s for s in sensors if s.get("type") == "camera"), None)
+    if camera is not None:  # the kit's first camera sizes the obstacles, placed at its mount on the body
+        params.update(camera=camera["name"], camera_link=base_mount(card, camera.get("link", card.base_link)))
+    return params
 
 
 _register(Method("titan8", "titan8", 120.0, _titan8_params, lambda card, p: 0.03,

@@ -46,6 +46,13 @@ class SuiteSpec:
     courses_dir: str = field("courses", doc="directory of the course files, relative to the suite file")
     goal_scale: float = field(1.0, doc="multiplies every course's goal distance (a quick suite shortens them)",
                               gt=0)
+    free_scale: float = field(1.0, doc="multiplies each course's free path, the run-up before its first obstacle "
+                                       "and the run-out after its last, keeping the obstacles whole (a reduced "
+                                       "run shortens these; goal_scale can cut obstacles off)", gt=0, max=1)
+    min_free: float = field(1.0, doc="with free_scale: the shortest run-up and run-out, in the course's length "
+                                     "unit (stance lengths on the shipped courses)", min=0)
+    max_rate_hz: dict = field(doc="sensor type -> highest rate (Hz) of the kits' sensors of that type (a reduced "
+                                  "run slows the image sensors), e.g. {camera: 5, tof: 10}", factory=dict)
     duration: Duration = field(doc="time limit of each cell", factory=Duration)
     recording: dict = field(doc="scenario `recording` fields given to every cell (e.g. transforms_rate_hz)",
                             factory=dict)
@@ -83,6 +90,9 @@ class Suite:
     duration: Duration
     recording: dict
     description: str = ""
+    free_scale: float = 1.0
+    min_free: float = 1.0
+    max_rate_hz: dict = dataclasses.field(default_factory=dict)
 
     def cells(self):
         """Every (method, robot, course) Cell, methods outermost, then robots, then courses."""
@@ -155,6 +165,9 @@ def load_suite(path):
             lines.append(f"{where('robots')}: robot {robot!r} has no sensor kit {kit_path(robot)}")
     if spec.scale == "absolute" and units_m is None:
         lines.append(f"{where('units_m')}: scale absolute needs units_m (metres per course unit)")
+    for kind, rate in spec.max_rate_hz.items():
+        if isinstance(rate, bool) or not isinstance(rate, (int, float)) or rate <= 0:
+            lines.append(f"{where('max_rate_hz')}: {kind}: expected a rate in Hz > 0, found {rate!r}")
     if spec.duration.min_s > spec.duration.max_s:
         lines.append(f"{where('duration')}: expected min_s <= max_s")
     if lines:
@@ -162,4 +175,5 @@ def load_suite(path):
     return Suite(path=path, name=spec.name, methods=spec.methods, robots=spec.robots, courses=spec.courses,
                  seeds=spec.seeds, scale=spec.scale, units_m=_units(units_m, where("units_m")),
                  courses_dir=courses_dir, goal_scale=spec.goal_scale, duration=spec.duration,
-                 recording=dict(spec.recording), description=spec.description)
+                 recording=dict(spec.recording), description=spec.description, free_scale=spec.free_scale,
+                 min_free=spec.min_free, max_rate_hz=dict(spec.max_rate_hz))
