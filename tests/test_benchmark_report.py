@@ -13,7 +13,8 @@ def _cell(method, robot, course, rate=None, reason=None, cot=1.0):
     metrics = {"n": 2, "success_rate": rate, "time_to_goal_s": 10.0 if rate else None, "final_error_m": 0.1,
                "falls": 0, "collisions": {"frontal_foot": 1.0, "leg": 0.0, "body": 0.0},
                "cost_of_transport": cot, "step_time_s": 0.001}
-    return {"method": method, "robot": robot, "course": course, "reason": None, "runs": [], "failed": [],
+    runs = [{"seed": 1000, "status": "goal"}, {"seed": 1001, "status": "goal" if rate == 1.0 else "stuck"}]
+    return {"method": method, "robot": robot, "course": course, "reason": None, "runs": runs, "failed": [],
             "metrics": metrics, "representative_log": f"{method}-{robot}-{course}.mcap"}
 
 
@@ -41,5 +42,8 @@ def test_matrix_ranking_and_baseline_verdicts(tmp_path):
                           "(1.00 vs 0.50).")
     assert "Not on: bars on hexapod: cannot run (hyq needs a depth camera; hexapod has none)" in hyq
     assert "**no**" in tactile and "bars on hyq: 0.50 vs 0.50" in tactile
+    # and why: how the runs of both ended
+    assert ("bars on hyq: 0.50 vs 0.50 (tactile reached the goal (1 of 2), got stuck (no progress) (1 of 2), "
+            "0.10 m from the goal; walk reached the goal (1 of 2)") in tactile
     for png in ("success_rate.png", "cost_of_transport.png"):
         assert (tmp_path / "report" / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

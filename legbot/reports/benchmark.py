@@ -74,15 +74,17 @@ def course_tables(table, log_dir, out):
 
 def detail_table(table):
     """Markdown lines: every runnable cell's metrics in one table."""
-    lines = ["| method | robot | course | runs | success | time to goal (s) | final error (m) | frontal foot | "
-             "leg | body | falls | CoT | controller ms/step |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| method | robot | course | runs | success | ended | time to goal (s) | final error (m) | frontal foot | "
+             "leg | body | falls | CoT | controller ms/step |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for cell in table["cells"]:
         m = cell.get("metrics")
         if m is None:
             continue
         c = m["collisions"] or {}
         step = None if m["step_time_s"] is None else 1000 * m["step_time_s"]
+        ended = ", ".join(sorted({str(r.get("status")) for r in cell.get("runs") or []}))
         lines.append(f"| {cell['method']} | {cell['robot']} | {cell['course']} | {m['n']} | {m['success_rate']:.2f} | "
+                     f"{ended} | "
                      f"{_number(m['time_to_goal_s'], '.1f')} | {_number(m['final_error_m'], '.3f')} | "
                      f"{_number(c.get('frontal_foot'), '.1f')} | {_number(c.get('leg'), '.1f')} | "
                      f"{_number(c.get('body'), '.1f')} | {m['falls']} | {_number(m['cost_of_transport'], '.2f')} | "
@@ -102,6 +104,22 @@ def ranking(table):
         ranked.append((method, float(np.mean(rates)) if rates else None, len(measured), len(cells),
                        float(np.mean(cots)) if cots else None))
     return sorted(ranked, key=lambda r: (-(r[1] if r[1] is not None else -1), r[4] if r[4] is not None else math.inf))
+
+
+#: How a run that is not a success ended, in words (the run status of legbot.sim.loop).
+ENDINGS = {"goal": "reached the goal", "timeout": "ran out of time", "stuck": "got stuck (no progress)",
+           "fall": "fell", "finished": "stopped outside the goal", "error": "failed", "interrupted": "was stopped"}
+
+
+def ending(cell):
+    """How a measured cell's runs ended, in words: their statuses and the mean final error."""
+    runs = cell.get("runs") or []
+    statuses = {}
+    for run in runs:
+        statuses[run.get("status")] = statuses.get(run.get("status"), 0) + 1
+    words = [ENDINGS.get(s, str(s)) + (f" ({n} of {len(runs)})" if len(runs) > 1 else "") for s, n in statuses.items()]
+    error = (cell.get("metrics") or {}).get("final_error_m")
+    return ", ".join(words) + ("" if error is None else f", {error:.2f} m from the goal")
 
 
 def baseline_lines(table):
@@ -131,7 +149,8 @@ def baseline_lines(table):
                     wins.append(f"{where} ({mine['metrics']['success_rate']:.2f} vs {base['metrics']['success_rate']:.2f})")
                 else:
                     misses.append(f"{where}: {mine['metrics']['success_rate']:.2f} vs "
-                                  f"{base['metrics']['success_rate']:.2f}")
+                                  f"{base['metrics']['success_rate']:.2f} ({method} {ending(mine)}; "
+                                  f"{baseline} {ending(base)})")
         verdict = "**yes**, on " + "; ".join(wins) if wins else "**no**"
         lines.append(f"- **{method}** beats `{baseline}` on a course of its paper's obstacles ({', '.join(courses)}): "
                      f"{verdict}." + (f" Not on: {'; '.join(misses)}." if misses else ""))
