@@ -188,8 +188,9 @@ def _cpg_params(card, sensors, course):
               "step_length_m": round(CPG_STRIDE * lengths["stance_length"], 4),
               "step_height_m": round(CPG_LIFT * lengths["standing_height"], 4),
               "sway_m": round(CPG_SWAY * lengths["stance_length"], 4)}
-    if any(s.get("type") == "tof" for s in sensors):
-        params["perception_hz"] = 30
+    tof_rates = [s.get("rate_hz", 30) for s in sensors if s.get("type") == "tof"]
+    if tof_rates:  # DD-GNG map updates at the paper's 30 Hz, never faster than the ToF frames come
+        params["perception_hz"] = min(30, max(tof_rates))
     return params
 
 
