@@ -97,3 +97,13 @@ def test_the_map_index_cuts_the_same_heightmap_as_the_whole_map():
     for center in ((0.45, 0.3), (-0.3, -0.32), (1.2, 0.0)):
         expected = heightmap(to_horizontal(points, base, yaw), center, default_z=-0.6)
         assert index.heightmap(base, yaw, center, default_z=-0.6) == pytest.approx(expected, abs=1e-12)
+
+
+def test_the_landing_height_is_the_ground_under_the_foot_where_the_cell_mean_straddles_a_bar_edge():
+    from legbot.perception.foothold import cell_heights, landing_height
+
+    hm = np.zeros((15, 15))
+    hm[9:, :] = 0.10  # a bar whose rear face lies 4 cm ahead of the foothold, inside its cell
+    assert cell_heights(hm)[1, 1] == pytest.approx(0.02)  # the cell's mean: ground that is not there
+    assert landing_height(hm, 0, 0) == pytest.approx(0.0)  # under the foot: the ground
+    assert landing_height(hm, 1, 0) == pytest.approx(0.10)  # the forward cell: the bar's top

@@ -33,6 +33,13 @@ def cell_heights(hm):
     return hm.reshape(3, CELL_PX, 3, CELL_PX).mean(axis=(1, 3))
 
 
+def landing_height(hm, dx, dy, half_px=1):
+    """Median height (m) of the (2 half_px + 1)^2 pixels at the centre of class (dx, dy)'s cell:
+    where the foot lands (a 6 cm square: the 2 cm foot and its tracking error)."""
+    row, col = (1 + dx) * CELL_PX + CELL_PX // 2, (1 + dy) * CELL_PX + CELL_PX // 2
+    return float(np.median(hm[row - half_px:row + half_px + 1, col - half_px:col + half_px + 1]))
+
+
 def features(hm):
     """x = [1, x_1 .. x_n] (sec. V): the bias term and the heightmap pixels row by row, in cm
     (the paper gives no unit; in cm the weights of eq. 2 with lambda = 0.001 fit the patterns)."""

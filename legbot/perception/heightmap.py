@@ -4,7 +4,8 @@ The horizontal frame has the base link's origin and yaw, with roll and pitch ali
 gravity. A heightmap is a d x d grid of r-metre pixels centred on the foothold's xy in that
 frame; each pixel is the mean z of the map points above it, a default z where it has none,
 and the grid is smoothed with a 3 x 3 Gaussian (OpenCV). Row i grows along +x (forward),
-column j along +y (left); pixel (d//2, d//2) holds the foothold.
+column j along +y (left); pixel (d//2, d//2) holds the foothold. ``path_top`` reads the same
+kind of map along a foot's swing path: the highest terrain the foot has to clear.
 """
 
 import math
@@ -23,19 +24,50 @@ def to_horizontal(points_w, base_position, yaw):
     return np.column_stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1], d[:, 2]])
 
 
+def mean_grid(points_xyz, corner_xy, shape, pixel_m, default_z, seen=False):
+    """(rows, cols) grid of the mean z of ``points_xyz`` per ``pixel_m`` pixel, row i along +x and
+    column j along +y from ``corner_xy`` (m), ``default_z`` where a pixel has no point; with
+    ``seen``, also the (rows, cols) bool grid of the pixels that have points."""
+    rows, cols = shape
+    cell = np.floor((points_xyz[:, :2] - np.asarray(corner_xy, dtype=float)) / pixel_m).astype(int)
+    keep = (cell[:, 0] >= 0) & (cell[:, 0] < rows) & (cell[:, 1] >= 0) & (cell[:, 1] < cols)
+    index = cell[keep, 0] * cols + cell[keep, 1]
+    counts = np.bincount(index, minlength=rows * cols)
+    sums = np.bincount(index, weights=points_xyz[keep, 2], minlength=rows * cols)
+    grid = np.full(rows * cols, float(default_z))
+    has = counts > 0
+    grid[has] = sums[has] / counts[has]
+    return (grid.reshape(rows, cols), has.reshape(rows, cols)) if seen else grid.reshape(rows, cols)
+
+
 def heightmap(points_hf, center_xy, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M):
     """The (side_px, side_px) heightmap (m) of horizontal-frame points around ``center_xy`` (m)."""
     half = side_px * pixel_m / 2.0
-    rel = points_hf[:, :2] - np.asarray(center_xy, dtype=float) + half
-    cell = np.floor(rel / pixel_m).astype(int)
-    keep = np.all((cell >= 0) & (cell < side_px), axis=1)
-    index = cell[keep, 0] * side_px + cell[keep, 1]
-    counts = np.bincount(index, minlength=side_px * side_px)
-    sums = np.bincount(index, weights=points_hf[keep, 2], minlength=side_px * side_px)
-    grid = np.full(side_px * side_px, float(default_z))
-    seen = counts > 0
-    grid[seen] = sums[seen] / counts[seen]  # mean z per pixel, default where empty
-    return cv2.GaussianBlur(grid.reshape(side_px, side_px), (3, 3), 0)
+    points_hf = np.asarray(points_hf, dtype=float)
+    rel = np.column_stack([points_hf[:, :2] - np.asarray(center_xy, dtype=float) + half, points_hf[:, 2]])
+    grid = mean_grid(rel, (0.0, 0.0), (side_px, side_px), pixel_m, default_z)
+    return cv2.GaussianBlur(grid, (3, 3), 0)  # mean z per pixel, default where empty, 3 x 3 Gaussian
+
+
+def path_top(points_hf, start_xy, end_xy, half_width_m, default_z, pixel_m=PIXEL_M):
+    """Highest terrain (m) under a straight foot path from ``start_xy`` to ``end_xy`` (m,
+    horizontal frame) in a corridor ``half_width_m`` either side of it: the second-highest pixel
+    of a path-aligned grid of mean z per pixel (``default_z`` where empty). Unlike the heightmap
+    it is not smoothed, which took a third off a 5 cm bar's height; the second pixel, not the
+    first, so that one noisy pixel does not raise the swing alone. Returns (height, share of the
+    corridor's pixels that hold map points)."""
+    start, end = np.asarray(start_xy, dtype=float), np.asarray(end_xy, dtype=float)
+    length = float(np.linalg.norm(end - start))
+    u = (end - start) / length if length > 1e-9 else np.array([1.0, 0.0])
+    v = np.array([-u[1], u[0]])
+    points_hf = np.asarray(points_hf, dtype=float)
+    rel = points_hf[:, :2] - start
+    along = np.column_stack([rel @ u, rel @ v, points_hf[:, 2]])
+    rows = max(1, int(math.ceil(length / pixel_m)))
+    cols = max(1, int(math.ceil(2.0 * half_width_m / pixel_m)))
+    grid, seen = mean_grid(along, (0.0, -half_width_m), (rows, cols), pixel_m, default_z, seen=True)
+    grid = grid.ravel()
+    return (float(np.sort(grid)[-2]) if grid.size > 1 else float(grid[0])), float(seen.mean())
 
 
 class MapIndex:
@@ -49,14 +81,25 @@ class MapIndex:
         points_w = np.asarray(points_w, dtype=float).reshape(-1, 3)
         self.points = points_w[np.argsort(points_w[:, 0], kind="stable")]
 
-    def heightmap(self, base_position, yaw, center_hf, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M):
-        """The heightmap around ``center_hf`` (m, horizontal frame of the base at
-        ``base_position`` with ``yaw``), as ``heightmap(to_horizontal(all points), ...)``."""
+    def _near(self, base_position, yaw, center_hf, reach):
+        """The map points within ``reach`` (m, in x and in y) of ``center_hf``, in the horizontal frame."""
         c, s = math.cos(yaw), math.sin(yaw)
         cx = base_position[0] + c * center_hf[0] - s * center_hf[1]
         cy = base_position[1] + s * center_hf[0] + c * center_hf[1]
-        reach = side_px * pixel_m / 2.0 * math.sqrt(2.0) + 1e-6  # the square's half diagonal
         lo, hi = np.searchsorted(self.points[:, 0], [cx - reach, cx + reach])
         near = self.points[lo:hi]
         near = near[np.abs(near[:, 1] - cy) <= reach]
-        return heightmap(to_horizontal(near, base_position, yaw), center_hf, default_z, side_px, pixel_m)
+        return to_horizontal(near, base_position, yaw)
+
+    def heightmap(self, base_position, yaw, center_hf, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M):
+        """The heightmap around ``center_hf`` (m, horizontal frame of the base at
+        ``base_position`` with ``yaw``), as ``heightmap(to_horizontal(all points), ...)``."""
+        reach = side_px * pixel_m / 2.0 * math.sqrt(2.0) + 1e-6  # the square's half diagonal
+        return heightmap(self._near(base_position, yaw, center_hf, reach), center_hf, default_z, side_px, pixel_m)
+
+    def path_top(self, base_position, yaw, start_hf, end_hf, half_width_m, default_z):
+        """``path_top`` of the map between ``start_hf`` and ``end_hf`` (m, horizontal frame): (height, seen share)."""
+        start, end = np.asarray(start_hf[:2], dtype=float), np.asarray(end_hf[:2], dtype=float)
+        reach = np.linalg.norm(end - start) / 2.0 + half_width_m + 2.0 * PIXEL_M
+        points = self._near(base_position, yaw, (start + end) / 2.0, reach)
+        return path_top(points, start, end, half_width_m, default_z)
