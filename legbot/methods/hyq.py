@@ -29,12 +29,19 @@ class HyqParams:
     velocity_mps: float = field(0.25, doc="commanded forward velocity", unit="m/s", gt=0, max=0.8)
     frequency_hz: float = field(1.7, doc="step frequency f_s (sec. VII-A)", unit="Hz", gt=0)
     step_height_m: float = field(0.12, doc="swing height of the ellipse (sec. VII-A)", unit="m", gt=0, max=0.2)
+    max_step_height_m: float = field(0.2, doc="highest swing apex above the origin that vision may raise a step to "
+                                              "when the map shows terrain under the foot's path", unit="m", gt=0,
+                                     max=0.3)
     vision: bool = field(False, doc="map the terrain with a camera sensor and correct the footholds (false: the "
                                    "blind trot)")
     ramp_s: float = field(1.5, doc="time over which the commanded velocity and the step height ramp up from zero",
                           unit="s", min=0)
-    heading_gain: float = field(0.5, doc="body turn per stance per rad of heading error (keeps the start "
-                                         "heading when collisions and corrections turn the robot; 0: none)", min=0)
+    heading_gain: float = field(0.5, doc="body turn per stance per rad of heading error (keeps the robot on "
+                                         "the start line when collisions and corrections turn or push it aside; "
+                                         "0: none)", min=0)
+    attitude_gain: float = field(0.5, doc="share of the trunk's roll and pitch that the legs take out by "
+                                          "lengthening on the low side and shortening on the high side (0: none)",
+                                 min=0, max=1)
     random_start_phase: bool = field(True, doc="start the gait clock at a phase drawn from the seed, so trials "
                                                "meet an obstacle at different phases of the step cycle")
     velocity_gain: float = field(0.5, doc="integral gain of the velocity correction (stroke velocity added "
@@ -42,18 +49,29 @@ class HyqParams:
 
 
 def reachable_ik(leg, target):
-    """Joint angles for ``target`` (m, base frame), or for the nearest point towards the neutral
-    foot point that the leg reaches (a correction plus the swing may leave the workspace)."""
-    neutral = np.asarray(leg.neutral_foot_xyz)
-    for fraction in np.linspace(1.0, 0.0, 11):
+    """Joint angles for ``target`` (m, base frame), or for the nearest point the leg reaches (a
+    correction plus a raised swing may leave the workspace): first the target lowered towards
+    the neutral foot height at the same xy (a foot that cannot rise yet is not pushed
+    horizontally towards what it is rising to clear), then points towards the neutral foot point."""
+    neutral, target = np.asarray(leg.neutral_foot_xyz), np.asarray(target, dtype=float)
+    try:
+        return leg.ik(target)
+    except UnreachableError:
+        pass
+    lowered = [np.array([target[0], target[1], neutral[2] + f * (target[2] - neutral[2])])
+               for f in np.linspace(1.0, 0.0, 11)[1:] if target[2] > neutral[2]]
+    for point in lowered + [neutral + f * (target - neutral) for f in np.linspace(1.0, 0.0, 11)[1:]]:
         try:
-            return leg.ik(neutral + fraction * (np.asarray(target) - neutral))
+            return leg.ik(point)
         except UnreachableError:
             continue
     return leg.ik(neutral)
 
 
 MAX_TURN_RAD = 0.1  # largest body turn per stance
+LINE_LOOKAHEAD_M = 1.0  # distance over which the heading hold steers back to the start line
+MAX_STEER_RAD = 0.15  # ... at most this far off the start heading (the camera's view stays on the course)
+MAX_BOOST = 0.3  # largest share of the command the velocity correction adds to the stroke
 
 
 class MovingAverage:
@@ -118,7 +136,10 @@ class Hyq(Controller):
         command = self.params.velocity_mps * ramp
         dt = t - self.last_t if self.last_t is not None else 0.0
         self.last_t = t
-        self.lag_m = max(0.0, self.lag_m + (command - along) * dt)  # distance behind the command (m)
+        # distance behind the command (m), at most what adds MAX_BOOST of the command to the stroke:
+        # unbounded, a robot held by an obstacle for seconds came free at three times its command
+        cap = MAX_BOOST * command / self.params.velocity_gain if self.params.velocity_gain > 0 else 0.0
+        self.lag_m = min(cap, max(0.0, self.lag_m + (command - along) * dt))
         return command + self.params.velocity_gain * self.lag_m, along, command
 
     def step(self, t, readings):
@@ -135,10 +156,17 @@ class Hyq(Controller):
                               "step_height_m": self.params.step_height_m, "velocity_mps": self.params.velocity_mps,
                               "start_phase": round(phase, 4), "vision": self.params.vision})
         stroke_v, along, command = self._velocity(t, pose)
-        heading_error = math.remainder(pose.values["yaw"] - self.context.start_yaw, math.tau)
+        # the paper's robot is teleoperated along the course; here the operator holds the line through
+        # the start along the start heading, steering back to it over LINE_LOOKAHEAD_M (a robot pushed
+        # aside walks its feet out of the strip its camera has mapped)
+        _, left = self._heading_axes()
+        offset = float((np.asarray(pose.values["position"][:2]) - self.context.start_xy) @ left)
+        desired = self.context.start_yaw - float(np.clip(math.atan2(offset, LINE_LOOKAHEAD_M), -MAX_STEER_RAD,
+                                                         MAX_STEER_RAD))
+        heading_error = math.remainder(pose.values["yaw"] - desired, math.tau)
         turn = float(np.clip(-self.params.heading_gain * heading_error, -MAX_TURN_RAD, MAX_TURN_RAD))
         self.trot.command(stroke_v, turn)
-        feet = self.trot.update(t)
+        feet = self._levelled(self.trot.update(t), pose)
         perception = self._perceive(t, readings, pose, decisions) if self.vision else []
         targets = {}
         for leg in self.robot.legs:
@@ -156,6 +184,19 @@ class Hyq(Controller):
         return Command(joint_positions=targets, decisions=decisions, state=state, finished=progress >= goal,
                        perception=perception)
 
+    def _levelled(self, feet, pose):
+        """Foot targets with the trunk-levelling offsets: the paper's trot runs in the RCF of its
+        ref. [2], whose attitude control this paper does not give; here a kinematic stand-in, each
+        foot moved along the base z by the height error that roll and pitch give it (roll > 0
+        lifts the left side, pitch > 0 lowers the nose)."""
+        roll, pitch = pose.values["roll"], pose.values["pitch"]
+        gain = self.params.attitude_gain
+        result = {}
+        for leg in self.robot.legs:
+            x, y = leg.neutral_foot_xyz[:2]
+            result[leg.name] = feet[leg.name] + np.array([0.0, 0.0, gain * (y * math.sin(roll) - x * math.sin(pitch))])
+        return result
+
     def _perceive(self, t, readings, pose, decisions):
         """Update the map from a new camera frame and decide the footholds that are due."""
         camera = first_of_kind(readings, "camera")
@@ -168,8 +209,10 @@ class Hyq(Controller):
         yaw = pose.values["yaw"]
         vx, vy = self.velocity_avg
         velocity_hf = (math.cos(yaw) * vx + math.sin(yaw) * vy, -math.sin(yaw) * vx + math.cos(yaw) * vy)
+        joints = first_of_kind(readings, "joint_state")
         for leg in self.robot.legs:
-            decision, grid = self.vision.decide(t, leg, self.trot, pose, velocity_hf)
+            decision, grid = self.vision.decide(t, leg, self.trot, pose, velocity_hf, self.params.max_step_height_m,
+                                                joints)
             if decision is not None:
                 decisions.append(decision)
                 recorded.append(grid)

@@ -2,22 +2,31 @@
 
 Per camera frame: the depth image becomes a world cloud (legbot.perception.depth_cloud), the
 robot's own legs and trunk are cut out (self_filter) and Alg. 1 merges it into the map. Per
-leg, from lift-off until the swing's highest point (sec. VI-A: the prediction and reaction
-phases), and again whenever the map has changed: the foothold is predicted from the nominal
-touch-down point and the trunk's moving-average velocity over the rest of the swing (sec.
-VI-C2), a 15 x 15 heightmap is cut around it in the horizontal frame, the leg's classifier
-picks one of 9 corrections (sec. V-B), and the decision maker turns the class into the origin
-shift (dx, dy) of its cell and dz, the chosen cell's surface height above the expected ground
-(sec. VI-A); a foot never steps back on two steps running (its workspace). Lengths in m, times in s.
+leg, once per swing at its lift-off (the start of the paper's prediction and reaction phases,
+sec. VI-A): the foothold is predicted from the nominal touch-down point and the trunk's
+moving-average velocity over the swing (sec. VI-C2), a 15 x 15 heightmap is cut around it in
+the horizontal frame, the leg's classifier scores the 9 corrections (sec. V-B), the decision
+maker takes the best-scored one whose cell the map shows safe (legbot.perception.foothold_check)
+and turns the class into the origin shift (dx, dy) of its cell and dz, the chosen
+landing spot's height above the expected ground (sec. VI-A); a foot never steps back on two
+steps running (its workspace). The decision is kept for the whole swing: the paper lets it
+change until the apex, but here a late change (up to 20 cm) reached a foot that was still low
+and drove it into a bar face. The map also gives the highest terrain under the foot's path
+from lift-off to the corrected foothold; the swing's apex is raised to clear it (the paper's
+earlier vision trot raised the step height, its ref. [3]) and such a swing, or one with a
+correction, is shaped: lift first, shift after (legbot.locomotion.elliptic_trot). Lengths in m, times in s.
 """
 
 import math
 
 import numpy as np
 
+from legbot.locomotion.elliptic_trot import SHIFT_START
 from legbot.perception.cloud_mapper import CloudMapper
 from legbot.perception.depth_cloud import world_points
-from legbot.perception.foothold import FootholdClassifier, cell_heights, CLASSES, CELL_M
+from legbot.learning.foothold_train import leg_sides
+from legbot.perception.foothold_check import CHECK_SIDE_PX, safe_classes
+from legbot.perception.foothold import FootholdClassifier, landing_height, CLASSES, CELL_M
 from legbot.perception.heightmap import PIXEL_M, SIDE_PX, MapIndex
 from legbot.perception.self_filter import keep_mask
 from legbot.readings import GridMap, Reading
@@ -25,6 +34,13 @@ from legbot.sensors.frames import rotation_matrix
 
 DZ_DEADBAND_M = 0.03
 SELF_RADIUS_M = 0.08  # shin/thigh radius + position tracking error (sec. VI-C3: up to 4 cm)
+FOOT_CLEARANCE_M = 0.06  # foot radius 2 cm + position tracking error up to 4 cm (sec. VI-C3)
+PATH_HALF_WIDTH_M = 0.04  # the corridor of the foot's path: foot radius + tracking error
+FOOT_RADIUS_M = 0.02
+FACE_AHEAD_M = 0.07  # a face this close ahead of the lift-off point (foot radius + 5 cm) ...
+RETREAT_M = 0.04  # ... makes the foot back off this far while it lifts
+MIN_SEEN = 0.5  # share of a foot path's pixels the map must hold for its height to be trusted
+OBSTACLE_M = 0.06  # terrain this far above the expected ground under the path shapes the swing (3 x the 2 cm noise)
 
 
 def yaw_quaternion(yaw):
@@ -45,11 +61,12 @@ class FootholdVision:
         self.last_frame_t = None
         self.map_version = 0
         self.index = None
-        self.decided = {leg: (None, -1) for leg in robot.leg_names}  # leg -> (step, map version)
+        self.decided = {leg: None for leg in robot.leg_names}  # leg -> the step last decided
         self.current = {leg: 0 for leg in robot.leg_names}
         self.final = {}  # leg -> (step, class) of its latest decision
         self.last_back = {}  # leg -> whether its previous step ended with a backward correction
         self.map_log_every = map_log_every
+        self.shin_direction = {name: shin for name, (shin, _) in leg_sides(robot).items()}
         self.trunk_half = np.asarray(robot.base_box_m) / 2.0 if robot.base_box_m else np.zeros(3)
 
     def _segments(self, joint_angles):
@@ -78,39 +95,68 @@ class FootholdVision:
                            points=self.mapper.points.astype(np.float32), frame_id="world")
         return None
 
-    def decide(self, t, leg, trot, pose, velocity_hf):
+    def decide(self, t, leg, trot, pose, velocity_hf, max_apex_m, joints=None):
         """A foothold decision for ``leg`` if one is due now: (decision dict, heightmap Reading),
-        after setting the trot's origin target; else (None, None)."""
+        after setting the trot's origin target and this swing's shape; else (None, None).
+        ``max_apex_m``: the highest swing apex the leg may be given (its workspace); ``joints``:
+        a joint_state reading (the encoders, sec. III-A), else the foot is taken where commanded."""
         swinging, progress = trot.phase(leg.name, t)
         state = trot.legs[leg.name]
-        if not swinging or progress >= 0.5 or self.map_version == 0:
+        if not swinging or progress >= SHIFT_START or self.map_version == 0 or self.decided[leg.name] == state.step:
             return None, None
-        if self.decided[leg.name] == (state.step, self.map_version):
-            return None, None
-        self.decided[leg.name] = (state.step, self.map_version)
+        self.decided[leg.name] = state.step
         yaw = pose.values["yaw"]
         base = np.asarray(pose.values["position"], dtype=float)
         rotation = rotation_matrix(pose.values["orientation"])
         level = np.array([[math.cos(yaw), math.sin(yaw), 0.0], [-math.sin(yaw), math.cos(yaw), 0.0], [0, 0, 1.0]])
-        nominal_b = np.asarray(leg.neutral_foot_xyz) + trot.touchdown_offset(leg.name)
+        to_hf = level @ rotation
+        neutral = np.asarray(leg.neutral_foot_xyz)
         remaining = (1.0 - progress) * trot.swing_s
-        foothold = level @ rotation @ nominal_b + np.array([*velocity_hf, 0.0]) * remaining  # sec. VI-C2
+        foothold = to_hf @ (neutral + trot.touchdown_offset(leg.name)) + np.array([*velocity_hf, 0.0]) * remaining  # sec. VI-C2
         # the ground the foot expects, in the horizontal frame: the trunk stands standing_height_m
         # above its support (the stance legs' tracking errors make the commanded feet a poor guide)
         ground = -self.robot.standing_height_m
         hm = self.index.heightmap(base, yaw, foothold[:2], default_z=ground) - ground  # relative to the expected ground
-        label, probabilities = self.classifier.classify(leg.name, hm)
-        label = self._within_workspace(leg.name, state.step, label, probabilities)
+        proposed, probabilities = self.classifier.classify(leg.name, hm)
+        wide = self.index.heightmap(base, yaw, foothold[:2], default_z=ground, side_px=CHECK_SIDE_PX) - ground
+        safe = safe_classes(wide, PIXEL_M, self.shin_direction[leg.name])
+        scores = np.where(safe, probabilities, probabilities - 1.0) if safe.any() else probabilities
+        label = self._within_workspace(leg.name, state.step, int(np.argmax(scores)), scores)
         dx, dy = CLASSES[label][1]
-        dz = float(cell_heights(hm)[1 + dx, 1 + dy])
+        # sec. VI-A takes the chosen cell's mean height; over a cell that straddles an edge that is
+        # a height where there is no ground (the foot then stands in the air), so the landing spot's
+        # median instead
+        dz = landing_height(hm, dx, dy)
         dz = dz if abs(dz) > DZ_DEADBAND_M else 0.0  # the map's noise is no step (2 cm depth noise)
-        trot.correct(leg.name, (dx * CELL_M, dy * CELL_M, dz))
+        if joints is not None:  # where the foot really is: a foot held by a face lags its command
+            foot_b = leg.fk([joints.values["position"][j] for j in leg.joints])
+        else:
+            foot_b = neutral + trot.lift_off_offset(leg.name)
+        lift_off = to_hf @ np.asarray(foot_b)
+        landing = foothold + np.array([dx * CELL_M, dy * CELL_M, 0.0])
+        top, seen = self.index.path_top(base, yaw, lift_off, landing, PATH_HALF_WIDTH_M, default_z=ground)
+        top -= ground
+        if seen < MIN_SEEN:  # a path the camera has not mapped may hide a bar: the highest swing
+            top = max(top, max_apex_m)
+        # a face just ahead of the lift-off point: the foot backs off while it lifts (the paper's
+        # footholds keep away from faces; ours land within a few cm of one when a prediction misses)
+        ahead = lift_off[:2] + FACE_AHEAD_M * (landing[:2] - lift_off[:2]) / max(1e-6, np.linalg.norm(landing[:2] - lift_off[:2]))
+        near_top, _ = self.index.path_top(base, yaw, lift_off, ahead, PATH_HALF_WIDTH_M, default_z=ground)
+        support = lift_off[2] - FOOT_RADIUS_M - ground  # what the foot stands on, above the expected ground
+        retreat = RETREAT_M if near_top - ground > support + OBSTACLE_M and landing[0] > lift_off[0] else 0.0
+        start_z = float(state.start_origin[2]) if state.start_origin is not None else 0.0
+        # the apex (above the higher end of the swing) clears the highest terrain under the path
+        apex = min(max_apex_m, max(trot.step_height_m, top + FOOT_CLEARANCE_M - max(start_z, dz)))
+        shaped = top > OBSTACLE_M or label != 0 or abs(dz - start_z) > DZ_DEADBAND_M
+        trot.correct(leg.name, (dx * CELL_M, dy * CELL_M, dz), apex_m=apex, shaped=shaped, retreat_m=retreat)
         self.current[leg.name] = label
         decision = {"kind": "foothold", "leg": leg.name, "class": CLASSES[label][0],
                     "offset_xy_m": [dx * CELL_M, dy * CELL_M], "offset_z_m": round(dz, 4),
                     "probabilities": [round(float(v), 4) for v in probabilities],
                     "foothold_hf_m": [round(float(v), 4) for v in foothold], "step": state.step,
-                    "swing_progress": round(progress, 3)}
+                    "swing_progress": round(progress, 3), "path_top_m": round(top, 4), "path_seen": round(seen, 3),
+                    "apex_m": round(apex, 4), "shaped": shaped, "retreat_m": retreat, "proposed": CLASSES[proposed][0],
+                    "safe": [CLASSES[c][0] for c in np.flatnonzero(safe)]}
         return decision, self._grid_reading(t, leg.name, hm, foothold, base, yaw)
 
     def _within_workspace(self, leg, step, label, probabilities):
