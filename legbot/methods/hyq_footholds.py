@@ -36,10 +36,10 @@ DZ_DEADBAND_M = 0.03
 SELF_RADIUS_M = 0.08  # shin/thigh radius + position tracking error (sec. VI-C3: up to 4 cm)
 FOOT_CLEARANCE_M = 0.06  # foot radius 2 cm + position tracking error up to 4 cm (sec. VI-C3)
 PATH_HALF_WIDTH_M = 0.04  # the corridor of the foot's path: foot radius + tracking error
+PATH_BEYOND_M = 0.05  # ... continued past the predicted landing (the touchdowns we measured missed it by ~4 cm)
 FOOT_RADIUS_M = 0.02
 FACE_AHEAD_M = 0.07  # a face this close ahead of the lift-off point (foot radius + 5 cm) ...
 RETREAT_M = 0.04  # ... makes the foot back off this far while it lifts
-MIN_SEEN = 0.5  # share of a foot path's pixels the map must hold for its height to be trusted
 OBSTACLE_M = 0.06  # terrain this far above the expected ground under the path shapes the swing (3 x the 2 cm noise)
 
 
@@ -134,13 +134,13 @@ class FootholdVision:
             foot_b = neutral + trot.lift_off_offset(leg.name)
         lift_off = to_hf @ np.asarray(foot_b)
         landing = foothold + np.array([dx * CELL_M, dy * CELL_M, 0.0])
-        top, seen = self.index.path_top(base, yaw, lift_off, landing, PATH_HALF_WIDTH_M, default_z=ground)
-        top -= ground
-        if seen < MIN_SEEN:  # a path the camera has not mapped may hide a bar: the highest swing
-            top = max(top, max_apex_m)
+        along = (landing[:2] - lift_off[:2]) / max(1e-6, float(np.linalg.norm(landing[:2] - lift_off[:2])))
+        beyond = np.array([*(landing[:2] + PATH_BEYOND_M * along), landing[2]])  # the foot may land further
+        top, seen = self.index.path_top(base, yaw, lift_off, beyond, PATH_HALF_WIDTH_M, default_z=ground)
+        top -= ground  # where the camera has not mapped the path (seen < 1) this is the default ground
         # a face just ahead of the lift-off point: the foot backs off while it lifts (the paper's
         # footholds keep away from faces; ours land within a few cm of one when a prediction misses)
-        ahead = lift_off[:2] + FACE_AHEAD_M * (landing[:2] - lift_off[:2]) / max(1e-6, np.linalg.norm(landing[:2] - lift_off[:2]))
+        ahead = lift_off[:2] + FACE_AHEAD_M * along
         near_top, _ = self.index.path_top(base, yaw, lift_off, ahead, PATH_HALF_WIDTH_M, default_z=ground)
         support = lift_off[2] - FOOT_RADIUS_M - ground  # what the foot stands on, above the expected ground
         retreat = RETREAT_M if near_top - ground > support + OBSTACLE_M and landing[0] > lift_off[0] else 0.0
