@@ -34,7 +34,6 @@ TIBIA_RADIUS = 0.008  # m
 # stance tilt lowers the corner legs' outer edge).
 PLATE_THICKNESS = 0.004  # m
 PLATE_OFFSET = 0.018  # m from the tibia axis to the plate's mid-plane (face 2.0 cm out, foot 1.0 cm)
-EFFORT = 2.0  # N m: AX-12 stall torque is about 1.5 N m at 12 V; a little margin for simulation
 VELOCITY = 6.0  # rad/s: AX-12 no-load speed, about 59 rpm
 # rad; the femur may fold far up (AX-12 range is 300 deg) so a foot can rise 10-12 cm (eqs 7, 15)
 LIMITS = {"coxa": (-1.3, 1.3), "femur": (-1.6, 2.8), "tibia": (-1.6, 2.2)}
@@ -63,14 +62,21 @@ class Tuning:
     plate_width: float = 0.03  # m, across the tibia
     plate_length: float = 0.09  # m along the tibia
     plate_center_z: float = -0.07  # m along the tibia: covers 2.5-11.5 cm below the knee (foot centre at 12)
+    # N m, every joint's URDF effort = PyBullet's motor force cap. The AX-12A's stall torque is 1.5 N m
+    # at 12 V (ROBOTIS e-manual), about 1.25 N m at the paper's lower 10 V (sec. 3.1: 10-12 V); 2.0 is
+    # a little margin for simulation. PyBullet's position motor tracks its target at any torque up to
+    # this cap, so the cap, not the position gain, is how far a leg pinned against an obstacle face
+    # yields. Kept at 2.0: 1.25 and 1.0 N m left the calibration target where it was on seeds 0-2
+    # (docs/results/hexapod/sensitivity.md, third round), and the 288-run reference uses 2.0.
+    joint_effort: float = 2.0
 
 
 CARD_FIELDS = ("position_gain", "velocity_gain")  # card numbers a variant may also change
 
 
-def joint(*args, **kwargs):
-    """A URDF joint with this robot's EFFORT, VELOCITY and DAMPING on its actuated joints."""
-    return urdf_writer.joint(*args, effort=EFFORT, velocity=VELOCITY, damping=DAMPING, **kwargs)
+def joint(*args, effort=None, **kwargs):
+    """A URDF joint with this robot's VELOCITY and DAMPING; an actuated one also gets ``effort`` (N m)."""
+    return urdf_writer.joint(*args, effort=effort, velocity=VELOCITY, damping=DAMPING, **kwargs)
 
 
 def leg(name, hip_xy, yaw_deg, tuning):
@@ -101,11 +107,11 @@ def leg(name, hip_xy, yaw_deg, tuning):
     text += link(f"{name}_tactile", PLATE_MASS, box_inertia(PLATE_MASS, *plate_size), box(plate_size),
                  xyz=plate_xyz, rpy=(0, 0, normal), friction=tuning.plate_friction, color="red")
     text += joint(f"{name}_coxa", "revolute", "base", f"{name}_coxa", (*hip_xy, 0.0), (0, 0, yaw),
-                  axis=(0, 0, 1), limits=LIMITS["coxa"])
+                  axis=(0, 0, 1), limits=LIMITS["coxa"], effort=tuning.joint_effort)
     text += joint(f"{name}_femur", "revolute", f"{name}_coxa", f"{name}_femur", (COXA, 0, 0),
-                  axis=(0, -1, 0), limits=LIMITS["femur"])
+                  axis=(0, -1, 0), limits=LIMITS["femur"], effort=tuning.joint_effort)
     text += joint(f"{name}_tibia", "revolute", f"{name}_femur", f"{name}_tibia", (FEMUR, 0, 0),
-                  axis=(0, 1, 0), limits=LIMITS["tibia"])
+                  axis=(0, 1, 0), limits=LIMITS["tibia"], effort=tuning.joint_effort)
     text += joint(f"{name}_foot_fixed", "fixed", f"{name}_tibia", f"{name}_foot", (0, 0, foot_z))
     text += joint(f"{name}_tactile_fixed", "fixed", f"{name}_tibia", f"{name}_tactile", (0, 0, 0))
     return text
