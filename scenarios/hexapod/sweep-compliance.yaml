@@ -50,7 +50,7 @@ grid:
     - {name: 1m, set: {goal.position: [1.0, 0.0], obstacle_field.length_m: 0.75}}
   controller.params.enabled: [false]  # blind: the calibration target; the method runs in the validation
 seeds: [0, 1, 2]
-# Outcome (docs/results/hexapod/sensitivity.md, third round): stopped after 32 runs for the CPU
+# Outcome (docs/results/hexapod/sensitivity.md, third round): stopped after 31 runs for the CPU
 # (effort 1.25 and 1.0 complete; gain 0.07 partly; the rest not run; the seed-2 tripod-large cell
 # of gain 0.05, gain 0.07 and 1 kg in sweep-compliance-trap.yaml). Effort 1.0-1.25 N m: 4 of 4 cells
 # within 1.5x on seeds 0-1, 2 of 4 on seeds 0-2 (seed 2 traps both front legs in the large cells
