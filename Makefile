@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro reproduce-centauro-sweep reproduce-hyq reproduce-benchmark \
-	sensitivity-hexapod calibrate-hexapod calibrate-hexapod-combinations validate-hexapod
+	sensitivity-hexapod calibrate-hexapod calibrate-hexapod-combinations calibrate-hexapod-compliance validate-hexapod
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -69,6 +69,16 @@ calibrate-hexapod-combinations: $(STAMP)
 	$(BIN)/legbot sweep scenarios/hexapod/sweep-combinations.yaml --jobs 2 --out sweeps/hexapod-combinations
 	mkdir -p reports && $(BIN)/python -m legbot.reports.hexapod_sensitivity scenarios/hexapod/sweep-combinations.yaml \
 	  sweeps/hexapod-combinations --reference cal --variant cal --out reports/hexapod-combinations.md
+
+# Third calibration round: servo compliance (force cap, position gain) and 1 kg loose obstacles.
+calibrate-hexapod-compliance: $(STAMP)
+	$(BIN)/python robots/make_hexapod.py --variant sweeps/hexapod-variants/cal
+	for v in 0.10 0.07 0.05; do $(BIN)/python robots/make_hexapod.py --variant sweeps/hexapod-variants/cal-kp-$$v position_gain=$$v || exit 1; done
+	for v in 1.5 1.25 1.0; do $(BIN)/python robots/make_hexapod.py --variant sweeps/hexapod-variants/cal-effort-$$v joint_effort=$$v || exit 1; done
+	$(BIN)/legbot sweep scenarios/hexapod/sweep-compliance.yaml --jobs 2 --out sweeps/hexapod-compliance
+	$(BIN)/legbot sweep scenarios/hexapod/sweep-compliance-trap.yaml --jobs 2 --out sweeps/hexapod-compliance
+	mkdir -p reports && $(BIN)/python -m legbot.reports.hexapod_sensitivity scenarios/hexapod/sweep-compliance.yaml \
+	  sweeps/hexapod-compliance --reference cal --variant cal --out reports/hexapod-compliance.md
 
 validate-hexapod: $(STAMP)
 	$(BIN)/legbot sweep scenarios/hexapod/sweep-validation.yaml --jobs 2 --out sweeps/hexapod-validation
