@@ -91,7 +91,9 @@ class CpgParams:
     balance_margin_m: float = field(0.05, doc="the body's centre is moved this far inside a support triangle "
                                               "(held back this far from a two-foot line towards the lifted feet)",
                                     unit="m", min=0)
-    sway_tau_s: float = field(0.2, doc="time constant of the balance shift's low-pass", unit="s", gt=0)
+    # 0.1 s: the shift follows the default 0.48 s sway ramp to 79 % by lift-off (0.2 s: 62 %, and the
+    # pace, whose shift is half the track, then rocks its stance paws off the ground)
+    sway_tau_s: float = field(0.1, doc="time constant of the balance shift's low-pass", unit="s", gt=0)
     sway_fraction: float = field(0.4, doc="part of a swing at its start spent swaying before the foot lifts "
                                           "(and at its end swaying back after it lands)", min=0, max=0.45)
     contact_sensor: str = field("", doc="name of the foot_contact sensor; empty: the first one")
