@@ -142,7 +142,7 @@ def baseline_lines(table):
                 mine, base = cells[(method, robot, course)], cells[(baseline, robot, course)]
                 where = f"{course} on {robot}"
                 if mine["reason"] or not mine.get("metrics"):
-                    misses.append(f"{where}: cannot run ({mine['reason'] or 'no completed run'})")
+                    misses.append(f"{where}: cannot run ({mine['reason'] or _text(mine)})")
                 elif base["reason"] or not base.get("metrics"):
                     misses.append(f"{where}: {baseline} cannot run there ({base['reason'] or 'no completed run'})")
                 elif mine["metrics"]["success_rate"] > base["metrics"]["success_rate"]:
