@@ -11,4 +11,5 @@ seeds: [1000]
 scale: relative
 goal_scale: 0.34
 duration: {factor: 1.5, min_s: 4, max_s: 8}
-recording: {transforms_rate_hz: 30, timing: true}
+max_rate_hz: {camera: 2}  # the cameras render most of the time; 2 Hz keeps the test short
+recording: {transforms_rate_hz: 10, timing: true}
