@@ -90,7 +90,8 @@ def test_depth_from_the_rays_is_not_stretched_by_range_noise(size, center):
     refined = refine_box(box, cloud_map.points(), cloud_map.ray_origins())
     assert refined.depth_m == pytest.approx(size[0], abs=0.015)
     assert refined.center_xy[0] == pytest.approx(center[0], abs=0.015)
-    assert refined.width_m == box.width_m and refined.height_m == box.height_m
+    assert refined.height_m == pytest.approx(size[2], abs=0.005)  # the mean of the hits, not of the highest
+    assert refined.width_m == box.width_m
 
 
 def test_ray_crossings_of_a_plane():

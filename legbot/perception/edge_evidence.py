@@ -76,7 +76,7 @@ def _split(u_hit, u_free):
 
 
 def refine_box(box, points, origins, band_m=0.03, cell_m=0.01, quantile=0.05, inset_m=0.05, face_m=0.1,
-               min_face=30, window_m=0.25):
+               min_face=30, window_m=0.25, height_band_m=0.06):
     """``box`` with its depth and centre along the depth axis re-measured from the rays. Range
     noise moves a point along its ray: the top's hits near its far edge land beyond it, and the
     hits on the near face just below the top edge land in front of it and high enough to pass
@@ -91,11 +91,13 @@ def refine_box(box, points, origins, band_m=0.03, cell_m=0.01, quantile=0.05, in
     were seen (the LiDAR's lines on the top are centimetres apart). The near edge: the median position of the
     near face's points (between 4 cm above the ground and ``band_m`` below the top, within
     ``face_m`` of the edge), noisy as far in as out, when at least ``min_face`` were seen,
-    else the crossings' near end. The box as it is with too few hits."""
+    else the crossings' near end. The top's height: the mean z of the points within
+    ``height_band_m`` of it whose rays met it inside the new edges. The box as it is with too
+    few hits."""
     top, ground = box.top_z, box.top_z - box.height_m
     yaw = math.radians(box.yaw_deg)
     axis, across = np.array([math.cos(yaw), math.sin(yaw)]), np.array([-math.sin(yaw), math.cos(yaw)])
-    reach = (points[:, 2] < top + band_m) & (origins[:, 2] > top + band_m)
+    reach = (points[:, 2] < top + height_band_m) & (origins[:, 2] > top + height_band_m)
     p, o = points[reach], origins[reach]
     t = (o[:, 2] - top) / (o[:, 2] - p[:, 2])
     rel = o[:, :2] + t[:, None] * (p[:, :2] - o[:, :2]) - np.asarray(box.center_xy)
@@ -122,4 +124,10 @@ def refine_box(box, points, origins, band_m=0.03, cell_m=0.01, quantile=0.05, in
     if far - near <= 0:
         return box
     centre = np.asarray(box.center_xy) + (near + far) / 2 * axis
-    return dataclasses.replace(box, depth_m=float(far - near), center_xy=(float(centre[0]), float(centre[1])))
+    # the top's height: the mean z of every map point whose ray met the top well inside its edges
+    # and that lies within height_band_m of it (the noise is as often up as down; a selection by
+    # z near the highest points, as the top-surface fit's, keeps more of the upper half)
+    middle = (u > near + inset_m) & (u < far - inset_m) & inside & (np.abs(p[:, 2] - top) <= height_band_m)
+    new_top = float(p[middle, 2].mean()) if middle.sum() >= 20 else top
+    return dataclasses.replace(box, depth_m=float(far - near), center_xy=(float(centre[0]), float(centre[1])),
+                               top_z=new_top, height_m=box.height_m + new_top - top)
