@@ -289,6 +289,9 @@ class Centauro(Controller):
         self.outbox.append({"kind": "plan_reason", "reason": plan.reason})
         self.estimates.append(box.to_estimate(self.t, self.params.lidar))
         seg = self.segmentation
+        if seg.boxes:  # draw the box as planned: the segmented one re-measured from the rays
+            k = min(range(len(seg.boxes)), key=lambda i: math.dist(seg.boxes[i].center_xy, box.center_xy))
+            seg = dataclasses.replace(seg, boxes=seg.boxes[:k] + (box,) + seg.boxes[k + 1:])
         self.perception.append(Reading("centauro_segmented", "segmented_cloud", self.t,
                                        {"ground_z": seg.ground_z, "n_points": int(len(seg.points)),
                                         "labels": np.bincount(seg.labels + 2).tolist(), "gaps_m": list(seg.gaps_m),
