@@ -109,7 +109,7 @@ def _cloud(points):
     return cloud
 
 
-def fit_plane(points, distance_m, rng, iterations=200, batch=16):
+def fit_plane(points, distance_m, rng, iterations=200, batch=64):
     """RANSAC plane of ``points``: ((a, b, c, d) with unit normal, inlier indices), like Open3D's
     segment_plane (three-point samples, the model with most points within ``distance_m`` wins,
     then a least-squares refit on its inliers), but with samples drawn from numpy Generator
@@ -123,9 +123,10 @@ def fit_plane(points, distance_m, rng, iterations=200, batch=16):
     normals, origins = normals[keep] / lengths[keep, None], samples[keep, 0]
     if not len(normals):
         return np.array([0.0, 0.0, 1.0, -float(points[:, 2].mean())]), np.arange(len(points))
-    counts = np.concatenate([
-        (np.abs((points[None] - origins[k:k + batch, None]) @ normals[k:k + batch, :, None])[..., 0]
-         <= distance_m).sum(axis=1) for k in range(0, len(normals), batch)])
+    offsets = np.einsum("ij,ij->i", origins, normals)
+    counts = np.concatenate([  # point-plane distances of a batch of models in one matrix product
+        (np.abs(points @ normals[k:k + batch].T - offsets[k:k + batch]) <= distance_m).sum(axis=0)
+        for k in range(0, len(normals), batch)])
     best = int(np.argmax(counts))
     inliers = np.flatnonzero(np.abs((points - origins[best]) @ normals[best]) <= distance_m)
     centroid = points[inliers].mean(axis=0)
