@@ -22,8 +22,11 @@ demo: $(STAMP) system-deps
 	$(BIN)/legbot run scenarios/demo.yaml --out logs/demo.mcap
 	$(BIN)/legbot analyze logs/demo.mcap --plot logs/demo.png
 
+# Two pytest-xdist workers (one per core); a test file stays on one worker so its module
+# fixtures (the shared simulation runs) run once. TEST_JOBS=0 runs in one process.
+TEST_JOBS ?= 2
 test: $(STAMP) system-deps
-	$(BIN)/pytest -q
+	$(BIN)/pytest -q -n $(TEST_JOBS) --dist loadfile
 
 bench: $(STAMP) system-deps
 	$(BIN)/python bench/bench_demo.py

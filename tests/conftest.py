@@ -1,6 +1,7 @@
 """Shared test helpers: paths, a small scenario writer and a robot loaded bare in PyBullet."""
 
 import contextlib
+import fcntl
 import json
 import pathlib
 import shutil
@@ -63,12 +64,15 @@ def mcap_core_report():
     tests/js/mcap_check.mjs; returns its JSON report. Skips without Node.js."""
     if shutil.which("node") is None:
         pytest.skip("node is not on PATH; the @mcap/core check needs Node.js")
-    if not (JS_DIR / "node_modules" / "@mcap" / "core").is_dir():
-        npm = shutil.which("npm")
-        if npm is None:
-            pytest.skip("npm is not on PATH; cannot install @mcap/core")
-        subprocess.run([npm, "ci", "--no-audit", "--no-fund"], cwd=JS_DIR, check=True,
-                       capture_output=True, timeout=300)
+    npm = shutil.which("npm")
+    # `make test` runs the suite in two pytest-xdist workers: one installs, the other waits.
+    with open(JS_DIR / ".npm-install.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (JS_DIR / "node_modules" / "@mcap" / "core").is_dir():
+            if npm is None:
+                pytest.skip("npm is not on PATH; cannot install @mcap/core")
+            subprocess.run([npm, "ci", "--no-audit", "--no-fund"], cwd=JS_DIR, check=True,
+                           capture_output=True, timeout=300)
 
     def read(path):
         out = subprocess.run(["node", str(JS_DIR / "mcap_check.mjs"), str(path)], check=True,
