@@ -6,7 +6,8 @@ with dz_j = (up_j, down_j) for TITAN-VIII's legs j = 1 (LF), 2 (RF), 3 (LH), 4 (
 The default action A1 is one cycle of c1 = [200 0 0 | 50 50 | 50 50 | 50 50 | 50 50] mm (eq 19;
 the OCR reads "200005050505050505050" and only dx = 200 fits its 21 characters and 11 numbers).
 The legbot titan8 robot (robots/make_titan8.py) is sized so that 200 mm per cycle fits its
-legs, so c1 is used unscaled.
+legs, so c1 is used unscaled; on a robot with shorter legs the titan8 controller shrinks c1 and
+the actions' lengths to what its legs reach (legbot.locomotion.action_fit).
 
 The paper describes A2-A4 only as process sequences (sec. 4.2-4.4); here each is adapted to the
 measured obstacle, a box of depth Zo (along x), width W, height H whose near face is L ahead:

@@ -17,6 +17,7 @@ import numpy as np
 
 from legbot.config import field
 from legbot.errors import UserError
+from legbot.locomotion.action_fit import fitted_params
 from legbot.locomotion.actions import ActionParams, ActionPlanner, ObstacleBox, PlanError
 from legbot.locomotion.crawl_executor import CrawlExecutor
 from legbot.methods.base import CONTROLLERS, Command, Controller
@@ -144,7 +145,7 @@ class Titan8(Controller):
         """Perceive every new camera frame; at each cycle's end choose and queue the next action."""
         if self.executor is None:
             self.executor = CrawlExecutor(self.robot, start_t=t)
-            self.planner = ActionPlanner(self.executor, ActionParams())
+            self.planner = ActionPlanner(self.executor, fitted_params(self.executor, ActionParams()))
         perception, estimates = self._perceive(readings)
         decisions = []
         if self.executor.idle and not self.done:
