@@ -282,14 +282,13 @@ def swing_points(points, spacing_m=0.01):
 def polylines(polys, spacing_m=0.01):
     """``swing_points`` of each polyline of ``polys`` (sequences of corner points), built at
     once (the same arithmetic): a list of (n, 3) arrays."""
-    corners = [np.asarray(poly, float) for poly in polys]
-    flat = np.concatenate(corners)
-    last = np.array(list(itertools.accumulate(len(c) for c in corners))) - 1  # each one's last corner in ``flat``
+    flat = np.array([corner for poly in polys for corner in poly], float).reshape(-1, 3)
+    last = np.array(list(itertools.accumulate(len(poly) for poly in polys))) - 1  # each one's last corner in ``flat``
     a = flat  # segment k runs from corner k to corner k + 1; a polyline's last corner is a segment of one point
     delta = np.zeros_like(flat)
     delta[:-1] = flat[1:] - flat[:-1]
-    steps = [max(1, int(math.ceil(math.sqrt(d.dot(d)) / spacing_m))) for d in delta[:-1]] + [1]  # |d| as norm
-    steps = np.array(steps)
+    length = np.sqrt(delta[:, 0] * delta[:, 0] + delta[:, 1] * delta[:, 1] + delta[:, 2] * delta[:, 2])  # as d.dot(d)
+    steps = np.maximum(1, np.ceil(length / spacing_m).astype(int))
     steps[last] = 1
     delta[last] = 0.0
     ends = np.cumsum(steps)

@@ -10,6 +10,7 @@ IK call (legbot.legs.wheeled.track_paths), so the searches of a candidate plan c
 calls instead of thousands of IK calls. Body frame: x forward, y left, z up (m).
 """
 
+import collections
 import functools
 import math
 
@@ -34,13 +35,14 @@ class Geometry:
         self.height = card.standing_height_m
         self.radius = card.legs[0].wheel_radius_m
         self.home = {leg.name: tuple(leg.neutral_foot_xyz[:2]) for leg in card.legs}
+        self._legs = {leg.name: leg for leg in card.legs}
         self.stance = Stance(card)  # its centre-of-mass model checks each lift's support margin
         # the legs and the home stance never change: their IK at home is the start of every branch search
         self.home_q = {leg.name: leg.ik((*self.home[leg.name], -self.height), heading=None) for leg in card.legs}
         self._reach = {}
         self._branch = {}
         self._memo = {}
-        self._collecting = None
+        self._collecting, self._doomed = None, False
 
     def forget(self):
         """Drop what the last plan remembered (the reach scans of ``precompute`` stay)."""
@@ -62,18 +64,18 @@ class Geometry:
         of the points the leg follows (legbot.legs.wheeled.track_paths): all paths together,
         ``chunk`` points of each per vectorised IK call, a path dropped where the leg stops (as
         the point-by-point IK would)."""
-        todo = [(name, np.asarray(points, float), start) for name, points, start in paths]
+        todo = [(self._legs[name], np.asarray(points, float), start) for name, points, start in paths]
         done, near, parts = [0] * len(todo), [start for _, _, start in todo], [[] for _ in todo]
         active = list(range(len(todo)))
         while active:
-            tracks = track_paths([(self.card.leg(todo[k][0]), todo[k][1][done[k]:done[k] + chunk], near[k])
-                                  for k in active])
+            tracks = track_paths([(todo[k][0], todo[k][1][done[k]:done[k] + chunk], near[k]) for k in active])
             going = []
-            for j, k in enumerate(active):
-                q = tracks.q[tracks.starts[j]:tracks.starts[j] + tracks.reached[j]]
+            for k, start, reached, length in zip(active, tracks.starts.tolist(), tracks.reached.tolist(),
+                                                 tracks.lengths.tolist()):
+                q = tracks.q[start:start + reached]
                 parts[k].append(q)
-                done[k] += len(q)
-                if tracks.followed(j) and done[k] < len(todo[k][1]):
+                done[k] += reached
+                if reached == length and done[k] < len(todo[k][1]):
                     near[k] = q[-1]
                     going.append(k)
             active = going
@@ -88,21 +90,32 @@ class Geometry:
                 self._collecting.setdefault(key, (search, args))
                 return PENDING
             self._memo[key] = self.run([search(self, *args)])[0]
+        if self._collecting is not None and self._memo[key] is None:
+            self._doomed = True  # a search an earlier candidate ran has failed: this one fails too
         return self._memo[key]
 
-    def prefetch(self, build, groups=(1, 3, 4)):
+    def prefetch(self, build, groups=(2, 2, 4)):
         """Call ``build()`` once to collect the searches it asks ``memo`` for, and run them
         together, so that calling it again finds them remembered. Returns False as soon as one
-        fails: ``build`` then fails too (it needs all of them, and which it asks for does not
-        depend on their results), so it need not be called again. The swings run first (they
-        fail most: a leg that cannot lift over the box), the first ``groups[0]``, then the next
-        ``groups[1]``, ..., then the rest."""
-        self._collecting = {}
+        fails, or at once when ``build`` asks for one that failed before: ``build`` then fails
+        too (it needs all of them, and which it asks for does not depend on their results), so
+        it need not be called again. The swings run first (they fail most: a leg that cannot
+        lift over the box), each leg's first swing before any second one and the left legs'
+        first (a front and a rear lift, the rear one at the edge of its reach), the first
+        ``groups[0]``, then the next ``groups[1]``, ..., then the rest. The order changes only
+        how soon a failure shows, not the results."""
+        self._collecting, self._doomed = {}, False
         try:
             build()
         finally:
             collected, self._collecting = list(self._collecting.items()), None
-        collected.sort(key=lambda item: item[1][0] is not swing_path)  # stable: else in the plan's order
+        if self._doomed:
+            return False
+        swings, rank = collections.Counter(), []
+        for _, (search, args) in collected:  # (swing first, its leg's how manyth swing, right leg)
+            rank.append((0, swings[args[0]], side_y(self, args[0]) < 0) if search is swing_path else (1, 0, False))
+            swings[args[0]] += search is swing_path
+        collected = [item for _, item in sorted(zip(rank, collected), key=lambda pair: pair[0])]  # stable
         start = 0
         for size in (*groups, len(collected)):
             group = collected[start:start + size]
@@ -262,8 +275,11 @@ def roll_prefixes(card_leg, hip_yaws, directions):
     lengths = [len(yaws) for yaws in hip_yaws]
     if not any(lengths):
         return [0] * len(lengths)
-    padded = np.array([np.pad(yaws, (0, max(lengths) - len(yaws)), mode="edge") if len(yaws) else
-                       np.zeros(max(lengths)) for yaws in hip_yaws])  # the last yaw repeated: the extremes stay
+    # each roll's last yaw repeated up to the longest (the extremes stay), an empty roll all zeros
+    sizes = np.array(lengths)
+    flat = np.concatenate([*hip_yaws, np.zeros(1)])  # a last zero: where an empty roll at the end points
+    index = (np.cumsum(sizes) - sizes)[:, None] + np.minimum(np.arange(max(lengths)), np.maximum(sizes - 1, 0)[:, None])
+    padded = np.where(sizes[:, None] > 0, flat[index], 0.0)
     steps = np.remainder(np.diff(padded, axis=1) + math.pi, math.tau) - math.pi  # the hip yaw turns continuously
     unwrapped = padded[:, :1] + np.concatenate([np.zeros((len(padded), 1)), np.cumsum(steps, axis=1)], axis=1)
     low = np.minimum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
