@@ -211,8 +211,9 @@ def side_y(geometry, name):
 def first_in_order(search, count, options):
     """Search helper: the index of the first of ``count`` point sequences (``options(ks)``: those
     of the indices ``ks``) that the follow search ``search(list) -> generator`` follows, or None:
-    the first alone (mostly it is followed), then the next 2, 4, ... together (one at a time
-    would take one IK call each; Geometry.follow drops each where it stops)."""
+    the first alone (mostly it is followed), then all the others together (one IK round instead
+    of one per chunk: a round costs as much as hundreds of points, and Geometry.follow drops
+    each sequence where it stops)."""
     start, size = 0, 1
     while start < count:
         chunk = range(start, min(count, start + size))
@@ -220,7 +221,7 @@ def first_in_order(search, count, options):
         hit = next((k for k, ok in zip(chunk, followed) if ok), None)
         if hit is not None:
             return hit
-        start, size = chunk.stop, 2 * size
+        start, size = chunk.stop, count
     return None
 
 
@@ -239,8 +240,8 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
 
     def corners(x, z, toward):
         """Search: per height (highest first), the nearest-x lift point the leg reaches from (x, z):
-        the first shift of ``usable`` whose line the leg follows, the shifts tried 1, 2, 4, ... at a
-        time, all heights side by side (``first_in_order`` for all heights at once)."""
+        the first shift of ``usable`` whose line the leg follows, the nearest shift first, then all
+        the others, all heights side by side (``first_in_order`` for all heights at once)."""
         start = (x, side, z)
         usable = [dx for dx in shifts if toward * dx <= slack_m]
         found, todo, tried, size = [None] * len(heights), list(range(len(heights))), 0, 1
@@ -251,7 +252,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             for i, h in enumerate(todo):
                 found[h] = next((k for j, k in enumerate(ks) if followed[i * len(ks) + j]), None)
             todo = [h for h in todo if found[h] is None]
-            tried, size = ks.stop, 2 * size
+            tried, size = ks.stop, len(usable)
         return [(float(x + usable[k]), side, float(height)) for k, height in zip(found, heights) if k is not None]
 
     yield from geometry.branch_search([(leg, (x_from, side, z_from)), (leg, (x_to, side, z_to))])  # once for all lines

@@ -9,6 +9,7 @@ vectorised IK call (legbot.legs.wheeled.track_paths); the support margins are ch
 as they need no IK. A failure's place (action, then its step) orders the failures, so that the
 reason given is the one of the first action that fails, as when replaying in order."""
 
+import functools
 import math
 
 import numpy as np
@@ -17,50 +18,71 @@ from legbot.legs.wheeled import track_paths
 from legbot.locomotion.wheeled_motion import swing_margin, swing_points
 
 
+def _steps(delta, spacing_m):
+    """n = ceil(|delta| / spacing), at least 1."""
+    return max(1, int(math.ceil(math.sqrt(delta.dot(delta)) / spacing_m)))  # |delta| as np.linalg.norm
+
+
 def _line(a, b, spacing_m=0.01):
     """Points (n + 1, 3) from ``a`` to ``b`` in n = ceil(|b - a| / spacing) equal steps."""
     a, b = np.asarray(a, float), np.asarray(b, float)
     delta = b - a
-    n = max(1, int(math.ceil(math.sqrt(delta.dot(delta)) / spacing_m)))  # |delta| as np.linalg.norm
+    n = _steps(delta, spacing_m)
     return a + delta * np.arange(n + 1)[:, None] / n
 
 
+def _line_end(a, b, spacing_m=0.01):
+    """The last point of ``_line(a, b)`` (the same arithmetic, without the others)."""
+    delta = b - a
+    n = _steps(delta, spacing_m)
+    return a + delta * n / n
+
+
 def _moves(plan, geometry):
-    """The plan's leg motions in order: ((action index, place in the action), leg, body-frame
-    points, whether the wheel rolls), and the wheel positions before each step action."""
+    """The plan's leg motions in order: ((action index, place in the action), leg, a function
+    giving its body-frame points, whether the wheel rolls), and the wheel positions before
+    each step action (the points are built only for the leg checks, after the support checks)."""
     feet = {n: np.array([*xy, -geometry.height]) for n, xy in geometry.home.items()}
     moves, lifts = [], []
     for a, action in enumerate(plan.actions):
-        todo = []
+        lines = []  # (leg, from, to, rolls)
         if action.kind == "height":
-            todo = [(n, _line(f, (*f[:2], -action.u)), False) for n, f in feet.items()]
+            lines = [(n, f, np.array([*f[:2], -action.u]), False) for n, f in feet.items()]
         elif action.kind == "stance":
-            todo = [(n, _line(feet[n], (*xy, feet[n][2])), True) for n, xy in action.feet.items()]
+            lines = [(n, feet[n], np.array([*xy, feet[n][2]]), True) for n, xy in action.feet.items()]
         elif action.kind == "reshape":
-            todo = [(action.leg, _line(feet[action.leg], (*action.target, feet[action.leg][2])), True)]
-        elif action.kind == "step":
+            lines = [(action.leg, feet[action.leg], np.array([*action.target, feet[action.leg][2]]), True)]
+        todo = [(n, a_, _line_end(a_, b), functools.partial(_line, a_, b), roll) for n, a_, b, roll in lines]
+        if action.kind == "step":
             lifts.append((a, action, {n: f.copy() for n, f in feet.items()}))
-            todo = [(action.leg, swing_points([feet[action.leg], *action.path]), False)]
-        for k, (name, points, roll) in enumerate(todo):
-            if np.linalg.norm(points[-1] - points[0]) < 1e-4:
+            corners = [feet[action.leg], *action.path]
+            todo = [(action.leg, feet[action.leg], np.asarray(corners[-1], float),
+                     functools.partial(swing_points, corners), False)]
+        for k, (name, first, last, points, roll) in enumerate(todo):
+            if np.linalg.norm(last - first) < 1e-4:
                 continue
             moves.append(((a, k + 1), name, points, roll))
-            feet[name] = np.asarray(points[-1], float)
+            feet[name] = last
     return moves, lifts
 
 
 def _support_failures(lifts, geometry, params):
     """(place, reason) of every lift that leaves the centre of mass less than the planner's
-    margins inside the other wheels' support triangle, at the lift or during the swing."""
+    margins inside the other wheels' support triangle, at the lift or during the swing: the
+    margins at the lifts first (one centre of mass each), then along the swings."""
+    stance, margins = geometry.stance, []
     for a, action, feet in lifts:
-        geometry.stance.feet = feet
-        geometry.stance.grounded = set(feet)
-        lift = geometry.stance.margin(set(feet) - {action.leg})
-        swing = swing_margin(geometry.stance, action.leg, [feet[action.leg], *action.path])
-        if lift < params.min_support_margin_m or swing < params.min_swing_margin_m:
+        stance.feet, stance.grounded = feet, set(feet)
+        margins.append(stance.margin(set(feet) - {action.leg}))
+    order = sorted(range(len(lifts)), key=lambda k: margins[k] >= params.min_support_margin_m)  # stable
+    for k in order:
+        a, action, feet = lifts[k]
+        stance.feet, stance.grounded = feet, set(feet)
+        swing = swing_margin(stance, action.leg, [feet[action.leg], *action.path])
+        if margins[k] < params.min_support_margin_m or swing < params.min_swing_margin_m:
             # quasi-static: the CoM stays inside the support polygon (sec. 2.2)
-            yield (a, 0), (f"lifting {action.leg} leaves the centre of mass {lift:.3f} m (during the swing "
-                           f"{swing:.3f} m) inside the support triangle")
+            yield (a, 0), (f"lifting {action.leg} leaves the centre of mass {margins[k]:.3f} m (during the "
+                           f"swing {swing:.3f} m) inside the support triangle")
 
 
 def _leg_failures(moves, geometry, start_q):
@@ -71,11 +93,11 @@ def _leg_failures(moves, geometry, start_q):
     legs = {n: m for n, m in legs.items() if m}
     if not legs:
         return
-    tracks = track_paths([(geometry.card.leg(n), np.concatenate([m[2] for m in leg_moves]), start_q[n])
-                          for n, leg_moves in legs.items()])
+    paths = {n: [m[2]() for m in leg_moves] for n, leg_moves in legs.items()}
+    tracks = track_paths([(geometry.card.leg(n), np.concatenate(paths[n]), start_q[n]) for n in legs])
     for k, (name, leg_moves) in enumerate(legs.items()):
         yaws, offset = tracks.q[tracks.starts[k]:tracks.starts[k] + tracks.reached[k], 0], 0
-        for place, _, points, roll in leg_moves:
+        for (place, _, _, roll), points in zip(leg_moves, paths[name]):
             if offset + len(points) > len(yaws):
                 yield place, f"leg {name} cannot follow {_span(points)}"
                 break
