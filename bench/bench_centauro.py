@@ -7,6 +7,7 @@ Usage: python bench/bench_centauro.py [--repeat N]
 """
 
 import argparse
+import os
 import pathlib
 import statistics
 import time
@@ -63,10 +64,11 @@ def main():
     parser.add_argument("--repeat", type=int, default=20)
     args = parser.parse_args()
     points = merged_map(ROOT / "scenarios" / "centauro" / "A.yaml", body_x=0.6)
+    print(f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores (wall times count the other jobs too)")
     params = SegmentationParams()
-    median, worst, _ = timed(lambda: segment(points, (0.6, 0.0), 0.0, params), args.repeat)
-    print(f"segmentation          {median:.1f} ms median, {worst:.1f} ms max  ({len(points):,} merged points; "
-          f"target <= 50 ms)")
+    median, worst, cpu = timed(lambda: segment(points, (0.6, 0.0), 0.0, params), args.repeat)
+    print(f"segmentation          {median:.1f} ms median, {worst:.1f} ms max, {cpu:.1f} ms CPU  ({len(points):,} "
+          f"merged points; target <= 50 ms)")
     geometry = Geometry(load_robot("centauro"))
     planner = PlannerParams()
     geometry.precompute(planner)  # as the controller does at start-up

@@ -155,8 +155,8 @@ def crop_ahead(points, robot_xy, heading, params):
     """The points in a box ahead of the robot: x in crop_ahead_m and |y| <= crop_side_m in the
     robot's heading frame, z within crop_z_m (pass-through filter)."""
     c, s = math.cos(heading), math.sin(heading)
-    rel = points[:, :2] - np.asarray(robot_xy)
-    x, y = rel @ [c, s], rel @ [-s, c]
+    rx, ry = points[:, 0] - robot_xy[0], points[:, 1] - robot_xy[1]
+    x, y = rx * c + ry * s, rx * -s + ry * c  # element by element: no BLAS threads for a 2-vector product
     (x0, x1), (z0, z1) = params.crop_ahead_m, params.crop_z_m
     keep = (x >= x0) & (x <= x1) & (np.abs(y) <= params.crop_side_m) & (points[:, 2] >= z0) & (points[:, 2] <= z1)
     return points[keep]
