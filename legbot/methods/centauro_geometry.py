@@ -94,16 +94,17 @@ class Geometry:
             self._doomed = True  # a search an earlier candidate ran has failed: this one fails too
         return self._memo[key]
 
-    def prefetch(self, build, groups=(2, 2, 4)):
+    def prefetch(self, build, groups=(2,)):
         """Call ``build()`` once to collect the searches it asks ``memo`` for, and run them
         together, so that calling it again finds them remembered. Returns False as soon as one
         fails, or at once when ``build`` asks for one that failed before: ``build`` then fails
         too (it needs all of them, and which it asks for does not depend on their results), so
         it need not be called again. The swings run first (they fail most: a leg that cannot
         lift over the box), each leg's first swing before any second one and the left legs'
-        first (a front and a rear lift, the rear one at the edge of its reach), the first
-        ``groups[0]``, then the next ``groups[1]``, ..., then the rest. The order changes only
-        how soon a failure shows, not the results."""
+        first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
+        reach), then the next ``groups[1]``, ..., then the rest (more groups would stop sooner
+        on a failure but cost an IK round each). The order changes only how soon a failure
+        shows, not the results."""
         self._collecting, self._doomed = {}, False
         try:
             build()
