@@ -228,8 +228,7 @@ def branches(legs, which, points):
     np.negative(q[3], out=q[3])  # the steering axis vertical
     q = q.reshape(4, 4, n)
     valid = np.repeat(ok, 2, axis=0)
-    for joint in range(4):
-        valid &= (low[joint, which] <= q[joint]) & (q[joint] <= high[joint, which])
+    valid &= ((low[:, None, which] <= q) & (q <= high[:, None, which])).all(axis=0)  # every joint in its limits
     return q, valid
 
 
