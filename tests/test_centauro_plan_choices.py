@@ -139,6 +139,9 @@ def test_polylines_margins_and_swing_margin_match_their_point_by_point_forms():
     polys.append([(0.1, 0.35, -0.7), (0.1, 0.35, -0.48)])  # a length that is a whole number of steps
     for got, poly in zip(polylines(polys, 0.02), polys):
         assert np.array_equal(got, swing_points(poly, 0.02))
+    lines = np.round(rng.uniform(-0.5, 0.5, (40, 3, 3)), 2)  # the array form: 40 polylines of 3 corners
+    for got, poly in zip(polylines(lines, 0.01), lines):
+        assert np.array_equal(got, swing_points(poly, 0.01))
     triangle, coms = [(0.3, 0.3), (-0.3, 0.3), (0.0, -0.4)], rng.uniform(-0.5, 0.5, (50, 2))
     assert np.array_equal(support_margins(triangle, coms), [support_margin(triangle, c) for c in coms])
     stance = Stance(load_robot("centauro"))

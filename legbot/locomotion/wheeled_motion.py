@@ -280,10 +280,15 @@ def swing_points(points, spacing_m=0.01):
 
 
 def polylines(polys, spacing_m=0.01):
-    """``swing_points`` of each polyline of ``polys`` (sequences of corner points), built at
-    once (the same arithmetic): a list of (n, 3) arrays."""
-    flat = np.array([corner for poly in polys for corner in poly], float).reshape(-1, 3)
-    last = np.array(list(itertools.accumulate(len(poly) for poly in polys))) - 1  # each one's last corner in ``flat``
+    """``swing_points`` of each polyline of ``polys`` (sequences of corner points, or an (M, K, 3)
+    array of M polylines of K corners), built at once (the same arithmetic): a list of (n, 3)
+    arrays."""
+    if isinstance(polys, np.ndarray):
+        flat = polys.reshape(-1, 3).astype(float)
+        last = np.arange(1, len(polys) + 1) * polys.shape[1] - 1  # each one's last corner in ``flat``
+    else:
+        flat = np.array([corner for poly in polys for corner in poly], float).reshape(-1, 3)
+        last = np.array(list(itertools.accumulate(len(poly) for poly in polys))) - 1
     a = flat  # segment k runs from corner k to corner k + 1; a polyline's last corner is a segment of one point
     delta = np.zeros_like(flat)
     delta[:-1] = flat[1:] - flat[:-1]

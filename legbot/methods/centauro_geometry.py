@@ -17,7 +17,7 @@ import math
 import numpy as np
 
 from legbot.legs.wheeled import branches, track_paths
-from legbot.locomotion.wheeled_motion import Stance, polylines, swing_points
+from legbot.locomotion.wheeled_motion import Stance, polylines
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
 
@@ -139,11 +139,11 @@ class Geometry:
             if key not in self._branch:
                 home = (*self.home[name], -self.height)
                 x, y, z = (float(v) for v in point)
-                missing[key] = (name, swing_points([home, (home[0], home[1], z), (x, y, z)], spacing_m=0.02),
-                                self.home_q[name])
+                missing[key] = (name, (home, (home[0], home[1], z), (x, y, z)))
         if missing:
-            followed = yield list(missing.values())
-            for key, (_, points, _), q in zip(missing, missing.values(), followed):
+            lines = polylines(np.array([corners for _, corners in missing.values()]), spacing_m=0.02)
+            followed = yield [(name, points, self.home_q[name]) for (name, _), points in zip(missing.values(), lines)]
+            for key, points, q in zip(missing, lines, followed):
                 self._branch[key] = q[-1] if len(q) == len(points) else None
         return [self._branch[key] for key in keys]
 
@@ -248,7 +248,12 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
         found, todo, tried, size = [None] * len(heights), list(range(len(heights))), 0, 1
         while todo and tried < len(usable):
             ks = range(tried, min(len(usable), tried + size))
-            lines = polylines([(start, (x + usable[k], side, heights[h])) for h in todo for k in ks], spacing_m=0.02)
+            ends = np.empty((len(todo), len(ks), 2, 3))  # per height and shift: from the start to the corner
+            ends[:, :, 0] = start
+            ends[:, :, 1, 0] = x + np.array(usable)[ks.start:ks.stop]
+            ends[:, :, 1, 1] = side
+            ends[:, :, 1, 2] = heights[todo][:, None]
+            lines = polylines(ends.reshape(-1, 2, 3), spacing_m=0.02)
             followed = yield from geometry.follow_search(leg, lines)
             for i, h in enumerate(todo):
                 found[h] = next((k for j, k in enumerate(ks) if followed[i * len(ks) + j]), None)
