@@ -302,7 +302,8 @@ def polylines(polys, spacing_m=0.01):
     points = a[segment] + delta[segment] * k[:, None] / steps[segment][:, None]
     ends = ends[last]
     points[ends - 1] = flat[last]  # the corner itself, untouched by the arithmetic
-    return [points[start:end] for start, end in zip([0, *ends[:-1]], ends)]
+    bounds = [0, *ends.tolist()]
+    return [points[start:end] for start, end in zip(bounds, bounds[1:])]
 
 
 def swing_margin(stance, name, points, spacing_m=0.05):
