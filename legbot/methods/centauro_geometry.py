@@ -10,13 +10,14 @@ IK call (legbot.legs.wheeled.track_paths), so the searches of a candidate plan c
 calls instead of thousands of IK calls. Body frame: x forward, y left, z up (m).
 """
 
+import collections
 import functools
 import math
 
 import numpy as np
 
 from legbot.legs.wheeled import branches, track_paths
-from legbot.locomotion.wheeled_motion import Stance, polylines, swing_points
+from legbot.locomotion.wheeled_motion import Stance, polylines
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
 
@@ -34,13 +35,14 @@ class Geometry:
         self.height = card.standing_height_m
         self.radius = card.legs[0].wheel_radius_m
         self.home = {leg.name: tuple(leg.neutral_foot_xyz[:2]) for leg in card.legs}
+        self._legs = {leg.name: leg for leg in card.legs}
         self.stance = Stance(card)  # its centre-of-mass model checks each lift's support margin
         # the legs and the home stance never change: their IK at home is the start of every branch search
         self.home_q = {leg.name: leg.ik((*self.home[leg.name], -self.height), heading=None) for leg in card.legs}
         self._reach = {}
         self._branch = {}
         self._memo = {}
-        self._collecting = None
+        self._collecting, self._doomed = None, False
 
     def forget(self):
         """Drop what the last plan remembered (the reach scans of ``precompute`` stay)."""
@@ -62,18 +64,18 @@ class Geometry:
         of the points the leg follows (legbot.legs.wheeled.track_paths): all paths together,
         ``chunk`` points of each per vectorised IK call, a path dropped where the leg stops (as
         the point-by-point IK would)."""
-        todo = [(name, np.asarray(points, float), start) for name, points, start in paths]
+        todo = [(self._legs[name], np.asarray(points, float), start) for name, points, start in paths]
         done, near, parts = [0] * len(todo), [start for _, _, start in todo], [[] for _ in todo]
         active = list(range(len(todo)))
         while active:
-            tracks = track_paths([(self.card.leg(todo[k][0]), todo[k][1][done[k]:done[k] + chunk], near[k])
-                                  for k in active])
+            tracks = track_paths([(todo[k][0], todo[k][1][done[k]:done[k] + chunk], near[k]) for k in active])
             going = []
-            for j, k in enumerate(active):
-                q = tracks.q[tracks.starts[j]:tracks.starts[j] + tracks.reached[j]]
+            for k, start, reached, length in zip(active, tracks.starts.tolist(), tracks.reached.tolist(),
+                                                 tracks.lengths.tolist()):
+                q = tracks.q[start:start + reached]
                 parts[k].append(q)
-                done[k] += len(q)
-                if tracks.followed(j) and done[k] < len(todo[k][1]):
+                done[k] += reached
+                if reached == length and done[k] < len(todo[k][1]):
                     near[k] = q[-1]
                     going.append(k)
             active = going
@@ -88,21 +90,33 @@ class Geometry:
                 self._collecting.setdefault(key, (search, args))
                 return PENDING
             self._memo[key] = self.run([search(self, *args)])[0]
+        if self._collecting is not None and self._memo[key] is None:
+            self._doomed = True  # a search an earlier candidate ran has failed: this one fails too
         return self._memo[key]
 
-    def prefetch(self, build, groups=(1, 3, 4)):
+    def prefetch(self, build, groups=(2,)):
         """Call ``build()`` once to collect the searches it asks ``memo`` for, and run them
         together, so that calling it again finds them remembered. Returns False as soon as one
-        fails: ``build`` then fails too (it needs all of them, and which it asks for does not
-        depend on their results), so it need not be called again. The swings run first (they
-        fail most: a leg that cannot lift over the box), the first ``groups[0]``, then the next
-        ``groups[1]``, ..., then the rest."""
-        self._collecting = {}
+        fails, or at once when ``build`` asks for one that failed before: ``build`` then fails
+        too (it needs all of them, and which it asks for does not depend on their results), so
+        it need not be called again. The swings run first (they fail most: a leg that cannot
+        lift over the box), each leg's first swing before any second one and the left legs'
+        first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
+        reach), then the next ``groups[1]``, ..., then the rest (more groups would stop sooner
+        on a failure but cost an IK round each). The order changes only how soon a failure
+        shows, not the results."""
+        self._collecting, self._doomed = {}, False
         try:
             build()
         finally:
             collected, self._collecting = list(self._collecting.items()), None
-        collected.sort(key=lambda item: item[1][0] is not swing_path)  # stable: else in the plan's order
+        if self._doomed:
+            return False
+        swings, rank = collections.Counter(), []
+        for _, (search, args) in collected:  # (swing first, its leg's how manyth swing, right leg)
+            rank.append((0, swings[args[0]], side_y(self, args[0]) < 0) if search is swing_path else (1, 0, False))
+            swings[args[0]] += search is swing_path
+        collected = [item for _, item in sorted(zip(rank, collected), key=lambda pair: pair[0])]  # stable
         start = 0
         for size in (*groups, len(collected)):
             group = collected[start:start + size]
@@ -125,11 +139,11 @@ class Geometry:
             if key not in self._branch:
                 home = (*self.home[name], -self.height)
                 x, y, z = (float(v) for v in point)
-                missing[key] = (name, swing_points([home, (home[0], home[1], z), (x, y, z)], spacing_m=0.02),
-                                self.home_q[name])
+                missing[key] = (name, (home, (home[0], home[1], z), (x, y, z)))
         if missing:
-            followed = yield list(missing.values())
-            for key, (_, points, _), q in zip(missing, missing.values(), followed):
+            lines = polylines(np.array([corners for _, corners in missing.values()]), spacing_m=0.02)
+            followed = yield [(name, points, self.home_q[name]) for (name, _), points in zip(missing.values(), lines)]
+            for key, points, q in zip(missing, lines, followed):
                 self._branch[key] = q[-1] if len(q) == len(points) else None
         return [self._branch[key] for key in keys]
 
@@ -198,8 +212,9 @@ def side_y(geometry, name):
 def first_in_order(search, count, options):
     """Search helper: the index of the first of ``count`` point sequences (``options(ks)``: those
     of the indices ``ks``) that the follow search ``search(list) -> generator`` follows, or None:
-    the first alone (mostly it is followed), then the next 2, 4, ... together (one at a time
-    would take one IK call each; Geometry.follow drops each where it stops)."""
+    the first alone (mostly it is followed), then all the others together (one IK round instead
+    of one per chunk: a round costs as much as hundreds of points, and Geometry.follow drops
+    each sequence where it stops)."""
     start, size = 0, 1
     while start < count:
         chunk = range(start, min(count, start + size))
@@ -207,7 +222,7 @@ def first_in_order(search, count, options):
         hit = next((k for k, ok in zip(chunk, followed) if ok), None)
         if hit is not None:
             return hit
-        start, size = chunk.stop, 2 * size
+        start, size = chunk.stop, count
     return None
 
 
@@ -226,19 +241,24 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
 
     def corners(x, z, toward):
         """Search: per height (highest first), the nearest-x lift point the leg reaches from (x, z):
-        the first shift of ``usable`` whose line the leg follows, the shifts tried 1, 2, 4, ... at a
-        time, all heights side by side (``first_in_order`` for all heights at once)."""
+        the first shift of ``usable`` whose line the leg follows, the nearest shift first, then all
+        the others, all heights side by side (``first_in_order`` for all heights at once)."""
         start = (x, side, z)
         usable = [dx for dx in shifts if toward * dx <= slack_m]
         found, todo, tried, size = [None] * len(heights), list(range(len(heights))), 0, 1
         while todo and tried < len(usable):
             ks = range(tried, min(len(usable), tried + size))
-            lines = polylines([(start, (x + usable[k], side, heights[h])) for h in todo for k in ks], spacing_m=0.02)
+            ends = np.empty((len(todo), len(ks), 2, 3))  # per height and shift: from the start to the corner
+            ends[:, :, 0] = start
+            ends[:, :, 1, 0] = x + np.array(usable)[ks.start:ks.stop]
+            ends[:, :, 1, 1] = side
+            ends[:, :, 1, 2] = heights[todo][:, None]
+            lines = polylines(ends.reshape(-1, 2, 3), spacing_m=0.02)
             followed = yield from geometry.follow_search(leg, lines)
             for i, h in enumerate(todo):
                 found[h] = next((k for j, k in enumerate(ks) if followed[i * len(ks) + j]), None)
             todo = [h for h in todo if found[h] is None]
-            tried, size = ks.stop, 2 * size
+            tried, size = ks.stop, len(usable)
         return [(float(x + usable[k]), side, float(height)) for k, height in zip(found, heights) if k is not None]
 
     yield from geometry.branch_search([(leg, (x_from, side, z_from)), (leg, (x_to, side, z_to))])  # once for all lines
@@ -262,8 +282,11 @@ def roll_prefixes(card_leg, hip_yaws, directions):
     lengths = [len(yaws) for yaws in hip_yaws]
     if not any(lengths):
         return [0] * len(lengths)
-    padded = np.array([np.pad(yaws, (0, max(lengths) - len(yaws)), mode="edge") if len(yaws) else
-                       np.zeros(max(lengths)) for yaws in hip_yaws])  # the last yaw repeated: the extremes stay
+    # each roll's last yaw repeated up to the longest (the extremes stay), an empty roll all zeros
+    sizes = np.array(lengths)
+    flat = np.concatenate([*hip_yaws, np.zeros(1)])  # a last zero: where an empty roll at the end points
+    index = (np.cumsum(sizes) - sizes)[:, None] + np.minimum(np.arange(max(lengths)), np.maximum(sizes - 1, 0)[:, None])
+    padded = np.where(sizes[:, None] > 0, flat[index], 0.0)
     steps = np.remainder(np.diff(padded, axis=1) + math.pi, math.tau) - math.pi  # the hip yaw turns continuously
     unwrapped = padded[:, :1] + np.concatenate([np.zeros((len(padded), 1)), np.cumsum(steps, axis=1)], axis=1)
     low = np.minimum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
