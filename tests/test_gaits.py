@@ -115,3 +115,19 @@ def test_a_no_contact_spell_without_a_lift_is_no_step():
     assert kept[(t > 0.5) & (t < 0.9)].all()  # unloaded in place: contact throughout
     assert not kept[(t > 1.55) & (t < 1.85)].any()  # a real swing stays a swing
     assert gaits.footfalls(t, kept) == pytest.approx([1.9])
+
+
+def test_a_leg_in_phase_with_the_reference_that_lands_a_little_early_is_not_missing():
+    # a trot whose RF lands alternately 3 % of a cycle before and after LH (a CPG's phase jitter):
+    # every cycle still has RF's footfall, at lag ~0.97 or ~0.03 (in phase), none is three-legged
+    t = np.arange(0, 8, DT)
+    jitter = {"LH": [0.0] * 8, "RH": [0.5] * 8, "LF": [0.5] * 8, "RF": [-0.03, 0.03] * 4}
+    contacts = {}
+    for leg, lags in jitter.items():
+        falls = np.arange(8) + np.array(lags) + 0.5
+        contacts[leg] = np.zeros(len(t), dtype=bool)
+        for f in falls:  # stance for half a cycle from each footfall
+            contacts[leg] |= (t >= f) & (t < f + 0.5)
+    run_cycles = gaits.cycles(t, contacts)[1]
+    assert len(run_cycles) >= 6 and {c.gait for c in run_cycles} == {"trot"}
+    assert all(min(c.lag["RF"], 1 - c.lag["RF"]) == pytest.approx(0.03, abs=0.01) for c in run_cycles)

@@ -9,8 +9,12 @@ links, a no-contact spell in which the foot never rises ``MIN_LIFT_M`` above whe
 spell's start and end is no step either (a stance paw unloaded while the body rocks or sways
 onto the other feet, for however long) and counts as contact. A cycle runs from one footfall of the
 reference leg (LH when present, as Hildebrand measures gaits, else the first leg) to the next.
-Per cycle and leg: duty factor = fraction of the cycle in contact; phase lag = time from the
-cycle's start to the leg's first footfall in it, as a fraction of the cycle (0..1). The
+Per cycle and leg: duty factor = fraction of the cycle in contact; phase lag = time by which the
+leg's first footfall in the cycle follows the cycle's start, as a fraction of the cycle (0..1).
+A leg with no footfall inside the cycle but one within ``IN_PHASE`` of a cycle of its start or
+end is in phase with the reference (lag ~0.98 or ~0.02, as Hildebrand counts a footfall just
+before the reference's), not missing: its previous footfall fell just before the cycle and its
+next just after, because its stride was a little longer than the reference's. The
 reference leg is LH unless it steps less than half as often as the leg stepping most (an
 injured LH), which then takes its place.
 
@@ -163,6 +167,17 @@ def stance_spells(t, contact):
     return [(float(t[a]), float(t[b - 1])) for a, b in zip(bounds[:-1], bounds[1:]) if contact[a]]
 
 
+def _lag(times, t0, t1):
+    """Phase lag (0..1) of the first of footfall ``times`` in the cycle t0..t1, else of one within
+    IN_PHASE of a cycle of its ends (module docstring); None without either."""
+    period = t1 - t0
+    inside = times[(times >= t0) & (times < t1)]
+    if len(inside):
+        return float((inside[0] - t0) / period)
+    near = times[(times >= t0 - IN_PHASE * period) & (times < t1 + IN_PHASE * period)]
+    return float(((near[0] - t0) / period) % 1.0) if len(near) else None
+
+
 def cycles(t, contacts, heights=None):
     """Cycles of a run from ``contacts``: leg -> bool array over times ``t`` (cleaned here);
     ``heights``: leg -> (times, world z) of its foot, when known (see grounded_spells)."""
@@ -180,10 +195,7 @@ def cycles(t, contacts, heights=None):
     for t0, t1 in zip(starts[:-1], starts[1:]):
         inside = (t >= t0) & (t < t1)
         duty = {leg: float(c[inside].mean()) for leg, c in clean.items()}
-        lag = {}
-        for leg, times in falls.items():
-            first = times[(times >= t0) & (times < t1)]
-            lag[leg] = float((first[0] - t0) / (t1 - t0)) if len(first) else None
+        lag = {leg: _lag(times, t0, t1) for leg, times in falls.items()}
         out.append(Cycle(float(t0), float(t1), duty, lag, label(lag, float(np.mean(list(duty.values()))))))
     return reference, out
 
