@@ -44,6 +44,6 @@ def test_an_injured_leg_stops_stepping_and_the_robot_keeps_walking(tmp_path, leg
 
 
 def test_an_unknown_injured_leg_is_a_one_line_error():
-    with pytest.raises(UserError, match=r"controller.params.injured.0.leg: expected one of LF, RH, LH, RF, found 'XX'"):
+    with pytest.raises(UserError, match=r"controller.params.injured.0.leg: expected one of LF, LH, RH, RF, found 'XX'"):
         scenario = load_scenario(SCENARIOS / "aquro" / "base.yaml", ["controller.params.injured=[{leg: XX, at_step: 3}]"])
         run_scenario(scenario, "/dev/null")

@@ -1,6 +1,5 @@
 """The AQuRo CPG network (paper eqs 1-7, Table 6) without physics: gains, rhythm, spikes."""
 
-import itertools
 import math
 
 import numpy as np
@@ -53,25 +52,23 @@ def _gait(s_stim, swing_s=0.3, **kw):
     return label_quadruped({n: (lags[n] - lags["LH"]) % 1 for n in LEG_ORDER}, 1 - swing_s / period)
 
 
-@pytest.mark.parametrize("s_stim", [1.0, 2.0, 3.0])
-def test_with_eq_3_swing_sign_as_printed_the_network_walks_at_every_stimulus(s_stim):
-    period, lags = _lags(_idealised(s_stim, swing_sign=-1.0))
-    # legs 1-4 = LF, RH, LH, RF a quarter cycle apart, LF -> RH -> RF -> LH: a lateral-sequence walk
-    assert dict(zip(LEG_ORDER, lags)) == pytest.approx({"LF": 0.0, "RH": 0.25, "LH": 0.75, "RF": 0.5}, abs=0.06)
-
-
 @pytest.mark.parametrize("swing_s", [0.3, 0.8])
-def test_the_walk_turns_into_a_pace_when_the_swing_feedback_switches_on(swing_s):
-    # only S_STIM changes; G_STIM,A (eq 4) rises from 0.14 at S = 1.5 to 2.9 at S = 2.3
-    assert [_gait(s, swing_s) for s in (1.0, 1.5, 2.0, 2.5)] == ["walk", "walk", "pace", "pace"]
+def test_the_gait_changes_with_the_stimulus_alone(swing_s):
+    # only S_STIM changes: G_STIM,B's bell (eq 5) couples the ipsilateral legs through W_NS around
+    # S = 1.5-1.75, G_STIM,A's sigmoid (eq 4) the diagonals through W_SR above it
+    assert [_gait(s, swing_s) for s in (1.0, 1.25, 1.5, 1.75, 2.5)] == \
+        ["diagonal walk", "diagonal walk", "pace", "pace", "trot"]
+
+
+def test_with_eq_3_w_sr_sign_as_printed_no_trot_emerges():
+    # the printed minus on the W_SR swing term: the diagonals never pair, S = 3 walks again
+    assert [_gait(s, 0.8, swing_sign=-1.0) for s in (1.0, 1.75, 3.0)] == ["diagonal walk", "pace", "diagonal walk"]
 
 
 def test_the_rhythm_speeds_up_with_the_stimulus():
-    periods = [_lags(_idealised(s, swing_sign=-1.0))[0] for s in (1.0, 2.0, 3.0)]
+    periods = [_lags(_idealised(s))[0] for s in (1.0, 1.5, 2.5)]
     assert periods[0] > periods[1] > periods[2]
-    assert periods[0] / periods[2] == pytest.approx(3.0, rel=0.15)  # eqs 1-2 scale time by tau_f S_STIM
-    walk, pace = (_lags(_idealised(s))[0] for s in (1.5, 2.5))
-    assert pace < walk / 2  # the excitatory swing feedback speeds the pace up further
+    assert periods[0] / periods[2] > 2.5  # eqs 1-2 scale time by tau_f S_STIM, the swing feedback speeds it further
 
 
 def test_no_stimulus_no_rhythm():
@@ -88,26 +85,30 @@ def test_an_injured_leg_gets_no_swing_and_the_other_three_keep_stepping(leg, s_s
     assert min(counts) >= 6, counts
 
 
-def _ramp_gaits(order, swing_s=0.3, steps=4800):
-    """gaits.py's labels of the idealised network's cycles along the paper's ramp (S_STIM =
-    step / 1200, to 4) with the paper's legs 1-4 read as ``order``."""
-    net, left, swings = CpgNetwork(seed=0), np.zeros(4), []
+def _ramp_gaits(order, per_step=0.0004):
+    """gaits.py's labels of the idealised network's cycles along a ramp (S_STIM = step x per_step,
+    to 4) with the paper's legs 1-4 read as ``order``; each swing lasts 0.4 of the leg's last
+    cycle, at most 1.2 s (the cpg controller's defaults)."""
+    net, left, last, swings = CpgNetwork(seed=0), np.zeros(4), [None] * 4, []
+    steps = int(4.0 / per_step)
     for k in range(steps):
         swing = (left > 0).astype(float)
         stance = 1 - swing
-        spikes = net.step(k / 1200, stance / max(1, stance.sum()), swing, np.zeros(4))
-        left = np.where(spikes & (left <= 0), swing_s, left - 0.01)
+        spikes = net.step(k * per_step, stance / max(1, stance.sum()), swing, np.zeros(4))
+        for i in np.flatnonzero(spikes & (left <= 0)):
+            left[i] = min(1.2, 0.4 * (k * 0.01 - last[i])) if last[i] is not None else 1.2
+            last[i] = k * 0.01
+        left -= 0.01
         swings.append(swing)
     swings, t = np.array(swings), np.arange(steps) * 0.01
-    return {c.gait for c in cycles(t, {leg: swings[:, i] == 0 for i, leg in enumerate(order)})[1]}
+    return [c.gait for c in cycles(t, {leg: swings[:, i] == 0 for i, leg in enumerate(order)})[1]]
 
 
-def test_no_leg_order_gives_both_a_pace_and_a_trot():
-    # W_SR's large weights pair legs 1-3 and 2-4, so the swing feedback can make one two-beat
-    # gait only: a pace in our order, a trot in e.g. LH, LF, RF, RH, never both on one ramp.
-    # (Swapping legs 1<->4 and 2<->3 maps Table 6 onto itself up to 2.059 vs 1.987: an order and its
-    # reverse are one reading.)
-    seen = {order: _ramp_gaits(order) for order in itertools.permutations(LEG_ORDER) if order <= order[::-1]}
-    assert not [order for order, found in seen.items() if {"pace", "trot"} <= found]
-    assert {"walk", "pace"} <= seen[LEG_ORDER]
-    assert {"walk", "trot"} <= seen[("LH", "LF", "RF", "RH")]
+def test_along_a_ramp_the_network_walks_paces_then_trots_in_the_papers_order():
+    labels = _ramp_gaits(LEG_ORDER)
+    assert {"diagonal walk", "pace", "trot"} <= set(labels)
+    assert labels.index("diagonal walk") < labels.index("pace") < labels.index("trot")
+    assert labels[-5:] == ["trot"] * 5  # the trot holds to S_STIM 4
+    # read as LF, RH, LH, RF the same weights trot before they pace: not the paper's order
+    other = _ramp_gaits(("LF", "RH", "LH", "RF"))
+    assert other.index("trot") < other.index("pace")

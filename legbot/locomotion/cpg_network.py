@@ -1,53 +1,52 @@
 """The AQuRo CPG: four Matsuoka rhythm-generator (RG) neurons with force, swing and
-nociceptor feedback (paper eqs 1-5) and the PF spike that starts each leg's swing (eqs 6-7).
+nociceptor-gated feedback (paper eqs 1-5) and the PF spike that starts each leg's swing (eqs 6-7).
 
 Pure numpy, no physics: ``CpgNetwork.step(s_stim, force, swing, injured)`` advances the network
-by its own time step (Table 6: 0.01 s) and returns which legs spiked. Legs 1-4 of the paper's
-matrices are taken as LF, RH, LH, RF. The paper does not name its order; this is the order in
-which the printed weights produce the gait it reports at low speed, a lateral-sequence walk
-(LH, LF, RH, RF a quarter cycle apart): the network alone steps its legs in the order 1, 2, 4, 3.
-(Read as LF, RF, LH, RH the same network would step LH, LF, RF, RH, which is no symmetrical
-gait.) With this order the nociceptor weights couple the diagonal pairs.
+by its own time step (Table 6: 0.01 s) and returns which legs spiked.
 
 Readings of the OCR'd text (aquro-cat-cpg-ddgng.txt), where it is ambiguous:
 - Eq 1 prints "(v_i - x_i - sum w y_j + alpha_i - b v_i)". The leading v_i is read as an OCR
   duplicate: this is Matsuoka's oscillator, tau dx/dt = -x - sum w y + alpha - b v, whose
   oscillation conditions 1 + tau/T < w < 1 + b hold for Table 6's w = 2.431, b = 1.5, tau/T = 1/12.
-- Eq 3: the afferents of a healthy leg j reach RG i as w_FR,ij F_j (1 - N_j) and
-  G_A w_SR,ij S_j (1 - N_j); an injured leg (nociceptor N_j = 1) sends + G_B S_i w_NS,ij
-  instead: the nociceptor term is read as printed, "G_STIM,B(S_i) w_NS,ij N_j", i.e. gated by
-  the RECEIVING leg i's swing S_i, so that it shapes the swing bursts of the legs that still
-  step. (A tonic G_B w_NS,ij N_j, S_i dropped, holds LH on when RF is injured and stops RH for
-  1.5 <= S_STIM <= 2.5; gated, all three legs step at every S_STIM, tests/test_cpg_network.py.)
-  The printed "w_FR,ij F_i N_j" is read as F_j gated by leg j's (healthy) state, because the
-  text says the nociceptor "modif[ies] the effects of that same leg's other sensory signals".
-  F_j is leg j's measured normal force as a fraction of the robot's weight; S_j is 1 while
-  leg j's foot is off the ground.
-- Eq 3, signs: the printed nesting "- sum(G_A w_SR N_j - sum(G_B w_NS N_j))" gives the swing
-  term a minus and the nociceptor term a plus. We read BOTH as excitatory (+). With the printed
-  minus the swing afferent only slows the ring and the network walks the same lateral sequence
-  at every S_STIM (checked with an idealised body, tests/test_cpg_network.py): S_STIM could then
-  change nothing but the frequency, against the paper's central claim that one stimulus yields
-  walk, amble, pace and trot. With a plus, the swing of LH excites LF and that of RH excites RF
-  (the two large w_SR), so once G_STIM,A switches on (eq 4, S_STIM ~ 1.6-2) each fore leg is
-  pulled into phase with its ipsilateral hind leg: the lateral-sequence walk turns into a pace
-  without any other change. (With a minus on the nociceptor, injuring leg 1 or 4 stops the whole
-  network for 1.5 <= S_STIM <= 2.5.)
+- Eq 3 prints every afferent term with the factor N_j: "w_FR,ij F_i N_j", "G_STIM,A (S_i)
+  (w_SR,ij N_j)", "G_STIM,B (S_i) w_NS,ij N_j". Were N_j 0 for a sound leg (1 only when
+  injured), a healthy robot would get no feedback at all, against the text ("feeding
+  proprioceptive signals representing the leg's force exertion and swing phase back to the RG
+  ... This feedback is reduced by the second feedback mechanism, when legs are injured"). So
+  N_j is read as the nociceptor's gate on leg j's afferents: 1 for a sound leg, 0 once it is
+  injured ("a nociceptor neuron in the injured leg sends a signal to modify the effects of that
+  same leg's other sensory signals"), and the three terms all act on a healthy robot.
+  Table 5 makes the afferents the SENDING leg's ("the force afferent (F_i) and the swing-phase
+  afferent (S_i) of the ith leg to the jth RG neuron"), so RG i receives from each sound leg j
+  w_FR,ij F_j + G_STIM,A w_SR,ij S_j + G_STIM,B w_NS,ij S_j: the swing afferent reaches the RG
+  through two weight matrices, W_SR gated by G_STIM,A (eq 4, a sigmoid that switches on near
+  S_STIM 1.9) and W_NS gated by G_STIM,B (eq 5, a bell around S_STIM 2, half at 1.5 and 2.5).
+  F_j is leg j's measured normal force as a fraction of the robot's weight; S_j is 1 while leg
+  j's foot is off the ground.
+- Eq 3, signs: the printed nesting "- sum(G_A ... - sum(G_B ...))" gives the W_SR term a minus
+  and the W_NS term a plus. We read BOTH as excitatory (+): each gated swing term then pulls
+  the receiving leg into phase with the sending one. With the printed minus on W_SR the
+  diagonals never pair and the idealised network walks again at S_STIM 3 instead of trotting
+  (tests/test_cpg_network.py): the paper's trot would not emerge.
 - W_RG row 4 prints (2.431, 1.23, 2.431, 0.00); the other three rows have 1.32 in that place,
   so 1.32 is used (DIGEST: "probably 1.32 by symmetry").
 - Eq 7 prints h(t) = (gamma h(t-1) - R) / (gamma h(t-1)) if P(t-1) = 1: read as the spike's
   refractory reference h(t) = gamma h(t-1) - R after a spike and gamma h(t-1) otherwise.
+- Legs 1-4 of the matrices: the paper does not name its order. We read them as LF, LH, RH, RF
+  (round the body), the order in which the printed weights give the paper's sequence along its
+  ramp (walk, amble, pace, symmetrical walk, trot): W_NS's two large weights make legs 1-2 and
+  4-3 (the ipsilateral pairs) follow each other's swing, so while G_STIM,B is high
+  (S_STIM ~1.3-2.3) the legs pace; W_SR's two large weights pair legs 3-1 and 2-4 (the
+  diagonals), so once G_STIM,A is up and G_STIM,B has faded (S_STIM > ~2.4) they trot; between
+  the two, and below S_STIM ~1.2 where both gains are small, the network steps a four-beat
+  diagonal-sequence walk. (Read as LF, RH, LH, RF the same weights give walk, trot, pace:
+  the paper's gaits in another order.)
 
-What S_STIM can change in healthy legs (measured with an idealised body, tests/test_cpg_network.py):
-- the rhythm: eqs 1-2 scale time by tau_f S_STIM, so without feedback the period is ~9.5 s / S_STIM;
-  once G_STIM,A switches on (S_STIM ~ 1.9) the excitatory swing term (up to 3 x 2.059 on alpha)
-  drives the bursts to y ~ 6, and the period stops following 1 / S_STIM: 1.8-2.8 s for
-  S_STIM 2-4, longer the longer the swing (at S_STIM 3: 1.8 s with 0.4 s swings, 2.5 s with 1.0 s);
-- the phases: W_SR's large weights pair legs 1-3 and 2-4 and W_RG's strongest inhibition pairs
-  1-4 and 2-3, so the feedback can form one two-beat gait only. With our order it is a pace;
-  read as LH, LF, RF, RH the same network walks in lateral sequence and then trots. No order of
-  the legs gives both a pace and a trot on one ramp; the paper's fourth gait is not in eqs 1-5 as
-  printed for healthy legs (G_STIM,B only acts through the nociceptor of an injured leg).
+What S_STIM changes (measured with an idealised body, tests/test_cpg_network.py): the rhythm
+(eqs 1-2 scale time by tau_f S_STIM, the period ~9.5 s / S_STIM without feedback; the excitatory
+swing feedback floors it at ~2-3 s from S_STIM 2 on) and the phases (walk, pace, walk, trot as
+above). The duty factor does not fall below 0.5 (no amble): each spike starts one swing whose
+length the controller sets (legbot/methods/cpg.py).
 """
 
 import dataclasses
@@ -55,7 +54,7 @@ import math
 
 import numpy as np
 
-LEG_ORDER = ("LF", "RH", "LH", "RF")  # the paper's legs 1-4 (our reading, see above)
+LEG_ORDER = ("LF", "LH", "RH", "RF")  # the paper's legs 1-4 (our reading, see above)
 
 # Table 6 weight matrices, row i = receiving RG neuron, column j = sending leg.
 W_RG = np.array([[0.00, 2.431, 1.32, 2.431],
@@ -90,7 +89,7 @@ class CpgConstants:
     gamma_ref: float = 0.98
     q: float = 0.5
     R: float = 30.0
-    swing_sign: float = 1.0  # eq 3's swing term: +1 our reading, -1 as printed (module docstring)
+    swing_sign: float = 1.0  # eq 3's W_SR swing term: +1 our reading, -1 as printed (module docstring)
 
 
 def gain_a(s_stim):
@@ -124,10 +123,11 @@ class CpgNetwork:
         return np.maximum(self.x, 0.0)
 
     def alpha(self, s_stim, force, swing, injured):
-        """Sensory input alpha_i of each RG neuron (eq 3, signs read as in the module docstring)."""
-        healthy = 1.0 - injured
-        swing_term = self.c.swing_sign * gain_a(s_stim) * (W_SR @ (swing * healthy))
-        return self.c.alpha0 + W_FR @ (force * healthy) + swing_term + gain_b(s_stim) * swing * (W_NS @ injured)
+        """Sensory input alpha_i of each RG neuron (eq 3, read as in the module docstring): the
+        force and swing afferents of every sound leg j, the swing through W_SR and W_NS."""
+        sound = 1.0 - injured  # eq 3's nociceptor gate N_j on leg j's afferents
+        swing_a = self.c.swing_sign * gain_a(s_stim) * (W_SR @ (swing * sound))  # eq 4 gain
+        return self.c.alpha0 + W_FR @ (force * sound) + swing_a + gain_b(s_stim) * (W_NS @ (swing * sound))  # eq 5
 
     def step(self, s_stim, force, swing, injured):
         """Advance one CPG time step; returns a bool array: legs whose PF spike starts now.

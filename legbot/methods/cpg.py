@@ -7,20 +7,23 @@ and lands ``step_length_m / 2`` ahead of its neutral point. Between spikes the l
 stance and its foot moves back at the speed that spreads one stride over the leg's last
 measured cycle, which pushes the body forward. Feedback to the RG neurons is the measured normal
 force of each foot (as a fraction of the robot's weight) and its swing phase (from the leg's
-spike, its balance sway included, until its foot is measured on the ground again), gated by
-G_STIM,A and the nociceptor gain G_STIM,B as in eqs 3-5. A spike that would leave fewer than
-two legs standing waits until another foot has landed (not in the paper: this robot has no
-muscles to catch a fall on one leg).
+spike, its balance sway included, until its foot is measured on the ground again), the swing
+through W_SR gated by G_STIM,A and through W_NS gated by G_STIM,B, an injured leg's afferents
+cut by its nociceptor (eqs 3-5, read as in legbot.locomotion.cpg_network). A spike that
+would leave fewer than two legs standing waits until another foot has landed (not in the paper:
+this robot has no muscles to catch a fall on one leg). So two paws always stand and the mean
+duty factor is at least 0.5: no amble (a four-beat gait with mean duty factor below 0.5,
+legbot.analysis.gaits, which needs moments on one paw).
 
 Not modelled: the PF neurons' muscle activation and the muscle-to-torque conversion (eqs 8-10).
 The spike triggers a foot trajectory followed by position control through the leg's IK; the
 lift profile is the bell-shaped PF activation of eq 8 over the swing's phase.
 
-``injured``: from the CPG step ``at_step`` the leg's nociceptor fires (N = 1) and the CPG sends
-it nothing more: its paw stays at the offset from its neutral point where the CPG left it
-(torque stays on, as in the paper), shifted only with every other paw by the body's balance
-sway; it counts as support while it carries at least ``LOADED`` of the weight, but a healthy
-leg's spike waits until two healthy legs stand.
+``injured``: from the CPG step ``at_step`` the leg's nociceptor fires (N = 1: its afferents no
+longer reach the RG neurons) and the CPG sends it nothing more: its paw stays at the offset
+from its neutral point where the CPG left it (torque stays on, as in the paper), shifted only
+with every other paw by the body's balance sway; it counts as support while it carries at least
+``LOADED`` of the weight, but a healthy leg's spike waits until two healthy legs stand.
 
 Not in the paper (needed by this position-controlled robot, which has no body-sway muscles):
 each swing starts with a ``sway_fraction`` in which every foot shifts so that the body's centre
