@@ -33,9 +33,10 @@ track), and ends with the shift undone; without it the robot rocks onto a diagon
 lift-off.
 
 Perception (``perception_hz`` > 0): the tof clouds are merged into a DD-GNG map with attention
-on the swinging legs' landing points (legbot.perception.tof_map); when unsafe nodes lie within
-``redirect_clearance_m`` of a landing point in two map updates running, the landing point moves
-to the nearest clear safe node within ``max_redirect_m`` (a ``swing_redirect`` decision), and
+on the swinging legs' landing points (legbot.perception.tof_map); when an unsafe node standing
+above the ground lies within ``redirect_clearance_m`` of a landing point and a raised node is
+still there in the next map update, the landing point moves to the nearest clear safe node
+within ``max_redirect_m`` that stands on the ground (a ``swing_redirect`` decision), and
 with ``detect_rungs`` the map's ladder rungs are a ``ladder_rungs`` decision.
 
 Goal (``stop_at_goal``, not in the paper, whose runs have no goal): once the body_pose sensor
@@ -323,25 +324,28 @@ class Cpg(Controller):
         return [self.map.reading("ddgng", t)]
 
     def _redirect(self, leg, pose, t, decisions):
-        """Move a swing's landing point to the nearest safe node reachable when unsafe nodes crowd
-        it (closer than redirect_clearance_m) in two map updates running."""
+        """Move a swing's landing point to the nearest safe node reachable when an unsafe node
+        stands above the ground closer than redirect_clearance_m to it in one map update and a
+        raised node is still there in the next."""
         state, nodes, labels = self.state[leg.name], self.map.gng.nodes, self.map.labels
-        if state.redirected or not (labels == UNSAFE).any():
-            state.unsafe_seen = False
+        if state.redirected:
             return
         target = self._landing(pose, leg)
-        near = np.linalg.norm(nodes[:, :2] - target[:2], axis=1) <= self.params.max_redirect_m
+        dist = np.linalg.norm(nodes[:, :2] - target[:2], axis=1)
+        near = dist <= self.params.max_redirect_m
         ground_z = float(np.median(nodes[near, 2])) if near.any() else target[2]
-        # an unsafe node counts only if it stands above the ground around the landing point: a
-        # steep facet among flat-ground nodes (a sliver of the growing gas) is no obstacle
-        standing = (labels == UNSAFE) & (nodes[:, 2] > ground_z + self.params.obstacle_min_height_m)
-        crowded = bool(standing.any()) and \
-            np.linalg.norm(nodes[standing][:, :2] - target[:2], axis=1).min() < self.params.redirect_clearance_m
-        seen_before, state.unsafe_seen = state.unsafe_seen, crowded
-        if not (crowded and seen_before):  # unsafe in two map updates running: not a noisy node
+        # only nodes standing above the ground around the landing point count: a steep facet among
+        # flat-ground nodes (a sliver of the growing gas) is no obstacle
+        raised = near & (nodes[:, 2] > ground_z + self.params.obstacle_min_height_m)
+        close = raised & (dist < self.params.redirect_clearance_m)
+        seen_before, state.unsafe_seen = state.unsafe_seen, bool((close & (labels == UNSAFE)).any())
+        # unsafe in one update and still raised in the next (whatever its facet's label: the top of
+        # a small block is flat, and the gas may put its one node there): not a noisy node
+        if not (seen_before and close.any()):
             return
-        choice = safe_foothold(nodes[near | (labels == UNSAFE)], labels[near | (labels == UNSAFE)], target[:2],
-                               self.params.redirect_clearance_m)
+        marked = np.where(raised, UNSAFE, labels)  # a raised node is no foothold
+        keep = near | (marked == UNSAFE)
+        choice = safe_foothold(nodes[keep], marked[keep], target[:2], self.params.redirect_clearance_m)
         if choice is None:
             return
         yaw = pose.values["yaw"]
