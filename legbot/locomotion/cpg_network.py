@@ -35,16 +35,16 @@ Readings of the OCR'd text (aquro-cat-cpg-ddgng.txt), where it is ambiguous:
 - Legs 1-4 of the matrices: the paper does not name its order. We read them as LF, LH, RH, RF
   (round the body), the order in which the printed weights give the paper's sequence along its
   ramp (walk, amble, pace, symmetrical walk, trot): W_NS's two large weights make legs 1-2 and
-  4-3 (the ipsilateral pairs) follow each other's swing, so while G_STIM,B is high
-  (S_STIM ~1.3-2.3) the legs pace; W_SR's two large weights pair legs 3-1 and 2-4 (the
-  diagonals), so once G_STIM,A is up and G_STIM,B has faded (S_STIM > ~2.4) they trot; between
-  the two, and below S_STIM ~1.2 where both gains are small, the network steps a four-beat
-  diagonal-sequence walk. (Read as LF, RH, LH, RF the same weights give walk, trot, pace:
+  4-3 (the ipsilateral pairs) follow each other's swing, so while G_STIM,B is high and
+  G_STIM,A still low (S_STIM ~1.2-1.9) the legs pace; W_SR's two large weights pair legs 3-1 and
+  2-4 (the diagonals), so once G_STIM,A is up (S_STIM > ~2.2) they trot; between the two, and
+  below S_STIM ~1.2 where both gains are small, the network steps a four-beat diagonal-sequence
+  walk. (Read as LF, RH, LH, RF the same weights give walk, trot, pace:
   the paper's gaits in another order.)
 
 What S_STIM changes (measured with an idealised body, tests/test_cpg_network.py): the rhythm
 (eqs 1-2 scale time by tau_f S_STIM, the period ~9.5 s / S_STIM without feedback; the excitatory
-swing feedback floors it at ~2-3 s from S_STIM 2 on) and the phases (walk, pace, walk, trot as
+swing feedback holds it at ~2-2.5 s from S_STIM 2 on) and the phases (walk, pace, walk, trot as
 above). The duty factor does not fall below 0.5 (no amble): each spike starts one swing whose
 length the controller sets (legbot/methods/cpg.py).
 """
