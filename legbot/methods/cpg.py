@@ -7,20 +7,23 @@ and lands ``step_length_m / 2`` ahead of its neutral point. Between spikes the l
 stance and its foot moves back at the speed that spreads one stride over the leg's last
 measured cycle, which pushes the body forward. Feedback to the RG neurons is the measured normal
 force of each foot (as a fraction of the robot's weight) and its swing phase (from the leg's
-spike, its balance sway included, until its foot is measured on the ground again), gated by
-G_STIM,A and the nociceptor gain G_STIM,B as in eqs 3-5. A spike that would leave fewer than
-two legs standing waits until another foot has landed (not in the paper: this robot has no
-muscles to catch a fall on one leg).
+spike, its balance sway included, until its foot is measured on the ground again), the swing
+through W_SR gated by G_STIM,A and through W_NS gated by G_STIM,B, an injured leg's afferents
+cut by its nociceptor (eqs 3-5, read as in legbot.locomotion.cpg_network). A spike that
+would leave fewer than two legs standing waits until another foot has landed (not in the paper:
+this robot has no muscles to catch a fall on one leg). So two paws always stand and the mean
+duty factor is at least 0.5: no amble (a four-beat gait with mean duty factor below 0.5,
+legbot.analysis.gaits, which needs moments on one paw).
 
 Not modelled: the PF neurons' muscle activation and the muscle-to-torque conversion (eqs 8-10).
 The spike triggers a foot trajectory followed by position control through the leg's IK; the
 lift profile is the bell-shaped PF activation of eq 8 over the swing's phase.
 
-``injured``: from the CPG step ``at_step`` the leg's nociceptor fires (N = 1) and the CPG sends
-it nothing more: its paw stays at the offset from its neutral point where the CPG left it
-(torque stays on, as in the paper), shifted only with every other paw by the body's balance
-sway; it counts as support while it carries at least ``LOADED`` of the weight, but a healthy
-leg's spike waits until two healthy legs stand.
+``injured``: from the CPG step ``at_step`` the leg's nociceptor fires (N = 1: its afferents no
+longer reach the RG neurons) and the CPG sends it nothing more: its paw stays at the offset
+from its neutral point where the CPG left it (torque stays on, as in the paper), shifted only
+with every other paw by the body's balance sway; it counts as support while it carries at least
+``LOADED`` of the weight, but a healthy leg's spike waits until two healthy legs stand.
 
 Not in the paper (needed by this position-controlled robot, which has no body-sway muscles):
 each swing starts with a ``sway_fraction`` in which every foot shifts so that the body's centre
@@ -30,9 +33,10 @@ track), and ends with the shift undone; without it the robot rocks onto a diagon
 lift-off.
 
 Perception (``perception_hz`` > 0): the tof clouds are merged into a DD-GNG map with attention
-on the swinging legs' landing points (legbot.perception.tof_map); when unsafe nodes lie within
-``redirect_clearance_m`` of a landing point in two map updates running, the landing point moves
-to the nearest clear safe node within ``max_redirect_m`` (a ``swing_redirect`` decision), and
+on the swinging legs' landing points (legbot.perception.tof_map); when an unsafe node standing
+above the ground lies within ``redirect_clearance_m`` of a landing point and a raised node is
+still there in the next map update, the landing point moves to the nearest clear safe node
+within ``max_redirect_m`` that stands on the ground (a ``swing_redirect`` decision), and
 with ``detect_rungs`` the map's ladder rungs are a ``ladder_rungs`` decision.
 
 Goal (``stop_at_goal``, not in the paper, whose runs have no goal): once the body_pose sensor
@@ -320,25 +324,28 @@ class Cpg(Controller):
         return [self.map.reading("ddgng", t)]
 
     def _redirect(self, leg, pose, t, decisions):
-        """Move a swing's landing point to the nearest safe node reachable when unsafe nodes crowd
-        it (closer than redirect_clearance_m) in two map updates running."""
+        """Move a swing's landing point to the nearest safe node reachable when an unsafe node
+        stands above the ground closer than redirect_clearance_m to it in one map update and a
+        raised node is still there in the next."""
         state, nodes, labels = self.state[leg.name], self.map.gng.nodes, self.map.labels
-        if state.redirected or not (labels == UNSAFE).any():
-            state.unsafe_seen = False
+        if state.redirected:
             return
         target = self._landing(pose, leg)
-        near = np.linalg.norm(nodes[:, :2] - target[:2], axis=1) <= self.params.max_redirect_m
+        dist = np.linalg.norm(nodes[:, :2] - target[:2], axis=1)
+        near = dist <= self.params.max_redirect_m
         ground_z = float(np.median(nodes[near, 2])) if near.any() else target[2]
-        # an unsafe node counts only if it stands above the ground around the landing point: a
-        # steep facet among flat-ground nodes (a sliver of the growing gas) is no obstacle
-        standing = (labels == UNSAFE) & (nodes[:, 2] > ground_z + self.params.obstacle_min_height_m)
-        crowded = bool(standing.any()) and \
-            np.linalg.norm(nodes[standing][:, :2] - target[:2], axis=1).min() < self.params.redirect_clearance_m
-        seen_before, state.unsafe_seen = state.unsafe_seen, crowded
-        if not (crowded and seen_before):  # unsafe in two map updates running: not a noisy node
+        # only nodes standing above the ground around the landing point count: a steep facet among
+        # flat-ground nodes (a sliver of the growing gas) is no obstacle
+        raised = near & (nodes[:, 2] > ground_z + self.params.obstacle_min_height_m)
+        close = raised & (dist < self.params.redirect_clearance_m)
+        seen_before, state.unsafe_seen = state.unsafe_seen, bool((close & (labels == UNSAFE)).any())
+        # unsafe in one update and still raised in the next (whatever its facet's label: the top of
+        # a small block is flat, and the gas may put its one node there): not a noisy node
+        if not (seen_before and close.any()):
             return
-        choice = safe_foothold(nodes[near | (labels == UNSAFE)], labels[near | (labels == UNSAFE)], target[:2],
-                               self.params.redirect_clearance_m)
+        marked = np.where(raised, UNSAFE, labels)  # a raised node is no foothold
+        keep = near | (marked == UNSAFE)
+        choice = safe_foothold(nodes[keep], marked[keep], target[:2], self.params.redirect_clearance_m)
         if choice is None:
             return
         yaw = pose.values["yaw"]
