@@ -59,21 +59,66 @@ class FrameTree:
         return self.matrix_in_root(frame)[:3, 3]
 
 
+def _numbers(tf):
+    """(x, y, z, w, tx, ty, tz): a FrameTransform's rotation quaternion and translation."""
+    r, p = tf.rotation, tf.translation
+    return r.x, r.y, r.z, r.w, p.x, p.y, p.z
+
+
+def _matrices(numbers):
+    """(N, 4, 4) matrices of N FrameTransforms' _numbers: _matrix's products and sums, the
+    same IEEE operations elementwise, so the same bits."""
+    x, y, z, w, tx, ty, tz = np.array(numbers, dtype=float).reshape(-1, 7).T
+    m = np.zeros((len(numbers), 4, 4))
+    m[:, 0, 0], m[:, 0, 1], m[:, 0, 2] = 1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)
+    m[:, 1, 0], m[:, 1, 1], m[:, 1, 2] = 2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)
+    m[:, 2, 0], m[:, 2, 1], m[:, 2, 2] = 2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)
+    m[:, 0, 3], m[:, 1, 3], m[:, 2, 3], m[:, 3, 3] = tx, ty, tz, 1.0
+    return m
+
+
+def _chain_positions(chains):
+    """(N, 3) root-frame positions of N chains of FrameTransforms' _numbers (leaf first), composed as
+    FrameTree.matrix_in_root does (m = local @ m from the leaf up, starting at the identity),
+    one stacked matmul per chain level instead of one 4x4 product per sample and level."""
+    positions = np.empty((len(chains), 3))
+    by_length = {}
+    for i, chain in enumerate(chains):
+        by_length.setdefault(len(chain), []).append(i)
+    for length, rows in by_length.items():
+        m = np.tile(np.eye(4), (len(rows), 1, 1))
+        for level in range(length):
+            m = _matrices([chains[i][level] for i in rows]) @ m
+        positions[rows] = m[:, :3, 3]
+    return positions
+
+
 def frame_positions(messages, frames):
     """Frame -> (times (N,) s, positions (N, 3) m in world) after each /tf message.
 
     ``messages``: (topic, t s, FrameTransforms) in log order from /tf_static and /tf; a frame
-    is sampled at every /tf message once it resolves to ``world``.
+    is sampled at every /tf message once it resolves to ``world``. The same numbers as
+    FrameTree.position after each message, with the matrix products batched (_chain_positions).
     """
+    parent, latest, numbers = {}, {}, {}  # child -> parent frame, latest transform, its _numbers
     tree = FrameTree()
+    tree.parent = parent  # chain() and root() walk the same parents
     samples = {frame: ([], []) for frame in frames}
     for topic, t, message in messages:
-        tree.add(message)
+        for tf in message.transforms:
+            parent[tf.child_frame_id] = tf.parent_frame_id
+            latest[tf.child_frame_id] = tf
+        numbers.clear()  # read from a transform when a chain first needs it
         if topic != channels.TF.topic:
             continue
         for frame in frames:
-            if frame in tree.parent and tree.root(frame) == "world":
-                samples[frame][0].append(t)
-                samples[frame][1].append(tree.position(frame))
-    return {frame: (np.array(ts, dtype=float), np.array(ps, dtype=float).reshape(-1, 3))
-            for frame, (ts, ps) in samples.items() if ts}
+            if frame in parent:
+                chain = tree.chain(frame)
+                if chain[-1] == "world":
+                    for link in chain[:-1]:
+                        if link not in numbers:
+                            numbers[link] = _numbers(latest[link])
+                    samples[frame][0].append(t)
+                    samples[frame][1].append([numbers[link] for link in chain[:-1]])
+    return {frame: (np.array(ts, dtype=float), _chain_positions(chains).reshape(-1, 3))
+            for frame, (ts, chains) in samples.items() if ts}

@@ -12,18 +12,20 @@ import json
 import pathlib
 import struct
 
+import orjson
 import yaml
 from mcap.exceptions import EndOfFile, InvalidMagic
-from mcap.records import Attachment, Channel, Footer, Message, Metadata, Schema
+from mcap.records import Attachment, Channel, Footer, Metadata, Schema
 from mcap.stream_reader import StreamReader
 from mcap_protobuf.decoder import DecoderFactory
 
 from legbot.errors import UserError
 from legbot.recording import channels
+from legbot.recording.mcap_scan import scan
 
 # A log's message records are read once and kept in memory by the first messages() call when
 # their payloads add up to at most this many bytes, so each further pass (analyze makes one
-# per analysis) skips the file and the pure-Python record parser (~0.5 s a pass for an 80 s run).
+# per analysis) skips the file and the record parser.
 MAX_CACHED_BYTES = 256 * 1024 * 1024
 
 
@@ -50,33 +52,31 @@ class LogReader:
         self.attachments = []
         self.warnings = []
         self.complete = False
-        self._cached = None  # the Schema, Channel and Message records of a whole pass
+        self._cached = None  # the Schema, Channel and message records of a whole pass
         self._scan()
 
-    def _records(self, emit_chunks):
+    def _records(self, chunks):
         with open(self.path, "rb") as stream:
-            reader = StreamReader(stream, emit_chunks=emit_chunks, validate_crcs=True)
             try:
-                yield from reader.records
+                yield from scan(stream, chunks=chunks)
             except Exception as exc:  # noqa: BLE001 - a record cut off or corrupt raises anything from
                 # McapError and struct.error to ZstdError or MemoryError (a garbage length): stop there
                 self._mark_incomplete(stream.tell(), exc)
 
     def _message_records(self):
-        """The log's Schema, Channel and Message records in file order: read in one pass and
-        kept on the first call (when they fit MAX_CACHED_BYTES; else streamed from the file
-        on every call), from memory after that."""
+        """The log's Schema and Channel records and its messages as (channel id, log time ns,
+        data) tuples, in file order: read in one pass and kept on the first call (when they fit
+        MAX_CACHED_BYTES; else streamed from the file on every call), from memory after that."""
         if self._cached is None:
-            records = self._records(emit_chunks=False)
+            records = (r for r in self._records(chunks=True) if isinstance(r, (tuple, Channel, Schema)))
             kept, size = [], 0
             for record in records:
-                if isinstance(record, (Message, Channel, Schema)):
-                    kept.append(record)
-                    size += len(record.data) if isinstance(record, Message) else 0
-                    if size > MAX_CACHED_BYTES:  # too big to keep: stream this pass, and the next
-                        yield from kept
-                        yield from (r for r in records if isinstance(r, (Message, Channel, Schema)))
-                        return
+                kept.append(record)
+                size += len(record[2]) if isinstance(record, tuple) else 0
+                if size > MAX_CACHED_BYTES:  # too big to keep: stream this pass, and the next
+                    yield from kept
+                    yield from records
+                    return
             self._cached = kept
         yield from self._cached
 
@@ -106,7 +106,7 @@ class LogReader:
             except Exception as exc:  # noqa: BLE001 - the magic is there but the header record is garbage
                 raise UserError(f"{self.path}: the MCAP header is corrupt ({exc.__class__.__name__})") from None
         footer = False
-        for record in self._records(emit_chunks=True):
+        for record in self._records(chunks=False):
             if isinstance(record, Metadata):
                 self.metadata[record.name] = dict(record.metadata)
             elif isinstance(record, Attachment):
@@ -135,20 +135,21 @@ class LogReader:
         protobuf = DecoderFactory()
         undecodable = []
         for record in self._message_records():
-            if isinstance(record, Message):
-                channel = channels.get(record.channel_id)
+            if isinstance(record, tuple):
+                channel_id, log_time, data = record
+                channel = channels.get(channel_id)
                 if channel is None or (wanted is not None and channel.topic not in wanted):
                     continue
-                decode = decoders.get(record.channel_id)
+                decode = decoders.get(channel_id)
                 if decode is None:
                     decode = _decoder(channel, schemas.get(channel.schema_id), protobuf)
-                    decoders[record.channel_id] = decode
+                    decoders[channel_id] = decode
                 try:
-                    payload = decode(record.data)
+                    payload = decode(data)
                 except Exception as exc:  # a corrupt message or schema is skipped and counted
-                    undecodable.append((channel.topic, record.log_time / 1e9, exc))
+                    undecodable.append((channel.topic, log_time / 1e9, exc))
                     continue
-                yield channel.topic, record.log_time / 1e9, payload
+                yield channel.topic, log_time / 1e9, payload
             elif isinstance(record, Channel):
                 channels[record.id] = record
             elif isinstance(record, Schema):
@@ -161,9 +162,18 @@ class LogReader:
                 self.warnings.append(message)
 
 
+def _json(data):
+    """json.loads, through orjson (the same values, ~3x faster) unless orjson refuses the text
+    (integers past 64 bits, NaN literals of a log written by json.dumps)."""
+    try:
+        return orjson.loads(data)
+    except orjson.JSONDecodeError:
+        return json.loads(data)
+
+
 def _decoder(channel, schema, protobuf):
     if channel.message_encoding == "json":
-        return json.loads
+        return _json
     try:
         decode = protobuf.decoder_for(channel.message_encoding, schema)
     except Exception as exc:  # a corrupt schema: every message of the channel fails to decode
