@@ -18,7 +18,7 @@ import dataclasses
 
 import numpy as np
 
-from legbot.analysis.frames import frame_positions
+from legbot.analysis.frames import log_frame_positions
 from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
@@ -84,10 +84,9 @@ def count_collisions(log_path, obstacles, merge_s=0.25):
         return None
     roles = link_categories(card)
     feet = {link for link, (_, role) in roles.items() if role == "foot"}
-    tree = log.messages((channels.TF_STATIC.topic, channels.TF.topic))
     foot_z = {link: ([], []) for link in feet}  # world positions through the frame tree
     foot_z.update({link: (list(times), [tuple(p) for p in xyz])
-                   for link, (times, xyz) in frame_positions(tree, sorted(feet)).items()})
+                   for link, (times, xyz) in log_frame_positions(log, sorted(feet)).items()})
     swing_t, swing = [], []
     contacts = []
     topics = (channels.CONTACTS.topic, channels.STATE.topic)

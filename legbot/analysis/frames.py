@@ -122,3 +122,11 @@ def frame_positions(messages, frames):
                     samples[frame][1].append([numbers[link] for link in chain[:-1]])
     return {frame: (np.array(ts, dtype=float), _chain_positions(chains).reshape(-1, 3))
             for frame, (ts, chains) in samples.items() if ts}
+
+
+def log_frame_positions(log, frames):
+    """frame_positions of an open log's /tf_static and /tf, computed once per log and list of
+    frames (collisions and gaits both ask for the feet); the arrays are shared, not copies."""
+    def compute():
+        return frame_positions(log.messages((channels.TF_STATIC.topic, channels.TF.topic)), frames)
+    return log.derived(("frame_positions", tuple(frames)), compute)

@@ -35,7 +35,7 @@ import dataclasses
 
 import numpy as np
 
-from legbot.analysis.frames import frame_positions
+from legbot.analysis.frames import log_frame_positions
 from legbot.recording import channels
 
 MIN_SPELL_S = 0.1  # s: shorter swing (then contact) spells are unloading or chatter, not steps
@@ -233,8 +233,7 @@ def hysteresis_contact(force, on_fraction=ON_FRACTION, off_fraction=OFF_FRACTION
 def foot_heights(log, links):
     """leg -> (times s, world z m) of each foot link in ``links`` (leg -> link) that the log's
     /tf_static + /tf tree resolves."""
-    messages = list(log.messages([channels.TF_STATIC.topic, channels.TF.topic]))
-    found = frame_positions(messages, sorted(links.values()))
+    found = log_frame_positions(log, sorted(links.values()))
     return {leg: (found[link][0], found[link][1][:, 2]) for leg, link in links.items() if link in found}
 
 

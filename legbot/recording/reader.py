@@ -12,6 +12,7 @@ import json
 import pathlib
 import struct
 
+import numpy as np
 import orjson
 import yaml
 from mcap.exceptions import EndOfFile, InvalidMagic
@@ -53,6 +54,8 @@ class LogReader:
         self.warnings = []
         self.complete = False
         self._cached = None  # the Schema, Channel and message records of a whole pass
+        self._channel_ids = None  # numpy array, see _message_records
+        self._derived = {}
         self._scan()
 
     def _records(self, chunks):
@@ -63,10 +66,19 @@ class LogReader:
                 # McapError and struct.error to ZstdError or MemoryError (a garbage length): stop there
                 self._mark_incomplete(stream.tell(), exc)
 
-    def _message_records(self):
+    def _message_records(self, wanted=None):
         """The log's Schema and Channel records and its messages as (channel id, log time ns,
         data) tuples, in file order: read in one pass and kept on the first call (when they fit
-        MAX_CACHED_BYTES; else streamed from the file on every call), from memory after that."""
+        MAX_CACHED_BYTES; else streamed from the file on every call), from memory after that.
+        From memory, ``wanted`` (a set of topics) leaves out the messages of every channel id
+        that no Channel record gives one of those topics."""
+        if self._cached is not None and wanted is not None:
+            if self._channel_ids is None:  # per kept record: its channel id, -1 for Channel and Schema
+                self._channel_ids = np.array([r[0] if isinstance(r, tuple) else -1 for r in self._cached])
+            ids = [r.id for r in self._cached if isinstance(r, Channel) and r.topic in wanted]
+            for i in np.flatnonzero(np.isin(self._channel_ids, ids + [-1])).tolist():
+                yield self._cached[i]
+            return
         if self._cached is None:
             records = (r for r in self._records(chunks=True) if isinstance(r, (tuple, Channel, Schema)))
             kept, size = [], 0
@@ -122,6 +134,13 @@ class LogReader:
         text = self.metadata.get(channels.METADATA_NAME, {}).get("scenario_yaml", "")
         return (yaml.safe_load(text) or {}) if text else {}
 
+    def derived(self, key, compute):
+        """``compute()`` the first time ``key`` is asked for, the kept value after that: a result
+        that several analyses derive from this log (the callers must not change it)."""
+        if key not in self._derived:
+            self._derived[key] = compute()
+        return self._derived[key]
+
     def messages(self, topics=None):
         """Yield (topic, t in s, payload) in file order (the Recorder writes in time order).
 
@@ -134,7 +153,7 @@ class LogReader:
         decoders = {}
         protobuf = DecoderFactory()
         undecodable = []
-        for record in self._message_records():
+        for record in self._message_records(wanted):
             if isinstance(record, tuple):
                 channel_id, log_time, data = record
                 channel = channels.get(channel_id)
