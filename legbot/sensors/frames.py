@@ -87,10 +87,10 @@ class MountFrame:
         velocity (3) rad/s), all in the world frame."""
         world = self.world
         if self._on_base:
-            com, com_quat = p.getBasePositionAndOrientation(world.robot_id, physicsClientId=world.client)
+            com, com_quat = world.base_com_pose()
             position, quaternion = p.multiplyTransforms(*p.multiplyTransforms(com, com_quat, *self._com_to_base),
                                                         self.offset_xyz, self.offset_quaternion)
-            linear, angular = p.getBaseVelocity(world.robot_id, physicsClientId=world.client)
+            linear, angular = world.base_velocity()
         else:
             state = p.getLinkState(world.robot_id, world.links[self.link], computeLinkVelocity=1,
                                    computeForwardKinematics=True, physicsClientId=world.client)
@@ -110,8 +110,8 @@ class MountFrame:
         world = self.world
         index = world.links[self.link]
         if index == -1:
-            com, _ = p.getBasePositionAndOrientation(world.robot_id, physicsClientId=world.client)
-            linear, angular = p.getBaseVelocity(world.robot_id, physicsClientId=world.client)
+            com, _ = world.base_com_pose()
+            linear, angular = world.base_velocity()
         else:
             state = p.getLinkState(world.robot_id, index, computeLinkVelocity=1,
                                    computeForwardKinematics=True, physicsClientId=world.client)

@@ -44,17 +44,20 @@ class Imu(Sensor):
     def read(self, t):
         """Sample the IMU at time ``t`` (s)."""
         _, quaternion, matrix, velocity, angular = self.frame.state()  # plain floats: fewer arrays
-        acceleration = (0.0, 0.0, 0.0)
+        ax = ay = az = 0.0
         if self.previous is not None and t > self.previous[0]:
             dt = t - self.previous[0]
-            acceleration = [(v - v0) / dt for v, v0 in zip(velocity, self.previous[1])]
+            (vx, vy, vz), (ux, uy, uz) = velocity, self.previous[1]
+            ax, ay, az = (vx - ux) / dt, (vy - uy) / dt, (vz - uz) / dt
         self.previous = (t, velocity)
-        specific_force = [a - g for a, g in zip(acceleration, self.gravity)]
+        gx, gy, gz = self.gravity
         # one draw for both: the same numbers as rng.normal(0, std, 3) twice (loc + scale * z)
-        noise = [0.0 + std * z for std, z in zip(self._noise_std, self.rng.standard_normal(6).tolist())]
+        z0, z1, z2, z3, z4, z5 = self.rng.standard_normal(6).tolist()
+        s0, s1, s2, s3, s4, s5 = self._noise_std
         rotation = np.array(matrix).reshape(3, 3)  # numpy's product, as before: same bits everywhere
-        gyro = [v + n for v, n in zip((np.array(angular) @ rotation).tolist(), noise[:3])]
-        accel = [v + n for v, n in zip((np.array(specific_force) @ rotation).tolist(), noise[3:])]
+        wx, wy, wz = (np.array(angular) @ rotation).tolist()
+        fx, fy, fz = (np.array((ax - gx, ay - gy, az - gz)) @ rotation).tolist()
         values = {"orientation": [float(v) for v in quaternion],
-                  "angular_velocity": gyro, "linear_acceleration": accel}
+                  "angular_velocity": [wx + (0.0 + s0 * z0), wy + (0.0 + s1 * z1), wz + (0.0 + s2 * z2)],
+                  "linear_acceleration": [fx + (0.0 + s3 * z3), fy + (0.0 + s4 * z4), fz + (0.0 + s5 * z5)]}
         return Reading(self.name, self.kind, t, values)

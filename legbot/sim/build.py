@@ -132,5 +132,5 @@ def build_world(scenario, card):
 
 def base_state(world):
     """Base position (m), quaternion (x, y, z, w) and roll, pitch, yaw (rad) in the world frame."""
-    position, orientation = p.getBasePositionAndOrientation(world.robot_id, physicsClientId=world.client)
+    position, orientation = world.base_com_pose()
     return np.array(position), orientation, p.getEulerFromQuaternion(orientation)

@@ -295,6 +295,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
             status, reason = "error", f"{exc.__class__.__name__}: {exc}"
             raise
         finally:
+            world.step = None  # a fresh query: the loop may have stopped anywhere in a step
             position, orientation, (roll, pitch, yaw) = base_state(world)
             recorder.pose(t, tuple(position), tuple(orientation))
             recorder.log(t, "warning" if status in ("fall", "stuck", "interrupted") else "info",
