@@ -287,3 +287,19 @@ def test_boxes_of_a_reading_are_cubes_of_one_scene_entity(tmp_path):
     assert (first.pose.orientation.z, first.pose.orientation.w) == pytest.approx((math.sqrt(0.5), math.sqrt(0.5)))
     assert (first.pose.position.x, first.color.r, first.color.a) == pytest.approx((1.0, 1.0, 0.5))
     assert second.size.z == pytest.approx(0.004)
+
+
+def test_refilled_tf_message_has_the_bytes_of_a_new_one():
+    from legbot.recording.messages import FrameTransformsBuffer, frame_transforms
+
+    rng = np.random.default_rng(3)
+    buffer = FrameTransformsBuffer()
+    frames = [("world", "base"), ("base", "LF_coxa"), ("LF_coxa", "LF_femur")]
+    special = [0.0, -0.0, 1.0, 1e-300, -2.5]  # proto3 leaves zeros out: a refilled zero must vanish too
+    for i in range(60):
+        if i == 40:
+            frames = frames[:2] + [("base", "RF_coxa")]  # other frames: the message is rebuilt
+        values = rng.choice(special, (len(frames), 7)) if i % 3 else rng.normal(size=(len(frames), 7))
+        transforms = [(parent, child, tuple(v[:3]), tuple(v[3:])) for (parent, child), v in zip(frames, values)]
+        ns = int(rng.integers(0, 10**11)) if i % 5 else 0
+        assert buffer.fill(ns, transforms).SerializeToString() == frame_transforms(ns, transforms).SerializeToString()

@@ -74,6 +74,7 @@ class Recorder:
         self._sensor_topics = {}
         self._jpeg_quality = jpeg_quality
         self._mirror = mirror
+        self._tf = messages.FrameTransformsBuffer()
         self._closed = False
 
     def _channel(self, topic, encoding, schema_name, schema_encoding, schema_data):
@@ -152,7 +153,7 @@ class Recorder:
     def transforms(self, t, transforms):
         """Record (parent_frame, child_frame, xyz m, quaternion xyzw) tuples on /tf."""
         ns = _ns(t)
-        self._write_proto(channels.TF.topic, ns, messages.frame_transforms(ns, transforms))
+        self._write_proto(channels.TF.topic, ns, self._tf.fill(ns, transforms))
 
     def static_transforms(self, t, transforms):
         """Record the fixed (parent, child, xyz m, quaternion xyzw) transforms on /tf_static."""

@@ -52,8 +52,7 @@ class RobotFrames:
         return {name: by_index[world.links[name]] for name in links}
 
     def _edges(self, edges, poses):
-        return [(parent, child, *(tuple(v) for v in _relative(poses[parent], poses[child])))
-                for parent, child in edges]
+        return [(parent, child, *_relative(poses[parent], poses[child])) for parent, child in edges]
 
     def static(self):
         """(parent, child, xyz m, quaternion xyzw) of fixed joints and sensor mounts."""
