@@ -45,23 +45,29 @@ def yaw_quaternion(yaw):
     return (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
 
 
+def _set_transform(stamp, translation, rotation, seconds, nanos, xyz, quat_xyzw):
+    """Fill one FrameTransform's parts, field by field (~2x faster than generators or kwargs)."""
+    stamp.seconds = seconds
+    stamp.nanos = nanos
+    x, y, z = xyz
+    translation.x = float(x)
+    translation.y = float(y)
+    translation.z = float(z)
+    qx, qy, qz, qw = quat_xyzw
+    rotation.x = float(qx)
+    rotation.y = float(qy)
+    rotation.z = float(qz)
+    rotation.w = float(qw)
+
+
 def frame_transforms(ns, transforms):
     """FrameTransforms from (parent, child, xyz m, quaternion xyzw) tuples at time ``ns``."""
     message = FrameTransforms()
     seconds, nanos = divmod(ns, 1_000_000_000)
     add = message.transforms.add
-    for parent, child, (x, y, z), (qx, qy, qz, qw) in transforms:  # field by field: ~2x faster
-        tf = add(parent_frame_id=parent, child_frame_id=child)     # than generators or kwargs
-        stamp, translation, rotation = tf.timestamp, tf.translation, tf.rotation
-        stamp.seconds = seconds
-        stamp.nanos = nanos
-        translation.x = float(x)
-        translation.y = float(y)
-        translation.z = float(z)
-        rotation.x = float(qx)
-        rotation.y = float(qy)
-        rotation.z = float(qz)
-        rotation.w = float(qw)
+    for parent, child, xyz, quat in transforms:
+        tf = add(parent_frame_id=parent, child_frame_id=child)
+        _set_transform(tf.timestamp, tf.translation, tf.rotation, seconds, nanos, xyz, quat)
     return message
 
 
@@ -85,16 +91,8 @@ class FrameTransformsBuffer:
             self._fields = [(tf.timestamp, tf.translation, tf.rotation) for tf in self._message.transforms]
             return self._message
         seconds, nanos = divmod(ns, 1_000_000_000)
-        for (stamp, translation, rotation), (_, _, (x, y, z), (qx, qy, qz, qw)) in zip(self._fields, transforms):
-            stamp.seconds = seconds
-            stamp.nanos = nanos
-            translation.x = float(x)
-            translation.y = float(y)
-            translation.z = float(z)
-            rotation.x = float(qx)
-            rotation.y = float(qy)
-            rotation.z = float(qz)
-            rotation.w = float(qw)
+        for fields, (_, _, xyz, quat) in zip(self._fields, transforms):
+            _set_transform(*fields, seconds, nanos, xyz, quat)
         return self._message
 
 
