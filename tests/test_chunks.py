@@ -163,3 +163,30 @@ def test_json_payloads_keep_their_values_as_json_dumps_wrote_them(tmp_path):
     [(_, _, values)] = open_log(tmp_path / "run.mcap").messages()
     assert values == expected
     assert json.dumps(values) == json.dumps(expected)  # same key order, same float bits
+
+
+def test_reader_scan_yields_what_mcaps_stream_reader_yields_at_every_cut(tmp_path):
+    from legbot.recording.mcap_scan import scan
+
+    stream = io.BytesIO()
+    _write(stream, n_messages=300, chunk_size=1500)
+    data = stream.getvalue()
+    flipped = bytearray(data)
+    flipped[len(data) // 2] ^= 0xFF  # inside a chunk: its CRC fails
+
+    def records(read, blob):
+        out = []
+        try:
+            for record in read(io.BytesIO(blob)):
+                if isinstance(record, Message):
+                    out.append((record.channel_id, record.log_time, record.data))
+                elif isinstance(record, tuple) or type(record).__name__ in ("Schema", "Channel", "Metadata", "Attachment"):
+                    out.append(record)
+        except Exception as exc:  # noqa: BLE001 - both stop where the file breaks off
+            out.append(type(exc).__name__ == "CRCValidationError")
+        return out
+
+    ours = lambda s: scan(s)  # noqa: E731
+    theirs = lambda s: StreamReader(s, validate_crcs=True).records  # noqa: E731
+    for blob in [data, bytes(flipped)] + [data[:cut] for cut in range(9, len(data), 97)]:
+        assert records(ours, blob) == records(theirs, blob)

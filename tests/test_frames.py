@@ -99,3 +99,19 @@ def test_robot_model_reads_colours_and_origins_from_the_urdf(tmp_path):
     assert (cylinder.color.b, cylinder.color.r) == (1.0, 0.0)
     assert skipped == ["b"]  # a mesh file that is not there is reported, not drawn
     assert [e.id for e in update.entities] == ["link/a", "link/b"]
+
+
+def test_batched_frame_positions_are_the_trees_positions_bit_for_bit(demo_log):
+    from legbot.analysis.frames import frame_positions
+
+    messages = list(demo_log.messages([channels.TF_STATIC.topic, channels.TF.topic]))
+    feet = ["LF_foot", "RH_foot", "base", "lidar"]
+    tree, expected = FrameTree(), {frame: [] for frame in feet}
+    for topic, _, message in messages:  # the tree composed after each /tf message, one sample at a time
+        tree.add(message)
+        if topic == channels.TF.topic:
+            for frame in feet:
+                expected[frame].append(tree.position(frame))
+    found = frame_positions(messages, feet)
+    assert all(found[frame][1].tobytes() == np.array(expected[frame]).tobytes() for frame in feet)
+    assert len(found["LF_foot"][0]) == len(expected["LF_foot"]) > 5
