@@ -45,24 +45,55 @@ def yaw_quaternion(yaw):
     return (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
 
 
+def _set_transform(stamp, translation, rotation, seconds, nanos, xyz, quat_xyzw):
+    """Fill one FrameTransform's parts, field by field (~2x faster than generators or kwargs)."""
+    stamp.seconds = seconds
+    stamp.nanos = nanos
+    x, y, z = xyz
+    translation.x = float(x)
+    translation.y = float(y)
+    translation.z = float(z)
+    qx, qy, qz, qw = quat_xyzw
+    rotation.x = float(qx)
+    rotation.y = float(qy)
+    rotation.z = float(qz)
+    rotation.w = float(qw)
+
+
 def frame_transforms(ns, transforms):
     """FrameTransforms from (parent, child, xyz m, quaternion xyzw) tuples at time ``ns``."""
     message = FrameTransforms()
     seconds, nanos = divmod(ns, 1_000_000_000)
     add = message.transforms.add
-    for parent, child, (x, y, z), (qx, qy, qz, qw) in transforms:  # field by field: ~2x faster
-        tf = add(parent_frame_id=parent, child_frame_id=child)     # than generators or kwargs
-        stamp, translation, rotation = tf.timestamp, tf.translation, tf.rotation
-        stamp.seconds = seconds
-        stamp.nanos = nanos
-        translation.x = float(x)
-        translation.y = float(y)
-        translation.z = float(z)
-        rotation.x = float(qx)
-        rotation.y = float(qy)
-        rotation.z = float(qz)
-        rotation.w = float(qw)
+    for parent, child, xyz, quat in transforms:
+        tf = add(parent_frame_id=parent, child_frame_id=child)
+        _set_transform(tf.timestamp, tf.translation, tf.rotation, seconds, nanos, xyz, quat)
     return message
+
+
+class FrameTransformsBuffer:
+    """One FrameTransforms message refilled for every /tf sample: its transforms are built once
+    for a sequence of (parent, child) frames, after that only their numbers are set (~3x
+    faster than frame_transforms). A proto3 message serialises its field values only, so the
+    bytes are those of a new frame_transforms message with the same arguments."""
+
+    def __init__(self):
+        self._frames = None
+        self._message = None
+        self._fields = []
+
+    def fill(self, ns, transforms):
+        """The message of frame_transforms(ns, transforms), valid until the next call."""
+        frames = [(parent, child) for parent, child, _, _ in transforms]
+        if frames != self._frames:
+            self._frames = frames
+            self._message = frame_transforms(ns, transforms)
+            self._fields = [(tf.timestamp, tf.translation, tf.rotation) for tf in self._message.transforms]
+            return self._message
+        seconds, nanos = divmod(ns, 1_000_000_000)
+        for fields, (_, _, xyz, quat) in zip(self._fields, transforms):
+            _set_transform(*fields, seconds, nanos, xyz, quat)
+        return self._message
 
 
 def pose_in_world(ns, position, quat_xyzw):
