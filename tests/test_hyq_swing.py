@@ -86,7 +86,7 @@ def test_a_shaped_step_up_rises_first_and_an_unshaped_swing_is_the_ellipse():
     assert ellipse[:, 2] == pytest.approx(-0.58 + 0.12 * np.sin(np.pi * s), abs=5e-3)
 
 
-def test_the_map_check_passes_over_cells_on_a_bar_its_approach_and_the_shin_side():
+def test_the_map_check_passes_over_cells_on_a_bar_and_its_approach():
     from legbot.perception.foothold import CLASSES
     from legbot.perception.foothold_check import CHECK_SIDE_PX, safe_classes
 
@@ -94,18 +94,16 @@ def test_the_map_check_passes_over_cells_on_a_bar_its_approach_and_the_shin_side
     x = (np.arange(n) - (n - 1) / 2) * 0.02
     rng = np.random.default_rng(0)
     flat = rng.normal(0.0, 0.01, (n, n))  # the smoothed map's noise on flat ground
-    assert safe_classes(flat, 0.02, -1).all()
+    assert safe_classes(flat, 0.02).all()
     # a 10 cm bar, 6 cm deep, across the path from x 0.12 to 0.18 ahead of the foothold
     bar = flat + np.where((x >= 0.12) & (x <= 0.18), 0.10, 0.0)[:, None]
-    names = {CLASSES[c][0] for c in np.flatnonzero(safe_classes(bar, 0.02, -1))}
+    names = {CLASSES[c][0] for c in np.flatnonzero(safe_classes(bar, 0.02))}
     assert "null" in names and "left" in names  # landing 12 cm short of the face: safe
     assert "forward" not in names  # the forward cell (0.06 .. 0.14) lands on the face
-    # a front leg (shin backwards) landing 12 cm beyond the bar's far face: its shin would rest on it
-    behind = flat + np.where((x >= -0.18) & (x <= -0.12), 0.10, 0.0)[:, None]
-    front = {CLASSES[c][0] for c in np.flatnonzero(safe_classes(behind, 0.02, -1))}
-    hind = {CLASSES[c][0] for c in np.flatnonzero(safe_classes(behind, 0.02, +1))}
-    assert "null" not in front and "forward" in front
-    assert "null" in hind  # a hind shin rises forwards, away from it
+    # a bar just behind the foothold (its far face 2 cm behind): the swing would come down on it
+    behind = flat + np.where((x >= -0.08) & (x <= -0.02), 0.10, 0.0)[:, None]
+    names = {CLASSES[c][0] for c in np.flatnonzero(safe_classes(behind, 0.02))}
+    assert "null" not in names and "forward" in names
 
 
 def test_a_shaped_swing_off_a_face_backs_off_while_it_lifts_and_still_lands_on_its_foothold():

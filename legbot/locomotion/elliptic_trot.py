@@ -102,6 +102,10 @@ class EllipticTrot:
         state.shaped = bool(shaped)
         state.retreat_m = float(retreat_m)
 
+    def retarget_xy(self, leg, offset_xy):
+        """Move ``leg``'s origin target in x and y only (m, base frame), keeping its swing's shape."""
+        self.legs[leg].target[:2] = np.asarray(offset_xy, dtype=float)
+
     def stroke_m(self, velocity_mps):
         """Stroke L (m) that moves the body at ``velocity_mps`` during one stance."""
         return velocity_mps * self.stance_s

@@ -216,4 +216,5 @@ class Hyq(Controller):
             if decision is not None:
                 decisions.append(decision)
                 recorded.append(grid)
+        self.vision.hold_landings(t, self.trot, pose)
         return recorded

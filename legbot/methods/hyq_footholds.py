@@ -5,13 +5,17 @@ robot's own legs and trunk are cut out (self_filter) and Alg. 1 merges it into t
 leg, once per swing at its lift-off (the start of the paper's prediction and reaction phases,
 sec. VI-A): the foothold is predicted from the nominal touch-down point and the trunk's
 moving-average velocity over the swing (sec. VI-C2), a 15 x 15 heightmap is cut around it in
-the horizontal frame, the leg's classifier scores the 9 corrections (sec. V-B), the decision
-maker takes the best-scored one whose cell the map shows safe (legbot.perception.foothold_check)
-and turns the class into the origin shift (dx, dy) of its cell and dz, the chosen
-landing spot's height above the expected ground (sec. VI-A); a foot never steps back on two
-steps running (its workspace). The decision is kept for the whole swing: the paper lets it
-change until the apex, but here a late change (up to 20 cm) reached a foot that was still low
-and drove it into a bar face. The map also gives the highest terrain under the foot's path
+the horizontal frame, the leg's classifier scores the 9 corrections (sec. V-B), and the
+decision maker (sec. VI-D, ``_choose``) checks every cell on the map: the foot's landing square
+(legbot.perception.foothold_check) and the leg's shin, put over the map by the leg's own
+kinematics from the swing's descent through the stance to the next lift (``_shin_margin``). It
+keeps the nominal foothold while that is safe, else takes the classifier's class if safe, else
+the smallest safe move, and turns the class into the origin shift (dx, dy) of its cell and dz,
+the chosen landing spot's height above the expected ground (sec. VI-A); a foot never steps back
+on two steps running (its workspace). The decision is kept for the whole swing: the paper lets
+it change until the apex, but here a late change (up to 20 cm) reached a foot that was still low
+and drove it into a bar face; instead the chosen spot is held in the world while the foot swings
+(``hold_landings``), so a trunk that does not move as predicted does not carry it off. The map also gives the highest terrain under the foot's path
 from lift-off to the corrected foothold; the swing's apex is raised to clear it (the paper's
 earlier vision trot raised the step height, its ref. [3]) and such a swing, or one with a
 correction, is shaped: lift first, shift after (legbot.locomotion.elliptic_trot). Lengths in m, times in s.
@@ -21,15 +25,17 @@ import math
 
 import numpy as np
 
+from legbot.learning.foothold_labels import preference
+from legbot.learning.foothold_train import leg_sides
 from legbot.locomotion.elliptic_trot import SHIFT_START
 from legbot.perception.cloud_mapper import CloudMapper
 from legbot.perception.depth_cloud import world_points
-from legbot.learning.foothold_train import leg_sides
-from legbot.perception.foothold_check import CHECK_SIDE_PX, safe_classes
+from legbot.perception.foothold_check import CHECK_SIDE_PX, safe_classes, shin_margin
 from legbot.perception.foothold import FootholdClassifier, landing_height, CLASSES, CELL_M
 from legbot.perception.heightmap import PIXEL_M, SIDE_PX, MapIndex
 from legbot.perception.self_filter import keep_mask
 from legbot.readings import GridMap, Reading
+from legbot.robots import UnreachableError
 from legbot.sensors.frames import rotation_matrix
 
 DZ_DEADBAND_M = 0.03
@@ -38,9 +44,26 @@ FOOT_CLEARANCE_M = 0.06  # foot radius 2 cm + position tracking error up to 4 cm
 PATH_HALF_WIDTH_M = 0.04  # the corridor of the foot's path: foot radius + tracking error
 PATH_BEYOND_M = 0.05  # ... continued past the predicted landing (the touchdowns we measured missed it by ~4 cm)
 FOOT_RADIUS_M = 0.02
+HOLD_MAX_M = 0.10  # largest change of a decided correction that holding the landing spot may make
+SHIN_RADIUS_M = 0.02  # the shin link's collision cylinder (robots/make_hyq.py)
+SHIN_CLEAR_M = 0.02  # the shin's underside stays this far above the map: tracking error and map noise
+SHIN_SAMPLES = 18  # points along the shin, ~2 cm apart
+# the foot poses whose shin is checked: (height above the landing spot m, share of the stroke
+# the stance has carried the foot back): coming down over the spot, touch-down, mid-stance,
+# lift-off and rising from it (a raised foot bends the knee, which tilts the shin down)
+SHIN_POSES = ((0.09, 0.0), (0.06, 0.0), (0.03, 0.0), (0.0, 0.0), (0.0, 0.5), (0.0, 1.0), (0.03, 1.0), (0.06, 1.0),
+              (0.09, 1.0))
+SAME_MARGIN_M = 0.01  # shin margins this close are the same at the map's resolution
 FACE_AHEAD_M = 0.07  # a face this close ahead of the lift-off point (foot radius + 5 cm) ...
 RETREAT_M = 0.04  # ... makes the foot back off this far while it lifts
 OBSTACLE_M = 0.06  # terrain this far above the expected ground under the path shapes the swing (3 x the 2 cm noise)
+
+
+def horizontal_frame(pose):
+    """(base position (3,) m, yaw rad, rotation base -> horizontal frame (3, 3)) of a body_pose reading."""
+    yaw = pose.values["yaw"]
+    level = np.array([[math.cos(yaw), math.sin(yaw), 0.0], [-math.sin(yaw), math.cos(yaw), 0.0], [0, 0, 1.0]])
+    return np.asarray(pose.values["position"], dtype=float), yaw, level @ rotation_matrix(pose.values["orientation"])
 
 
 def yaw_quaternion(yaw):
@@ -65,8 +88,9 @@ class FootholdVision:
         self.current = {leg: 0 for leg in robot.leg_names}
         self.final = {}  # leg -> (step, class) of its latest decision
         self.last_back = {}  # leg -> whether its previous step ended with a backward correction
+        self.held = {}  # leg -> (step, landing xy in world m, decided correction dx dy m)
         self.map_log_every = map_log_every
-        self.shin_direction = {name: shin for name, (shin, _) in leg_sides(robot).items()}
+        self.left_side = {name: left for name, (_, left) in leg_sides(robot).items()}
         self.trunk_half = np.asarray(robot.base_box_m) / 2.0 if robot.base_box_m else np.zeros(3)
 
     def _segments(self, joint_angles):
@@ -105,11 +129,7 @@ class FootholdVision:
         if not swinging or progress >= SHIFT_START or self.map_version == 0 or self.decided[leg.name] == state.step:
             return None, None
         self.decided[leg.name] = state.step
-        yaw = pose.values["yaw"]
-        base = np.asarray(pose.values["position"], dtype=float)
-        rotation = rotation_matrix(pose.values["orientation"])
-        level = np.array([[math.cos(yaw), math.sin(yaw), 0.0], [-math.sin(yaw), math.cos(yaw), 0.0], [0, 0, 1.0]])
-        to_hf = level @ rotation
+        base, yaw, to_hf = horizontal_frame(pose)
         neutral = np.asarray(leg.neutral_foot_xyz)
         remaining = (1.0 - progress) * trot.swing_s
         foothold = to_hf @ (neutral + trot.touchdown_offset(leg.name)) + np.array([*velocity_hf, 0.0]) * remaining  # sec. VI-C2
@@ -119,15 +139,20 @@ class FootholdVision:
         hm = self.index.heightmap(base, yaw, foothold[:2], default_z=ground) - ground  # relative to the expected ground
         proposed, probabilities = self.classifier.classify(leg.name, hm)
         wide = self.index.heightmap(base, yaw, foothold[:2], default_z=ground, side_px=CHECK_SIDE_PX) - ground
-        safe = safe_classes(wide, PIXEL_M, self.shin_direction[leg.name])
-        scores = np.where(safe, probabilities, probabilities - 1.0) if safe.any() else probabilities
-        label = self._within_workspace(leg.name, state.step, int(np.argmax(scores)), scores)
-        dx, dy = CLASSES[label][1]
+        edges = self.index.heightmap(base, yaw, foothold[:2], default_z=ground, side_px=CHECK_SIDE_PX,
+                                     edges=True) - ground
         # sec. VI-A takes the chosen cell's mean height; over a cell that straddles an edge that is
         # a height where there is no ground (the foot then stands in the air), so the landing spot's
-        # median instead
-        dz = landing_height(hm, dx, dy)
-        dz = dz if abs(dz) > DZ_DEADBAND_M else 0.0  # the map's noise is no step (2 cm depth noise)
+        # median instead; the map's noise is no step (2 cm depth noise)
+        heights = [landing_height(hm, dx, dy) for _, (dx, dy) in CLASSES]
+        heights = [z if abs(z) > DZ_DEADBAND_M else 0.0 for z in heights]
+        shin = np.array([self._shin_margin(leg, trot, to_hf, CLASSES[c][1], heights[c], edges)
+                         for c in range(len(CLASSES))])
+        foot_safe = safe_classes(wide, PIXEL_M, self.index.seen(base, yaw, foothold[:2], side_px=CHECK_SIDE_PX))
+        safe = foot_safe & (shin >= SHIN_CLEAR_M)
+        label = self._choose(leg.name, state.step, proposed, safe, foot_safe, shin)
+        dx, dy = CLASSES[label][1]
+        dz = heights[label]
         if joints is not None:  # where the foot really is: a foot held by a face lags its command
             foot_b = leg.fk([joints.values["position"][j] for j in leg.joints])
         else:
@@ -149,6 +174,9 @@ class FootholdVision:
         apex = min(max_apex_m, max(trot.step_height_m, top + FOOT_CLEARANCE_M - max(start_z, dz)))
         shaped = top > OBSTACLE_M or label != 0 or abs(dz - start_z) > DZ_DEADBAND_M
         trot.correct(leg.name, (dx * CELL_M, dy * CELL_M, dz), apex_m=apex, shaped=shaped, retreat_m=retreat)
+        c, s = math.cos(yaw), math.sin(yaw)
+        landing_w = base[:2] + [c * landing[0] - s * landing[1], s * landing[0] + c * landing[1]]
+        self.held[leg.name] = (state.step, landing_w, np.array([dx * CELL_M, dy * CELL_M]))
         self.current[leg.name] = label
         decision = {"kind": "foothold", "leg": leg.name, "class": CLASSES[label][0],
                     "offset_xy_m": [dx * CELL_M, dy * CELL_M], "offset_z_m": round(dz, 4),
@@ -156,8 +184,77 @@ class FootholdVision:
                     "foothold_hf_m": [round(float(v), 4) for v in foothold], "step": state.step,
                     "swing_progress": round(progress, 3), "path_top_m": round(top, 4), "path_seen": round(seen, 3),
                     "apex_m": round(apex, 4), "shaped": shaped, "retreat_m": retreat, "proposed": CLASSES[proposed][0],
-                    "safe": [CLASSES[c][0] for c in np.flatnonzero(safe)]}
+                    "safe": [CLASSES[c][0] for c in np.flatnonzero(safe)],
+                    "shin_margin_m": [round(float(v), 4) if np.isfinite(v) else None for v in shin]}
         return decision, self._grid_reading(t, leg.name, hm, foothold, base, yaw)
+
+    def hold_landings(self, t, trot, pose):
+        """Keep each swinging leg's landing on the spot its decision chose: the origin target's x
+        and y recomputed from the trunk's pose now, so a trunk that moves, pitches or turns
+        otherwise than the prediction assumed (sec. VI-C2; after a collision it misses by up to
+        18 cm) does not carry the foot off that spot; at most HOLD_MAX_M from the decided
+        correction (the leg's workspace)."""
+        base, yaw = np.asarray(pose.values["position"], dtype=float), pose.values["yaw"]
+        c, s = math.cos(yaw), math.sin(yaw)
+        for leg in self.robot.legs:
+            held = self.held.get(leg.name)
+            if held is None or held[0] != trot.legs[leg.name].step or not trot.phase(leg.name, t)[0]:
+                continue
+            _, landing_w, decided = held
+            d = landing_w - base[:2]
+            spot = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])  # horizontal frame
+            offset = spot - np.asarray(leg.neutral_foot_xyz)[:2] - trot.touchdown_offset(leg.name)[:2]
+            trot.retarget_xy(leg.name, decided + np.clip(offset - decided, -HOLD_MAX_M, HOLD_MAX_M))
+
+    def _shin_margin(self, leg, trot, to_hf, cell, dz, edges):
+        """Smallest height (m) of ``leg``'s shin above the map ``edges`` (legbot.perception.
+        foothold_check.shin_margin) if its foot lands in ``cell`` (dx, dy) at ``dz`` above the
+        expected ground: the shin from the leg's IK as the foot comes down over its landing spot
+        and rises from its lift-off (a raised foot bends the knee, which tilts the shin towards
+        the ground), at touch-down, mid-stance and lift-off (the stance carries the foot back
+        by the stroke under the hip);
+        -inf where the leg cannot reach, +inf for a leg without a knee model."""
+        if not hasattr(leg, "knee_xyz"):
+            return float("inf")
+        offset = np.array([cell[0] * CELL_M, cell[1] * CELL_M, dz])
+        touchdown = np.asarray(leg.neutral_foot_xyz) + trot.touchdown_offset(leg.name) + offset
+        stroke = np.array([trot.legs[leg.name].length, trot.legs[leg.name].lateral, 0.0])
+        margin = float("inf")
+        for lift, share in SHIN_POSES:
+            foot = touchdown + [0.0, 0.0, lift] - share * stroke
+            try:
+                knee = leg.knee_xyz(leg.ik(foot))
+            except UnreachableError:
+                return float("-inf")
+            axis = to_hf @ (knee - foot)  # foot centre to knee, horizontal frame
+            length = float(np.linalg.norm(axis))
+            along = np.linspace(FOOT_RADIUS_M / length, 1.0, SHIN_SAMPLES)[:, None] * axis
+            drop = SHIN_RADIUS_M / max(0.5, math.hypot(axis[0], axis[1]) / length)  # axis to underside
+            underside = along + [offset[0], offset[1], dz + lift + FOOT_RADIUS_M - drop]
+            margin = min(margin, shin_margin(edges, PIXEL_M, underside, dz))
+        return margin
+
+    def _choose(self, leg, step, proposed, safe, foot_safe, shin):
+        """The class to act on (sec. VI-D's conservative decision maker): the nominal foothold
+        while the map shows it safe, else the classifier's class if the map shows it safe, else
+        the first safe class in the labels' order (the smallest move; forward, backward, then
+        sideways: legbot.learning.foothold_labels), else the first of the cells safe for the
+        foot whose shin clears the terrain about as well as the best one's, else the
+        classifier's class; then the workspace rule (which keeps that order)."""
+        order = [0] + preference(self.left_side[leg])
+        if safe[0] or safe[proposed]:
+            candidates = [0] if safe[0] else [proposed]
+        elif safe.any():
+            candidates = [c for c in order if safe[c]]
+        elif foot_safe.any():
+            best = np.max(np.where(foot_safe, shin, -np.inf))
+            candidates = [c for c in order if foot_safe[c] and shin[c] >= best - SAME_MARGIN_M]
+        else:
+            candidates = [proposed]
+        scores = np.zeros(len(CLASSES))
+        scores[order] = np.linspace(0.5, 0.0, len(order), endpoint=False)  # the labels' order for the rest
+        scores[candidates[0]] = 1.0
+        return self._within_workspace(leg, step, candidates[0], scores)
 
     def _within_workspace(self, leg, step, label, probabilities):
         """The class to act on: a foot that stepped back on its previous step may not step back

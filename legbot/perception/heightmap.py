@@ -40,12 +40,16 @@ def mean_grid(points_xyz, corner_xy, shape, pixel_m, default_z, seen=False):
     return (grid.reshape(rows, cols), has.reshape(rows, cols)) if seen else grid.reshape(rows, cols)
 
 
-def heightmap(points_hf, center_xy, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M):
-    """The (side_px, side_px) heightmap (m) of horizontal-frame points around ``center_xy`` (m)."""
+def heightmap(points_hf, center_xy, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M, edges=False):
+    """The (side_px, side_px) heightmap (m) of horizontal-frame points around ``center_xy`` (m);
+    with ``edges``, a 3 x 3 median instead of the Gaussian (it keeps a 5 cm bar's full height,
+    which the Gaussian cuts by a third, and still removes a single noisy pixel)."""
     half = side_px * pixel_m / 2.0
     points_hf = np.asarray(points_hf, dtype=float)
     rel = np.column_stack([points_hf[:, :2] - np.asarray(center_xy, dtype=float) + half, points_hf[:, 2]])
     grid = mean_grid(rel, (0.0, 0.0), (side_px, side_px), pixel_m, default_z)
+    if edges:
+        return cv2.medianBlur(grid.astype(np.float32), 3).astype(float)
     return cv2.GaussianBlur(grid, (3, 3), 0)  # mean z per pixel, default where empty, 3 x 3 Gaussian
 
 
@@ -91,11 +95,19 @@ class MapIndex:
         near = near[np.abs(near[:, 1] - cy) <= reach]
         return to_horizontal(near, base_position, yaw)
 
-    def heightmap(self, base_position, yaw, center_hf, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M):
+    def heightmap(self, base_position, yaw, center_hf, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M, edges=False):
         """The heightmap around ``center_hf`` (m, horizontal frame of the base at
         ``base_position`` with ``yaw``), as ``heightmap(to_horizontal(all points), ...)``."""
         reach = side_px * pixel_m / 2.0 * math.sqrt(2.0) + 1e-6  # the square's half diagonal
-        return heightmap(self._near(base_position, yaw, center_hf, reach), center_hf, default_z, side_px, pixel_m)
+        near = self._near(base_position, yaw, center_hf, reach)
+        return heightmap(near, center_hf, default_z, side_px, pixel_m, edges)
+
+    def seen(self, base_position, yaw, center_hf, side_px=SIDE_PX, pixel_m=PIXEL_M):
+        """(side_px, side_px) bool: which pixels of ``heightmap`` around ``center_hf`` hold map points."""
+        half = side_px * pixel_m / 2.0
+        near = self._near(base_position, yaw, center_hf, half * math.sqrt(2.0) + 1e-6)
+        corner = np.asarray(center_hf[:2], dtype=float) - half
+        return mean_grid(near, corner, (side_px, side_px), pixel_m, 0.0, seen=True)[1]
 
     def path_top(self, base_position, yaw, start_hf, end_hf, half_width_m, default_z):
         """``path_top`` of the map between ``start_hf`` and ``end_hf`` (m, horizontal frame): (height, seen share)."""
