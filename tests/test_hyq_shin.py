@@ -51,7 +51,7 @@ def test_a_front_foot_moved_forward_tilts_its_shin_over_a_bar_it_clears_from_the
     assert forward < nominal - 0.02
 
 
-def test_the_map_check_does_not_take_unseen_ground_for_a_landing_spot():
+def test_the_map_check_does_not_move_a_foot_onto_unseen_ground():
     from legbot.perception.foothold import CLASSES
     from legbot.perception.foothold_check import safe_classes
 
@@ -60,6 +60,9 @@ def test_the_map_check_does_not_take_unseen_ground_for_a_landing_spot():
     seen[:, (X > 0.05)] = False  # the camera has not seen the left column
     names = {CLASSES[c][0] for c in np.flatnonzero(safe_classes(flat, 0.02, seen))}
     assert names == {"null", "forward", "back", "right", "forward_right", "back_right"}
+    # nor the nominal foothold: it stays (what the blind trot would do), no move into the unknown
+    names = {CLASSES[c][0] for c in np.flatnonzero(safe_classes(flat, 0.02, np.zeros_like(seen)))}
+    assert names == {"null"}
 
 
 def test_the_mapper_keeps_the_map_under_a_hole_the_self_filter_cut_in_the_new_cloud():

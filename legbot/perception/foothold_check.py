@@ -45,8 +45,9 @@ def _second_highest(values):
 def safe_classes(hm, pixel_m, seen=None):
     """(9,) bool: which classes' cells the heightmap ``hm`` (square, odd side, centred on the
     foothold, m above the expected ground) shows safe for the foot (the shin: ``shin_margin``);
-    with ``seen`` (bool, as ``hm``: the pixels that hold map points), a cell whose landing
-    square the camera has mostly not seen is not safe (the map's default height is no ground)."""
+    with ``seen`` (bool, as ``hm``: the pixels that hold map points), a move to a cell whose
+    landing square the camera has mostly not seen is not safe (the map's default height is no
+    ground); the nominal foothold there stays, as the blind trot's would."""
     safe = np.zeros(len(CLASSES), dtype=bool)
     for label, (_, (dx, dy)) in enumerate(CLASSES):
         cx, cy = dx * CELL_M, dy * CELL_M
@@ -55,7 +56,8 @@ def safe_classes(hm, pixel_m, seen=None):
         z = float(np.median(land))
         low, high = np.percentile(land, [10, 90])
         ok = high - low <= FLAT_NOISY_M and abs(z) <= MAX_STEP_M
-        ok = ok and (seen is None or _window(seen, pixel_m, x_range, y_range).mean() >= MIN_SEEN)
+        unseen = seen is not None and _window(seen, pixel_m, x_range, y_range).mean() < MIN_SEEN
+        ok = ok and not (unseen and label != 0)
         behind = _window(hm, pixel_m, (cx - LAND_HALF_M - APPROACH_M, cx - LAND_HALF_M - pixel_m / 2), y_range)
         ok = ok and _second_highest(behind) <= z + RISE_NOISY_M
         ahead = _window(hm, pixel_m, (cx + LAND_HALF_M + pixel_m / 2, cx + LAND_HALF_M + LIFT_CLEAR_M), y_range)
