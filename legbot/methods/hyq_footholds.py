@@ -56,6 +56,11 @@ SHIN_POSES = ((0.09, 0.0), (0.06, 0.0), (0.03, 0.0), (0.0, 0.0), (0.0, 0.5), (0.
 SAME_MARGIN_M = 0.01  # shin margins this close are the same at the map's resolution
 FACE_AHEAD_M = 0.07  # a face this close ahead of the lift-off point (foot radius + 5 cm) ...
 RETREAT_M = 0.04  # ... makes the foot back off this far while it lifts
+# the ground the foot expects: the map's lower-quartile height around the trunk (the map is in the
+# world frame, the pose from motion capture), not the trunk's height minus its standing height,
+# which read the ground 4-7 cm low while the trunk bounced after a collision and made the feet
+# reach down for a step that was not there, pushing the trunk up further
+GROUND_HALF_M = 0.6
 OBSTACLE_M = 0.06  # terrain this far above the expected ground under the path shapes the swing (3 x the 2 cm noise)
 
 
@@ -133,9 +138,7 @@ class FootholdVision:
         neutral = np.asarray(leg.neutral_foot_xyz)
         remaining = (1.0 - progress) * trot.swing_s
         foothold = to_hf @ (neutral + trot.touchdown_offset(leg.name)) + np.array([*velocity_hf, 0.0]) * remaining  # sec. VI-C2
-        # the ground the foot expects, in the horizontal frame: the trunk stands standing_height_m
-        # above its support (the stance legs' tracking errors make the commanded feet a poor guide)
-        ground = -self.robot.standing_height_m
+        ground = self.index.ground_z(base, GROUND_HALF_M, base[2] - self.robot.standing_height_m) - base[2]
         hm = self.index.heightmap(base, yaw, foothold[:2], default_z=ground) - ground  # relative to the expected ground
         proposed, probabilities = self.classifier.classify(leg.name, hm)
         wide = self.index.heightmap(base, yaw, foothold[:2], default_z=ground, side_px=CHECK_SIDE_PX) - ground

@@ -102,6 +102,15 @@ class MapIndex:
         near = self._near(base_position, yaw, center_hf, reach)
         return heightmap(near, center_hf, default_z, side_px, pixel_m, edges)
 
+    def ground_z(self, base_position, half_m, default_z, min_points=100):
+        """The lower quartile of the z (m, world) of the map points within ``half_m`` in x and y
+        of the base (bars and a pallet that cover less than three quarters of it do not move
+        it), or ``default_z`` when fewer than ``min_points`` lie there."""
+        lo, hi = np.searchsorted(self.points[:, 0], [base_position[0] - half_m, base_position[0] + half_m])
+        near = self.points[lo:hi]
+        near = near[np.abs(near[:, 1] - base_position[1]) <= half_m]
+        return float(np.percentile(near[:, 2], 25)) if len(near) >= min_points else float(default_z)
+
     def seen(self, base_position, yaw, center_hf, side_px=SIDE_PX, pixel_m=PIXEL_M):
         """(side_px, side_px) bool: which pixels of ``heightmap`` around ``center_hf`` hold map points."""
         half = side_px * pixel_m / 2.0
