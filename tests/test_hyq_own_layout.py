@@ -1,7 +1,7 @@
 """The vision trot on a bar layout no shipped scenario uses (two 11 cm bars, 6 cm deep, 0.42 m
 apart, at 0.25 m/s): it walks past both bars without falling, raising its swings over them from
 the map. Not asserted, because not met: the issue's zero frontal foot collisions (this run has
-one) and reaching the goal (it drifts about 1 m to the side, outside the goal tolerance)."""
+one, and 9 shin collisions against the blind trot's 3 before it falls)."""
 
 from legbot.analysis.analyze import analyze
 from legbot.recording.reader import open_log
