@@ -18,12 +18,18 @@ from conftest import SCENARIOS
 STRIDE = 0.16
 
 
-def _first_lift_and_target(tmp_path, leg_name, after_s=6.0):
-    """From a blind run: when ``leg_name`` first lifts (after its sway) once the map has had
-    ``after_s`` to grow, and where it aims (world xy)."""
-    log = tmp_path / "blind.mcap"
+@pytest.fixture(scope="module")
+def blind_log(tmp_path_factory):
+    """A run without the ToF map, whose swings show when and where each paw aims."""
+    log = tmp_path_factory.mktemp("blind") / "blind.mcap"
     run_scenario(load_scenario(SCENARIOS / "aquro" / "base.yaml",
                                ["duration_s=9", f"controller.params.step_length_m={STRIDE}"]), log)
+    return log
+
+
+def _first_lift_and_target(log, leg_name, after_s):
+    """When ``leg_name`` first lifts (after its sway) once the map has had ``after_s`` to grow,
+    and where it aims (world xy), from the blind run."""
     start = next(t for _, t, p in open_log(log).messages(["/controller/decisions"])
                  if p.get("kind") == "swing_start" and p["leg"] == leg_name and t >= after_s)
     lift = start + 0.4 * 1.2  # sway_fraction x swing_s (the defaults)
@@ -36,15 +42,17 @@ def _first_lift_and_target(tmp_path, leg_name, after_s=6.0):
     return lift, (x + math.cos(yaw) * fx - math.sin(yaw) * fy, y + math.sin(yaw) * fx + math.cos(yaw) * fy)
 
 
-# "RF" passes too (0.083 s), left out to keep the suite short. after_s = 6: each fore paw's first swing
-# after 3 s (seed 0) hides its own landing point from the head's ToF until it lands, no trial
-@pytest.mark.parametrize("leg", ["LF"])
-def test_the_swing_is_redirected_within_0_11_s(tmp_path, leg):
-    lift, (x, y) = _first_lift_and_target(tmp_path, leg)
+# LF's first swing after 6 s (the shipped scenario), and its first after 3 s with the block 2 cm
+# further ahead: at the aim itself that block lies below the near edge of all four ToF views (seed
+# 0: no return closer than 0.43 m in the paw's lane, block 0.39-0.42 m), which no map can see
+@pytest.mark.parametrize("leg, after_s, ahead_m", [("LF", 6.0, 0.0), ("LF", 3.0, 0.02)])
+def test_the_swing_is_redirected_within_0_11_s(tmp_path, blind_log, leg, after_s, ahead_m):
+    lift, (x, y) = _first_lift_and_target(blind_log, leg, after_s)
     appear = round(lift + 0.1, 3)  # the paper: 0.1 s after the swing starts
     log = tmp_path / "sudden.mcap"
     overrides = [f"duration_s={appear + 0.5}", f"controller.params.step_length_m={STRIDE}",
-                 f"obstacles=[{{type: box, position: [{x:.3f}, {y:.3f}], size: [0.03, 0.03, 0.02], appear_at_s: {appear}}}]"]
+                 f"obstacles=[{{type: box, position: [{x + ahead_m:.3f}, {y:.3f}], size: [0.03, 0.03, 0.02], "
+                 f"appear_at_s: {appear}}}]"]
     run_scenario(load_scenario(SCENARIOS / "aquro" / "tof-base.yaml", overrides), log)
     result = analyze(log).to_json()
     found = result["swing_redirects"]

@@ -36,8 +36,13 @@ Perception (``perception_hz`` > 0): the tof clouds are merged into a DD-GNG map 
 on the swinging legs' landing points (legbot.perception.tof_map); when an unsafe node standing
 above the ground lies within ``redirect_clearance_m`` of a landing point and a raised node is
 still there in the next map update, the landing point moves to the nearest clear safe node
-within ``max_redirect_m`` that stands on the ground (a ``swing_redirect`` decision), and
-with ``detect_rungs`` the map's ladder rungs are a ``ladder_rungs`` decision.
+within ``max_redirect_m`` that stands on the ground (a ``swing_redirect`` decision); the
+redirected foot then rises ``redirect_lift_m`` above the obstacle's highest node, moves over to
+its new landing point and comes down, the rest of its swing slowed to at least
+``redirect_swing_s`` of lift (not in the paper: without it the paw, already descending, brushes
+the obstacle's side on its way). The predicted landing point of every swinging leg (the
+paper's green ball, Fig. 13B) is logged in the controller state as ``landing``. With
+``detect_rungs`` the map's ladder rungs are a ``ladder_rungs`` decision.
 
 Goal (``stop_at_goal``, not in the paper, whose runs have no goal): once the body_pose sensor
 puts the body within ``goal_stop_fraction`` of the goal tolerance, or past the goal along the
@@ -55,7 +60,7 @@ from legbot.errors import UserError
 from legbot.locomotion.cpg_network import LEG_ORDER, CpgConstants, CpgNetwork, gain_a, gain_b
 from legbot.locomotion.support import balance_shift
 from legbot.methods.base import CONTROLLERS, Command, Controller
-from legbot.perception.affordance import UNSAFE, safe_foothold
+from legbot.methods.cpg_redirect import judge_landing, over_obstacle, slow_swing
 from legbot.perception.ladder import detect_rungs
 from legbot.perception.tof_map import TopologicalMap, crop, merge_tof
 from legbot.readings import first_of_kind
@@ -115,6 +120,10 @@ class CpgParams:
     obstacle_min_height_m: float = field(0.01, doc="unsafe nodes lower than this above the ground around a landing "
                                                    "point do not redirect its swing", unit="m", min=0)
     max_redirect_m: float = field(0.08, doc="farthest a swing's landing point may move", unit="m", gt=0)
+    redirect_swing_s: float = field(0.15, doc="after a redirect the rest of the lift takes at least this long (the "
+                                              "swing slows down)", unit="s", gt=0)
+    redirect_lift_m: float = field(0.02, doc="after a redirect the foot keeps this far above the obstacle's highest "
+                                             "node until it is over its new landing point", unit="m", min=0)
     stop_at_goal: bool = field(True, doc="stop stepping at the goal (from the body_pose sensor, if any) and "
                                          "finish once every paw is down")
     goal_stop_fraction: float = field(0.5, doc="stop once closer to the goal than this fraction of its tolerance "
@@ -145,6 +154,8 @@ class _Leg:
     swing_from_dy: float = 0.0
     redirected: bool = False
     unsafe_seen: bool = False
+    redirect_lift: float = 0.0  # lift phase at the redirect
+    over_dz: float = 0.0  # height the redirected foot keeps until it is over its new landing point
     swinging: bool = False
     swing_start_t: float = 0.0
     swing_duration: float = 0.0
@@ -258,9 +269,11 @@ class Cpg(Controller):
         if leg.swinging:
             _, lift, phase = self._swing_phases(leg, t)
             blend = (1 - math.cos(math.pi * lift)) / 2
+            leg.dz = self.params.step_height_m * pf_lift(lift)
+            if leg.redirected:
+                blend, leg.dz = over_obstacle(leg, lift, leg.dz)
             leg.dx = leg.swing_from_dx + (leg.land_dx - leg.swing_from_dx) * blend
             leg.dy = leg.swing_from_dy + (leg.land_dy - leg.swing_from_dy) * blend
-            leg.dz = self.params.step_height_m * pf_lift(lift)
             if phase >= 1.0:
                 leg.swinging, leg.dz = False, 0.0
         else:
@@ -299,6 +312,10 @@ class Cpg(Controller):
         return np.array([x + c * offset[0] - s * offset[1], y + s * offset[0] + c * offset[1], z + offset[2]])
 
     def _landing(self, pose, leg):
+        """World point where a swinging leg's foot is to land (the paper's predicted foothold, the
+        green ball of Fig. 13B), from its landing offset. Seed 0's fore paws touched down 2-5 cm
+        from it (before their swings end); adding the balance shift brought RF's closer and
+        LF's further, so it is left out."""
         state = self.state[leg.name]
         return self._to_world(pose, np.array(leg.neutral_foot_xyz) + [state.land_dx, state.land_dy, 0.0])
 
@@ -324,28 +341,14 @@ class Cpg(Controller):
         return [self.map.reading("ddgng", t)]
 
     def _redirect(self, leg, pose, t, decisions):
-        """Move a swing's landing point to the nearest safe node reachable when an unsafe node
-        stands above the ground closer than redirect_clearance_m to it in one map update and a
-        raised node is still there in the next."""
-        state, nodes, labels = self.state[leg.name], self.map.gng.nodes, self.map.labels
+        """Move a swing's landing point to a safe node when the map shows an obstacle there
+        (legbot.methods.cpg_redirect.judge_landing), and re-plan the rest of the swing over it."""
+        state = self.state[leg.name]
         if state.redirected:
             return
         target = self._landing(pose, leg)
-        dist = np.linalg.norm(nodes[:, :2] - target[:2], axis=1)
-        near = dist <= self.params.max_redirect_m
-        ground_z = float(np.median(nodes[near, 2])) if near.any() else target[2]
-        # only nodes standing above the ground around the landing point count: a steep facet among
-        # flat-ground nodes (a sliver of the growing gas) is no obstacle
-        raised = near & (nodes[:, 2] > ground_z + self.params.obstacle_min_height_m)
-        close = raised & (dist < self.params.redirect_clearance_m)
-        seen_before, state.unsafe_seen = state.unsafe_seen, bool((close & (labels == UNSAFE)).any())
-        # unsafe in one update and still raised in the next (whatever its facet's label: the top of
-        # a small block is flat, and the gas may put its one node there): not a noisy node
-        if not (seen_before and close.any()):
-            return
-        marked = np.where(raised, UNSAFE, labels)  # a raised node is no foothold
-        keep = near | (marked == UNSAFE)
-        choice = safe_foothold(nodes[keep], marked[keep], target[:2], self.params.redirect_clearance_m)
+        state.unsafe_seen, choice, obstacle_m = judge_landing(self.map.gng.nodes, self.map.labels, target,
+                                                              self.params, state.unsafe_seen)
         if choice is None:
             return
         yaw = pose.values["yaw"]
@@ -357,6 +360,8 @@ class Cpg(Controller):
         except UnreachableError:
             return
         state.land_dx, state.land_dy, state.redirected = land[0], land[1], True
+        _, lift, phase = self._swing_phases(state, t)
+        slow_swing(state, t, lift, phase, obstacle_m, self.params)
         decisions.append({"kind": "swing_redirect", "leg": leg.name, "from_xy": [float(v) for v in target[:2]],
                           "to_xy": [float(choice[0]), float(choice[1])]})
 
@@ -422,5 +427,9 @@ class Cpg(Controller):
                      "y": {n: float(v) for n, v in zip(LEG_ORDER, self.network.y)},
                      "swing": {n: self.state[n].swinging for n in LEG_ORDER},
                      "force": {n: float(f) for n, f in zip(LEG_ORDER, force)}}
+        pose = first_of_kind(readings, "body_pose")
+        if pose is not None:
+            cpg_state["landing"] = {leg.name: [float(v) for v in self._landing(pose, leg)[:2]]
+                                    for leg in self.legs if self.state[leg.name].swinging}
         return Command(joint_positions=dict(self.targets), decisions=decisions, state=cpg_state,
                        perception=perception, finished=held)

@@ -1,0 +1,50 @@
+"""The swing redirect's judgement of a landing area from map nodes, and the redirected foot's
+path over the obstacle, on synthetic inputs with known answers."""
+
+import types
+
+import numpy as np
+import pytest
+
+from legbot.methods.cpg import CpgParams
+from legbot.methods.cpg_redirect import judge_landing, over_obstacle
+from legbot.perception.affordance import SAFE, UNSAFE
+
+
+def _floor_with_block(height=0.02):
+    """Nodes on a 1 cm grid of flat floor (safe) with a 3 x 3 cm block at the origin (its top
+    nodes unsafe)."""
+    g = np.arange(-0.1, 0.101, 0.01)
+    xx, yy = np.meshgrid(g, g)
+    nodes = np.column_stack([xx.ravel(), yy.ravel(), np.zeros(xx.size)])
+    on_block = (np.abs(nodes[:, 0]) <= 0.015) & (np.abs(nodes[:, 1]) <= 0.015)
+    nodes[on_block, 2] = height
+    return nodes, np.where(on_block, UNSAFE, SAFE)
+
+
+def test_a_block_seen_in_two_updates_moves_the_landing_point_clear_of_it():
+    nodes, labels = _floor_with_block()
+    params = CpgParams()
+    unsafe, choice, height = judge_landing(nodes, labels, np.zeros(3), params, seen_before=False)
+    assert unsafe and choice is None  # one update is not enough
+    unsafe, choice, height = judge_landing(nodes, labels, np.zeros(3), params, seen_before=True)
+    assert height == pytest.approx(0.02)
+    gap = np.linalg.norm(nodes[labels == UNSAFE][:, :2] - choice[:2], axis=1).min()
+    assert gap >= params.redirect_clearance_m and np.linalg.norm(choice[:2]) <= params.max_redirect_m
+
+
+def test_a_flat_floor_keeps_the_landing_point():
+    nodes, labels = _floor_with_block(height=0.0)
+    labels[:] = SAFE
+    assert judge_landing(nodes, labels, np.zeros(3), CpgParams(), seen_before=True)[1:] == (None, 0.0)
+
+
+def test_the_redirected_foot_stays_up_until_over_its_new_landing_point():
+    leg = types.SimpleNamespace(redirect_lift=0.5, over_dz=0.05)
+    blend, dz = over_obstacle(leg, 0.5, 0.03)
+    assert (blend, dz) == (0.0, 0.03)  # continuous at the redirect
+    blend, dz = over_obstacle(leg, 0.5 + 0.5 * 0.5, 0.01)  # half-way through the rest of the lift
+    assert 0 < blend < 1 and dz == pytest.approx(0.05)
+    blend, dz = over_obstacle(leg, 0.5 + 0.5 * 0.8, 0.005)  # over the new point, still up
+    assert blend == pytest.approx(1.0) and dz == pytest.approx(0.05)
+    assert over_obstacle(leg, 1.0, 0.0) == (1.0, 0.0)  # landed
