@@ -5,8 +5,9 @@
 # lift after the 0.48 s sway at 7.897 s, aiming at (0.505, 0.126) in the world (found from a
 # blind run; tests/test_sudden_obstacle.py derives the same from a blind run of its own, so it
 # works for other seeds and strides too). The DD-GNG map must see the block and the swing must
-# be redirected to a safe node within 0.11 s of its appearance. (LF's earlier swing, at 4.6 s,
-# is no trial: its own paw hides its landing point from the head's ToF until the paw lands.)
+# be redirected to a safe node within 0.11 s of its appearance, and the redirected paw rises over
+# it. (LF's earlier swing, at 4.6 s, is no trial: its aim then lies below the near edge of all
+# four ToF views, no return closer than 0.43 m in the paw's lane with the block at 0.39-0.42 m.)
 extends: tof-base.yaml
 name: aquro-sudden-obstacle
 description: a block appears on LF's intended foothold during its swing (paper Fig. 13B)
