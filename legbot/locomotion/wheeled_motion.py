@@ -21,6 +21,7 @@ from legbot.legs.wheeled import JUMP_RAD
 
 STEER_TOLERANCE = 0.05  # rad: a wheel rolls only once its steering is this close to the heading
 STEER_ROOM = 0.5  # rad: a heading whose steering angle is nearer its limit than this is avoided
+ON_TRACK_M = 0.002  # a foot target this close to a followed path's polyline takes its joint angles
 
 
 class PlanError(RuntimeError):
@@ -82,6 +83,7 @@ class Stance:
         self.height = card.standing_height_m  # pelvis above the ground the wheels stand on (m)
         self.last_q = {}  # leg -> the joint angles last commanded (IK continuity)
         self.air_heading = {}  # lifted leg -> heading of its wheel (rad, body frame) or None
+        self.tracks = {}  # leg -> (points (n, 3), joint angles (n, 5)) of the motion under way, followed on one branch
         urdf = Urdf(card.urdf_path)
         self.leg_mass = {name: sum(float(urdf.links[link].find("inertial/mass").get("value"))
                                    for link in leg.link_roles if link in urdf.links)
@@ -110,16 +112,18 @@ class Stance:
         for name, leg in self.legs.items():
             near = self.last_q.get(name)
             lifted = name not in self.grounded
+            heading = self.air_heading.get(name) if lifted else self.headings[name]
             try:
-                q = leg.ik(self.feet[name], heading=self.air_heading.get(name) if lifted else self.headings[name],
-                       near=near)
+                q = leg.ik(self.feet[name], heading=heading, near=near)
             except ValueError:
                 try:
                     q = leg.ik(self.feet[name], heading=self.headings[name] + math.pi, near=near)
+                    self.headings[name] = math.remainder(self.headings[name] + math.pi, math.tau)
+                    self.speeds[name] = -self.speeds[name]
                 except ValueError as exc:
-                    raise PlanError(str(exc)) from None
-                self.headings[name] = math.remainder(self.headings[name] + math.pi, math.tau)
-                self.speeds[name] = -self.speeds[name]
+                    q = self._on_track(name, heading)
+                    if q is None:
+                        raise PlanError(str(exc)) from None
             if near is not None and max(abs(a - b) for a, b in zip(q[:4], near[:4])) > JUMP_RAD:
                 raise PlanError(f"leg {name}: the wheel target {np.round(self.feet[name], 3).tolist()} m is "
                                 f"reachable only by flipping the leg to another joint configuration")
@@ -128,6 +132,30 @@ class Stance:
             self.last_q[name] = q
             targets.update(zip(leg.joints, q))
         return targets
+
+    def _on_track(self, name, heading):
+        """The joint angles of leg ``name`` at its foot target interpolated between the samples
+        of the path its motion follows (``tracks``; each sample's angles within the limits, so
+        every blend is), or None off that path or with the steering past its limits. The
+        motions check a path at 1 cm samples and move the target in smaller steps: between two
+        samples the exact IK can pass a limit by a hair (a knee peaking at its limit mid-roll)."""
+        if name not in self.tracks:
+            return None
+        points, joints = self.tracks[name]
+        a, b = points[:-1], points[1:]
+        span = b - a
+        lengths = np.maximum((span * span).sum(axis=1), 1e-12)
+        f = np.clip(((self.feet[name] - a) * span).sum(axis=1) / lengths, 0.0, 1.0)
+        gaps = np.linalg.norm(a + span * f[:, None] - self.feet[name], axis=1)
+        k = int(np.argmin(gaps))
+        if gaps[k] > ON_TRACK_M:
+            return None
+        q = joints[k] + (joints[k + 1] - joints[k]) * f[k]
+        leg = self.legs[name]
+        steer = 0.0 if heading is None else leg.steering(q[0], heading)
+        if not leg.limits[4].lower <= steer <= leg.limits[4].upper:
+            return None
+        return (*(float(v) for v in q[:4]), steer)
 
     def wheel_velocities(self):
         """Wheel joint name -> speed (rad/s); lifted wheels stand still."""
@@ -248,6 +276,7 @@ def roll_feet(stance, targets, dt, speed=0.08):
                             f"{np.round(target_xy, 3).tolist()} m without flipping the leg or passing a steering "
                             f"limit")
         rolls[name] = (start, delta, length, heading, math.copysign(1.0, math.cos(heading - direction)))
+        stance.tracks[name] = (np.asarray(samples, float), np.asarray(path, float))
     if not rolls:
         return
     _stop(stance)
@@ -262,6 +291,8 @@ def roll_feet(stance, targets, dt, speed=0.08):
             stance.speeds[name] = sign * length / (steps * dt)
         yield
     _stop(stance)
+    for name in rolls:
+        stance.tracks.pop(name, None)
     for _ in range(int(0.3 / dt)):
         yield
 
@@ -323,7 +354,8 @@ def swing_foot(stance, name, path, dt, min_margin_m, min_swing_margin_m=0.0, spe
     others = stance.grounded - {name}
     start = stance.feet[name].copy()
     points = [start] + [np.asarray(p, float) for p in path]
-    joints = stance.legs[name].track(swing_points(points), stance.last_q.get(name))
+    samples = swing_points(points)
+    joints = stance.legs[name].track(samples, stance.last_q.get(name))
     if joints is None:
         raise PlanError(f"step of leg {name}: the swing {np.round(start, 3).tolist()} -> "
                         f"{np.round(points[-1], 3).tolist()} m is out of reach or flips the leg")
@@ -336,6 +368,7 @@ def swing_foot(stance, name, path, dt, min_margin_m, min_swing_margin_m=0.0, spe
                         f"inside the support polygon of {', '.join(sorted(others))}, below the "
                         f"{min_margin_m} m ({min_swing_margin_m} m) margin")
     stance.grounded = others
+    stance.tracks[name] = (samples, np.asarray(joints, float))
     for a, b in zip(points, points[1:]):
         steps = max(1, int(round((pause_s + float(np.linalg.norm(b - a)) / speed) / dt)))
         for k in range(1, steps + 1):
@@ -343,5 +376,6 @@ def swing_foot(stance, name, path, dt, min_margin_m, min_swing_margin_m=0.0, spe
             yield
     stance.grounded = others | {name}
     stance.air_heading.pop(name, None)
+    stance.tracks.pop(name, None)
     for _ in range(int(0.4 / dt)):
         yield
