@@ -131,3 +131,23 @@ def test_plans_execute_on_one_joint_configuration_per_leg(geometry, box):
             stance.joint_targets()
             assert stance.margin() > 0
     assert lifts == sum(p.startswith("Step") for p in plan.primitives)
+
+
+def test_a_roll_whose_knee_peaks_at_its_limit_between_the_checked_samples_is_executed():
+    """Sweep run C (start s2): the rear wheel's last Reshape on top of the box, checked at 1 cm
+    samples, passes a point where the exact IK needs the knee a hair past its limit; the
+    executor takes the angles interpolated along the followed path there, inside the limits."""
+    from legbot.locomotion import wheeled_motion as motion
+
+    stance = Stance(load_robot("centauro"))
+    leg, z = stance.legs["HR"], -0.6273
+    with pytest.raises(ValueError):
+        leg.ik((-0.365, -0.146, z))  # between two samples of the roll below
+    stance.feet["HR"] = np.array([-0.332, -0.3242, z])
+    stance.joint_targets()
+    knees = []
+    for _ in motion.roll_feet(stance, {"HR": (-0.37325, -0.1013)}, 1 / 60, 0.12):
+        knees.append(stance.joint_targets()["HR_knee_pitch"])
+    assert stance.feet["HR"][:2] == pytest.approx((-0.37325, -0.1013))
+    assert max(knees) <= leg.limits[2].upper and max(knees) > leg.limits[2].upper - 0.01
+    assert not stance.tracks
