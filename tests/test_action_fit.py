@@ -38,6 +38,14 @@ def test_aquro_gets_the_longest_reachable_fraction_of_c1_with_every_length_scale
         _reachable(executor, longer)  # the next step up is out of reach: the fit is the longest
 
 
+def test_aquro_crabs_each_way_within_its_hip_abduction():
+    executor = CrawlExecutor(load_robot("aquro"))
+    params = fitted_params(executor, ActionParams())
+    assert 0.0 < params.max_crab_m <= ActionParams().max_crab_m
+    for dy in (params.max_crab_m, -params.max_crab_m):
+        _reachable(executor, dataclasses.replace(params.default, dx_m=0.0, dy_m=dy))
+
+
 def test_a_step_no_fraction_of_c1_reaches_is_refused_with_the_limit():
     executor = CrawlExecutor(load_robot("aquro"))
     huge = dataclasses.replace(ActionParams(), default=dataclasses.replace(C1, dx_m=20.0))

@@ -3,8 +3,10 @@
 c1 (eq 19: a 200 mm step with 50 mm lifts) and the actions' margins are TITAN-VIII's. A robot
 whose legs cannot make that step in its crawl (a smaller quadruped) gets every length of
 ActionParams shrunk by one factor: the largest, in steps of ``SCALE_STEP``, at which a default
-cycle from the standing pose reaches every foot target. The legbot titan8 robot reaches the
-full step, so its parameters stay the paper's.
+cycle from the standing pose reaches every foot target. The detour's sideways step
+(``max_crab_m``) is then shrunk the same way on its own, until a crab cycle each way reaches:
+hips that abduct less than TITAN-VIII's limit it more than the forward reach does. The legbot
+titan8 robot reaches the full steps, so its parameters stay the paper's.
 """
 
 import dataclasses
@@ -27,24 +29,40 @@ def scaled_params(params, scale):
     return dataclasses.replace(params, default=default, **{f: getattr(params, f) * scale for f in _LENGTHS})
 
 
-def _reaches(executor, params):
+def _reaches(executor, *vectors):
     try:
-        phases = plan_cycle(executor.planning_state, params.default, executor.geometry, executor.timing)
-        check_phases(phases, executor.legs, executor.timing)
+        for vector in vectors:
+            phases = plan_cycle(executor.planning_state, vector, executor.geometry, executor.timing)
+            check_phases(phases, executor.legs, executor.timing)
     except UnreachableError:
         return False
     return True
 
 
-def fitted_params(executor, params):
-    """``params`` scaled down (see the module docstring) until a default cycle from the
-    executor's standing pose is reachable; raises UnreachableError naming the robot's limit
-    when not even ``MIN_SCALE`` of c1 is."""
+def _largest(make, fits):
+    """The first of make(s) for s = 1, 1 - SCALE_STEP, ..., MIN_SCALE that fits; None if none does."""
     steps = round((1.0 - MIN_SCALE) / SCALE_STEP)
     for k in range(steps + 1):
-        scale = 1.0 - k * SCALE_STEP
-        candidate = params if k == 0 else scaled_params(params, scale)
-        if _reaches(executor, candidate):
+        candidate = make(1.0 - k * SCALE_STEP)
+        if fits(candidate):
             return candidate
-    raise UnreachableError(f"the legs cannot make a default crawl step of even {MIN_SCALE:.0%} of c1 "
-                           f"({MIN_SCALE * params.default.dx_m * 1000:.0f} mm)")
+    return None
+
+
+def fitted_params(executor, params):
+    """``params`` scaled down (see the module docstring) until a default cycle and a crab
+    cycle each way from the executor's standing pose are reachable; raises UnreachableError
+    naming the robot's limit when not even ``MIN_SCALE`` of either is."""
+    fitted = _largest(lambda s: scaled_params(params, s), lambda p: _reaches(executor, p.default))
+    if fitted is None:
+        raise UnreachableError(f"the legs cannot make a default crawl step of even {MIN_SCALE:.0%} of c1 "
+                               f"({MIN_SCALE * params.default.dx_m * 1000:.0f} mm)")
+
+    def crabs_reach(dy):
+        return _reaches(executor, *(dataclasses.replace(fitted.default, dx_m=0.0, dy_m=d) for d in (dy, -dy)))
+
+    crab = _largest(lambda s: fitted.max_crab_m * s, crabs_reach)
+    if crab is None:
+        raise UnreachableError(f"the legs cannot make a sideways crawl step of even {MIN_SCALE:.0%} of "
+                               f"{fitted.max_crab_m * 1000:.0f} mm")
+    return dataclasses.replace(fitted, max_crab_m=crab)
