@@ -26,6 +26,8 @@ def test_obstacle_a_is_stepped_over_to_the_goal(a_log):
     assert result.status == "goal"
     report = analyze(log).to_json()
     assert report["falls"] == 0 and report["final_error"]["distance_m"] < 0.15
+    counts = report["collisions"]["counts"]  # a wheel on the box is the leg's foot, not the body
+    assert counts["body"] == counts["shin"] == counts["upper_leg"] == 0
     plans = [p for topic, t, p in open_log(log).messages(["/controller/decisions"]) if p["kind"] == "plan"]
     assert len(plans) == 1
     primitives = plans[0]["primitives"]

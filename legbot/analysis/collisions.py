@@ -7,7 +7,9 @@ legs' link roles say which link is a foot, a shin/tibia, a thigh...).
 
 Categories (hyq paper sec. VII): ``frontal_foot``, a foot touching an obstacle while its leg
 swings with the foot centre outside the obstacle's footprint or below its top (on a
-vertical face or its edge, not landing on it); ``shin``, a lower-leg link (role shin, tibia or tactile plate) touching an obstacle;
+vertical face or its edge, not landing on it; a wheeled leg's wheel counts as its foot, placed at
+the leg's contact point); ``shin``, a lower-leg link (role shin, tibia, tactile plate, or a wheeled
+leg's shank, ankle or fork) touching an obstacle;
 ``body``, the base link; ``upper_leg``, hip or thigh links; ``foot_other``, every other foot
 contact (support on an obstacle's top, a stance foot's edge contact) - not a collision.
 Repeated begin/end chatter of one link on one obstacle within ``merge_s`` is one collision.
@@ -23,7 +25,8 @@ from legbot.errors import UserError
 from legbot.recording import channels
 from legbot.recording.reader import open_log
 
-LOWER_LEG_ROLES = ("shin", "tibia", "tactile")
+LOWER_LEG_ROLES = ("shin", "tibia", "tactile", "shank", "ankle", "fork")
+FOOT_ROLES = ("foot", "wheel")  # a wheel is a wheeled leg's foot
 UPPER_LEG_ROLES = ("hip", "thigh", "coxa", "femur")
 CATEGORIES = ("frontal_foot", "shin", "body", "upper_leg", "foot_other")
 FACE_MARGIN_M = 0.01  # a foot centre this far below the top is on a side face (m)
@@ -83,7 +86,8 @@ def count_collisions(log_path, obstacles, merge_s=0.25):
     if card is None:
         return None
     roles = link_categories(card)
-    feet = {link for link, (_, role) in roles.items() if role == "foot"}
+    feet = {leg.foot_link for leg in card.legs}
+    foot_of = {leg.name: leg.foot_link for leg in card.legs}
     foot_z = {link: ([], []) for link in feet}  # world positions through the frame tree
     foot_z.update({link: (list(times), [tuple(p) for p in xyz])
                    for link, (times, xyz) in log_frame_positions(log, sorted(feet)).items()})
@@ -110,8 +114,8 @@ def count_collisions(log_path, obstacles, merge_s=0.25):
         if event["t"] - last_end.get(key, -1e9) < merge_s:
             continue
         leg, role = roles.get(event["link"], (None, "body"))
-        if role == "foot":
-            foot = latest(*foot_z[event["link"]], event["t"])
+        if role in FOOT_ROLES:
+            foot = latest(*foot_z[foot_of[leg]], event["t"])
             swinging = (latest(swing_t, swing, event["t"]) or {}).get(leg, False)
             face = foot is not None and not on_top(obstacles[event["obstacle"]], foot)
             category = "frontal_foot" if swinging and face else "foot_other"
