@@ -86,11 +86,10 @@ def count_collisions(log_path, obstacles, merge_s=0.25):
     if card is None:
         return None
     roles = link_categories(card)
-    feet = {leg.foot_link for leg in card.legs}
     foot_of = {leg.name: leg.foot_link for leg in card.legs}
-    foot_z = {link: ([], []) for link in feet}  # world positions through the frame tree
+    foot_z = {link: ([], []) for link in foot_of.values()}  # world positions through the frame tree
     foot_z.update({link: (list(times), [tuple(p) for p in xyz])
-                   for link, (times, xyz) in log_frame_positions(log, sorted(feet)).items()})
+                   for link, (times, xyz) in log_frame_positions(log, sorted(foot_z)).items()})
     swing_t, swing = [], []
     contacts = []
     topics = (channels.CONTACTS.topic, channels.STATE.topic)
