@@ -264,12 +264,20 @@ def track_paths(paths, max_jump=JUMP_RAD):
     lengths = np.array([len(points) for _, points, _ in paths], int)
     starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(int)
     points = np.concatenate([np.asarray(points, float).reshape(-1, 3) for _, points, _ in paths])
-    q, valid = branches(legs, np.repeat(np.array([index[id(leg)] for leg, _, _ in paths]), lengths), points)
-    nears = np.array([_start(leg, points, near) for leg, points, near in paths])
+    nears = np.array([start_angles(leg, points, near) for leg, points, near in paths])
+    return track_packed(legs, np.repeat(np.array([index[id(leg)] for leg, _, _ in paths]), lengths), points, starts,
+                        lengths, nears, max_jump)
+
+
+def track_packed(legs, which, points, starts, lengths, nears, max_jump=JUMP_RAD):
+    """``track_paths`` of paths packed into arrays: ``points`` (N, 3) of all paths one after the
+    other, point k of leg ``legs[which[k]]``, path i the ``lengths[i]`` points from ``starts[i]``
+    followed from the angles ``nears[i]`` (4,). Returns Tracks."""
+    q, valid = branches(legs, which, points)
     return _chase(q, valid, starts, lengths, nears, max_jump)
 
 
-def _start(leg, points, near):
+def start_angles(leg, points, near):
     """The first four joint angles a path starts from: ``near``, or the IK's first choice at its
     first point; NaN where there is none."""
     if near is None:

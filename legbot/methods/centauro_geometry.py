@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from legbot.legs.wheeled import branches, track_paths
+from legbot.legs.wheeled import branches, start_angles, track_packed
 from legbot.locomotion.wheeled_motion import Stance, polylines
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
@@ -63,23 +63,33 @@ class Geometry:
         """Per (leg, points, start angles) of ``paths``, the joint angles (n, 4) along the part
         of the points the leg follows (legbot.legs.wheeled.track_paths): all paths together,
         ``chunk`` points of each per vectorised IK call, a path dropped where the leg stops (as
-        the point-by-point IK would)."""
-        todo = [(self._legs[name], np.asarray(points, float), start) for name, points, start in paths]
-        done, near, parts = [0] * len(todo), [start for _, _, start in todo], [[] for _ in todo]
-        active = list(range(len(todo)))
-        while active:
-            tracks = track_paths([(todo[k][0], todo[k][1][done[k]:done[k] + chunk], near[k]) for k in active])
-            going = []
-            for k, start, reached, length in zip(active, tracks.starts.tolist(), tracks.reached.tolist(),
-                                                 tracks.lengths.tolist()):
-                q = tracks.q[start:start + reached]
-                parts[k].append(q)
-                done[k] += reached
-                if reached == length and done[k] < len(todo[k][1]):
-                    near[k] = q[-1]
-                    going.append(k)
-            active = going
-        return [part[0] if len(part) == 1 else np.concatenate(part) for part in parts]
+        the point-by-point IK would). The paths are packed into arrays once (track_packed)."""
+        if not paths:
+            return []
+        names = list(dict.fromkeys(name for name, _, _ in paths))
+        legs = [self._legs[name] for name in names]
+        slot = {name: k for k, name in enumerate(names)}
+        points = np.concatenate([np.asarray(p, float).reshape(-1, 3) for _, p, _ in paths])
+        lengths = np.array([len(p) for _, p, _ in paths])
+        starts = np.cumsum(lengths) - lengths
+        which = np.repeat(np.array([slot[name] for name, _, _ in paths]), lengths)
+        near = np.array([start_angles(self._legs[name], p, q) for name, p, q in paths])
+        angles, done = np.empty((len(points), 4)), np.zeros(len(paths), int)
+        active = np.flatnonzero(lengths > 0)
+        while len(active):
+            size = np.minimum(chunk, lengths[active] - done[active])
+            offsets = np.cumsum(size) - size
+            local = np.arange(int(size.sum()))
+            index = np.repeat(starts[active] + done[active] - offsets, size) + local
+            tracks = track_packed(legs, which[index], points[index], offsets, size, near[active])
+            reached = tracks.reached
+            kept = local - np.repeat(offsets, size) < np.repeat(reached, size)
+            angles[index[kept]] = tracks.q[kept]
+            done[active] += reached
+            going = (reached == size) & (done[active] < lengths[active])
+            near[active[going]] = tracks.q[(offsets + reached - 1)[going]]
+            active = active[going]
+        return [angles[s:s + n] for s, n in zip(starts.tolist(), done.tolist())]
 
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``

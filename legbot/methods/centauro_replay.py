@@ -32,36 +32,46 @@ def _line(a, b, spacing_m=0.01):
 
 
 def _line_end(a, b, spacing_m=0.01):
-    """The last point of ``_line(a, b)`` (the same arithmetic, without the others)."""
-    delta = b - a
-    n = _steps(delta, spacing_m)
-    return a + delta * n / n
+    """The last point of ``_line(a, b)`` (the same arithmetic, in floats: a, b 3-tuples) and
+    the length of the move from ``a`` to it."""
+    d0, d1, d2 = b[0] - a[0], b[1] - a[1], b[2] - a[2]
+    n = max(1, int(math.ceil(math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) / spacing_m)))  # as delta.dot(delta)
+    end = (a[0] + d0 * n / n, a[1] + d1 * n / n, a[2] + d2 * n / n)
+    e0, e1, e2 = end[0] - a[0], end[1] - a[1], end[2] - a[2]
+    return end, math.sqrt(e0 * e0 + e1 * e1 + e2 * e2)  # as np.linalg.norm
 
 
 def _moves(plan, geometry):
     """The plan's leg motions in order: ((action index, place in the action), leg, a function
     giving its body-frame points, whether the wheel rolls), and the wheel positions before
-    each step action (the points are built only for the leg checks, after the support checks)."""
-    feet = {n: np.array([*xy, -geometry.height]) for n, xy in geometry.home.items()}
+    each step action (the points are built only for the leg checks, after the support checks).
+    Wheel positions are float 3-tuples here: a plan has tens of actions of one to four legs."""
+    feet = {n: (float(xy[0]), float(xy[1]), -geometry.height) for n, xy in geometry.home.items()}
     moves, lifts = [], []
     for a, action in enumerate(plan.actions):
-        lines = []  # (leg, from, to, rolls)
-        if action.kind == "height":
-            lines = [(n, f, np.array([*f[:2], -action.u]), False) for n, f in feet.items()]
-        elif action.kind == "stance":
-            lines = [(n, feet[n], np.array([*xy, feet[n][2]]), True) for n, xy in action.feet.items()]
-        elif action.kind == "reshape":
-            lines = [(action.leg, feet[action.leg], np.array([*action.target, feet[action.leg][2]]), True)]
-        todo = [(n, a_, _line_end(a_, b), functools.partial(_line, a_, b), roll) for n, a_, b, roll in lines]
-        if action.kind == "step":
-            lifts.append((a, action, {n: f.copy() for n, f in feet.items()}))
-            corners = [feet[action.leg], *action.path]
-            todo = [(action.leg, feet[action.leg], np.asarray(corners[-1], float),
-                     functools.partial(swing_points, corners), False)]
-        for k, (name, first, last, points, roll) in enumerate(todo):
-            if np.linalg.norm(last - first) < 1e-4:
+        kind = action.kind
+        if kind == "height":
+            lines = [(n, f, (f[0], f[1], -action.u), False) for n, f in feet.items()]
+        elif kind == "stance":
+            lines = [(n, feet[n], (float(xy[0]), float(xy[1]), feet[n][2]), True) for n, xy in action.feet.items()]
+        elif kind == "reshape":
+            target = action.target
+            lines = [(action.leg, feet[action.leg], (float(target[0]), float(target[1]), feet[action.leg][2]), True)]
+        elif kind == "step":
+            lifts.append((a, action, dict(feet)))
+            first, last = feet[action.leg], tuple(float(v) for v in action.path[-1])
+            d0, d1, d2 = last[0] - first[0], last[1] - first[1], last[2] - first[2]
+            if math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) >= 1e-4:  # as np.linalg.norm
+                moves.append(((a, 1), action.leg, functools.partial(swing_points, [first, *action.path]), False))
+                feet[action.leg] = last
+            continue
+        else:
+            continue
+        for k, (name, first, b, roll) in enumerate(lines):
+            last, length = _line_end(first, b)
+            if length < 1e-4:
                 continue
-            moves.append(((a, k + 1), name, points, roll))
+            moves.append(((a, k + 1), name, functools.partial(_line, first, b), roll))
             feet[name] = last
     return moves, lifts
 
