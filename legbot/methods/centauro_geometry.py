@@ -157,13 +157,15 @@ class Geometry:
                 self._branch[key] = q[-1] if len(q) == len(points) else None
         return [self._branch[key] for key in keys]
 
-    def follow_search(self, name, paths):
-        """Search: per point sequence of ``paths``, whether leg ``name`` follows it on one joint
-        configuration from the home branch at its first point (``branch_search``)."""
-        starts = yield from self.branch_search([(name, points[0]) for points in paths])
-        todo = [(points, q) for points, q in zip(paths, starts) if q is not None]
-        followed = iter((yield [(name, points, q) for points, q in todo]) if todo else [])
-        return [q is not None and len(next(followed)) == len(points) for points, q in zip(paths, starts)]
+    def follow_search(self, name, start, paths):
+        """Search: per point sequence of ``paths`` (each beginning at the point ``start``), whether
+        leg ``name`` follows it on one joint configuration from the home branch at ``start``
+        (``branch_search``)."""
+        (q,) = yield from self.branch_search([(name, start)])
+        if q is None or not paths:
+            return [False] * len(paths)
+        followed = yield [(name, points, q) for points in paths]
+        return [len(angles) == len(points) for angles, points in zip(followed, paths)]
 
     def precompute(self, params):
         """Scan the ground-level reach of both leg pairs at every stepping height once, so that
@@ -246,7 +248,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
     (the wheel must not touch a face) or ``free_m`` away; every point is followed on one joint
     configuration (2 cm steps). None when no such swing exists."""
     side = side_y(geometry, leg) * y
-    shifts = sorted(np.arange(-free_m, free_m + 1e-9, 0.01), key=abs)
+    shifts = _shifts(free_m)
     heights = np.arange(apex_z, min(side_z, apex_z) - 1e-9, -0.01)
 
     def corners(x, z, toward):
@@ -264,7 +266,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             ends[:, :, 1, 1] = side
             ends[:, :, 1, 2] = heights[todo][:, None]
             lines = polylines(ends.reshape(-1, 2, 3), spacing_m=0.02)
-            followed = yield from geometry.follow_search(leg, lines)
+            followed = yield from geometry.follow_search(leg, start, lines)
             for i, h in enumerate(todo):
                 found[h] = next((k for j, k in enumerate(ks) if followed[i * len(ks) + j]), None)
             todo = [h for h in todo if found[h] is None]
@@ -280,7 +282,8 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             if min(up[2], over[2]) < apex_z - 1e-9:
                 path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
             candidates.append(tuple(path + [over, (float(x_to), side, float(z_to))]))
-    hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, paths), len(candidates), lambda ks: (
+    hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, (x_from, side, z_from), paths),
+                                    len(candidates), lambda ks: (
         polylines([((x_from, side, z_from), *candidates[k]) for k in ks], spacing_m=0.02)))
     return None if hit is None else candidates[hit]
 
@@ -319,6 +322,23 @@ def _fractions(n):
     return np.linspace(0.0, 1.0, n)
 
 
+@functools.lru_cache(maxsize=None)
+def _shifts(free_m):
+    """The x shifts (m) -``free_m`` ... ``free_m`` in 1 cm steps, the smallest first (a tuple)."""
+    return tuple(sorted(np.arange(-free_m, free_m + 1e-9, 0.01), key=abs))
+
+
+def _rolls(x, y, z, dxs):
+    """Per shift of ``dxs``: the points (1 cm steps) of the roll from (x, y, z) to (x + dx, 0, z)."""
+    fractions = [_fractions(max(2, int(math.hypot(dx, y) / 0.01) + 1)) for dx in dxs]
+    f = np.concatenate(fractions)
+    points = np.empty((len(f), 3))
+    points[:, 0] = x + np.repeat(dxs, [len(part) for part in fractions]) * f
+    points[:, 1] = y * (1 - f)
+    points[:, 2] = z
+    return np.split(points, np.cumsum([len(part) for part in fractions[:-1]]))
+
+
 def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     """Search: where the Reshape rolls wheel ``leg`` from (x, y) (body frame): towards under the
     pelvis (y = 0), along the straight roll that gets nearest to it followed on one joint
@@ -332,9 +352,8 @@ def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     if start is None:
         return None
     card_leg = geometry.card.leg(leg)
-    dxs = sorted((dx for dx in np.arange(-free_m, free_m + 1e-9, 0.01) if toward * dx <= slack_m + 1e-9), key=abs)
-    fractions = [_fractions(max(2, int(math.hypot(dx, y) / 0.01) + 1)) for dx in dxs]
-    rolls = [np.column_stack([x + dx * f, y * (1 - f), np.full(len(f), z)]) for dx, f in zip(dxs, fractions)]
+    dxs = [dx for dx in _shifts(free_m) if toward * dx <= slack_m + 1e-9]
+    rolls = _rolls(x, y, z, dxs)
     best = None
     for chunk in (range(0, 1), range(1, len(dxs))):  # the straight roll first: it may reach under the pelvis
         followed = yield [(leg, rolls[k], start) for k in chunk]
