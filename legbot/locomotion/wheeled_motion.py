@@ -92,10 +92,12 @@ class Stance:
 
     def com_xy(self):
         """Estimated centre of mass (m, body frame x-y)."""
-        moment = np.zeros(2)
+        mx = my = 0.0  # in floats: the planner's replay asks this at every lift of every candidate plan
         for name, leg in self.legs.items():
-            moment += self.leg_mass[name] * (np.asarray(leg.hip_xyz[:2]) + self.feet[name][:2]) / 2
-        return moment / self.total_mass
+            mass, foot = self.leg_mass[name], self.feet[name]
+            mx += mass * (leg.hip_xyz[0] + float(foot[0])) / 2
+            my += mass * (leg.hip_xyz[1] + float(foot[1])) / 2
+        return np.array([mx / self.total_mass, my / self.total_mass])
 
     def margin(self, grounded=None):
         """Support margin (m) of the centre of mass over the wheels in ``grounded`` (default: on the ground)."""

@@ -41,12 +41,12 @@ class Geometry:
         self.home_q = {leg.name: leg.ik((*self.home[leg.name], -self.height), heading=None) for leg in card.legs}
         self._reach = {}
         self._branch = {}
-        self._memo = {}
+        self._memo, self._keys = {}, {}
         self._collecting, self._doomed = None, False
 
     def forget(self):
         """Drop what the last plan remembered (the reach scans of ``precompute`` stay)."""
-        self._branch, self._memo = {}, {}
+        self._branch, self._memo, self._keys = {}, {}, {}
 
     def run(self, searches):
         """The results of the search generators ``searches``, run side by side (``together``),
@@ -94,7 +94,10 @@ class Geometry:
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
         collects, a search not yet run is noted and PENDING returned instead."""
-        key = (search.__name__, *(round(float(a), 4) if isinstance(a, float) else a for a in args))
+        key = self._keys.get((search, args))
+        if key is None:  # the arguments rounded (a plan asks for the same ones again and again)
+            key = self._keys[search, args] = (search.__name__, *(round(float(a), 4) if isinstance(a, float) else a
+                                                                 for a in args))
         if key not in self._memo:
             if self._collecting is not None:
                 self._collecting.setdefault(key, (search, args))

@@ -9,30 +9,29 @@ vectorised IK call (legbot.legs.wheeled.track_paths); the support margins are ch
 as they need no IK. A failure's place (action, then its step) orders the failures, so that the
 reason given is the one of the first action that fails, as when replaying in order."""
 
-import functools
 import math
 
 import numpy as np
 
 from legbot.legs.wheeled import track_paths
-from legbot.locomotion.wheeled_motion import swing_margin, swing_points
+from legbot.locomotion.wheeled_motion import polylines, swing_margin
 
 
-def _steps(delta, spacing_m):
-    """n = ceil(|delta| / spacing), at least 1."""
-    return max(1, int(math.ceil(math.sqrt(delta.dot(delta)) / spacing_m)))  # |delta| as np.linalg.norm
-
-
-def _line(a, b, spacing_m=0.01):
-    """Points (n + 1, 3) from ``a`` to ``b`` in n = ceil(|b - a| / spacing) equal steps."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
+def _lines(pairs, spacing_m=0.01):
+    """Per (a, b) of ``pairs`` (3-tuples), the points (n + 1, 3) from a to b in n = ceil(|b - a| /
+    spacing) equal steps (a + (b - a) k / n), all built together."""
+    a, b = np.array([pair[0] for pair in pairs]), np.array([pair[1] for pair in pairs])
     delta = b - a
-    n = _steps(delta, spacing_m)
-    return a + delta * np.arange(n + 1)[:, None] / n
+    length = np.sqrt(delta[:, 0] * delta[:, 0] + delta[:, 1] * delta[:, 1] + delta[:, 2] * delta[:, 2])  # as a norm
+    n = np.maximum(1, np.ceil(length / spacing_m).astype(int))
+    line = np.repeat(np.arange(len(pairs)), n + 1)
+    k = np.arange(len(line)) - np.repeat(np.cumsum(n + 1) - (n + 1), n + 1)
+    points = a[line] + delta[line] * k[:, None] / n[line][:, None]
+    return np.split(points, np.cumsum(n + 1)[:-1])
 
 
 def _line_end(a, b, spacing_m=0.01):
-    """The last point of ``_line(a, b)`` (the same arithmetic, in floats: a, b 3-tuples) and
+    """The last point of ``_lines([(a, b)])`` (the same arithmetic, in floats: a, b 3-tuples) and
     the length of the move from ``a`` to it."""
     d0, d1, d2 = b[0] - a[0], b[1] - a[1], b[2] - a[2]
     n = max(1, int(math.ceil(math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) / spacing_m)))  # as delta.dot(delta)
@@ -42,10 +41,11 @@ def _line_end(a, b, spacing_m=0.01):
 
 
 def _moves(plan, geometry):
-    """The plan's leg motions in order: ((action index, place in the action), leg, a function
-    giving its body-frame points, whether the wheel rolls), and the wheel positions before
-    each step action (the points are built only for the leg checks, after the support checks).
-    Wheel positions are float 3-tuples here: a plan has tens of actions of one to four legs."""
+    """The plan's leg motions in order: ((action index, place in the action), leg, its corners
+    (a roll or height change: from, to; a swing: every waypoint), whether the wheel rolls,
+    whether it is a swing), and the wheel positions before each step action (the points are
+    built only for the leg checks, after the support checks, by ``_points``). Wheel positions
+    are float 3-tuples here: a plan has tens of actions of one to four legs."""
     feet = {n: (float(xy[0]), float(xy[1]), -geometry.height) for n, xy in geometry.home.items()}
     moves, lifts = [], []
     for a, action in enumerate(plan.actions):
@@ -62,7 +62,7 @@ def _moves(plan, geometry):
             first, last = feet[action.leg], tuple(float(v) for v in action.path[-1])
             d0, d1, d2 = last[0] - first[0], last[1] - first[1], last[2] - first[2]
             if math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) >= 1e-4:  # as np.linalg.norm
-                moves.append(((a, 1), action.leg, functools.partial(swing_points, [first, *action.path]), False))
+                moves.append(((a, 1), action.leg, (first, *action.path), False, True))
                 feet[action.leg] = last
             continue
         else:
@@ -71,7 +71,7 @@ def _moves(plan, geometry):
             last, length = _line_end(first, b)
             if length < 1e-4:
                 continue
-            moves.append(((a, k + 1), name, functools.partial(_line, first, b), roll))
+            moves.append(((a, k + 1), name, (first, b), roll, False))
             feet[name] = last
     return moves, lifts
 
@@ -103,11 +103,12 @@ def _leg_failures(moves, geometry, start_q):
     legs = {n: m for n, m in legs.items() if m}
     if not legs:
         return
-    paths = {n: [m[2]() for m in leg_moves] for n, leg_moves in legs.items()}
+    points = iter(_points([m for leg_moves in legs.values() for m in leg_moves]))
+    paths = {n: [next(points) for _ in leg_moves] for n, leg_moves in legs.items()}
     tracks = track_paths([(geometry.card.leg(n), np.concatenate(paths[n]), start_q[n]) for n in legs])
     for k, (name, leg_moves) in enumerate(legs.items()):
         yaws, offset = tracks.q[tracks.starts[k]:tracks.starts[k] + tracks.reached[k], 0], 0
-        for (place, _, _, roll), points in zip(leg_moves, paths[name]):
+        for (place, _, _, roll, _), points in zip(leg_moves, paths[name]):
             if offset + len(points) > len(yaws):
                 yield place, f"leg {name} cannot follow {_span(points)}"
                 break
@@ -116,6 +117,18 @@ def _leg_failures(moves, geometry, start_q):
                                                               math.atan2(delta[1], delta[0])) is None:
                 yield place, f"leg {name}: no steering rolls {_span(points)}"
             offset += len(points)
+
+
+def _points(moves):
+    """The body-frame points of each move of ``_moves``: 1 cm steps along a roll or height
+    change (``_lines``), ``swing_points`` along a swing (built together by ``polylines``)."""
+    out = [None] * len(moves)
+    for swing, build in ((False, _lines), (True, polylines)):
+        ks = [k for k, m in enumerate(moves) if m[4] == swing]
+        if ks:
+            for k, points in zip(ks, build([moves[k][2] for k in ks])):
+                out[k] = points
+    return out
 
 
 def _span(points):
