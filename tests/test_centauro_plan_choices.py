@@ -3,6 +3,9 @@ replay it had before it was vectorised (primitive sequence, pelvis height, suppo
 the first swing and Reshape; recorded with that planner), its rejection reasons stay the same,
 and the vectorised IK pieces it uses agree with their point-by-point definitions."""
 
+import dataclasses
+import hashlib
+import json
 import math
 
 import numpy as np
@@ -13,6 +16,7 @@ from legbot.legs.wheeled import JUMP_RAD, track_paths
 from legbot.locomotion.wheeled_motion import Stance, polylines, support_margin, support_margins, swing_margin, \
     swing_points
 from legbot.methods import centauro_plan as cp
+from legbot.methods.centauro_replay import _lines
 from legbot.perception.segmentation import Box
 from legbot.robots import load_robot
 
@@ -77,6 +81,30 @@ def test_planner_choices_on_boxes_of_many_sizes(geometry, size, disabled, around
         assert first.leg == reshape[0] and np.allclose(first.target, reshape[1], atol=1e-4)
 
 
+def _flat(value):
+    """The leaves of an action dict (keys sorted), numbers rounded to 1e-6 m."""
+    if isinstance(value, dict):
+        for key in sorted(value):
+            yield key
+            yield from _flat(value[key])
+    elif isinstance(value, (list, tuple)):
+        for item in value:
+            yield from _flat(item)
+    else:
+        yield round(float(value), 6) if isinstance(value, float) else value
+
+
+@pytest.mark.parametrize("size, n_actions, digest", [
+    ((0.20, 1.0, 0.15), 22, "8706768d518c0366"),  # A, B and C as main planned them before the planner's speed-ups
+    ((0.40, 1.0, 0.15), 39, "e1c0d4d829ebe111"),
+    ((1.50, 0.8, 0.15), 35, "82b08a9ebab15495"),
+])
+def test_whole_plans_of_the_shipped_boxes_stay_the_same(geometry, size, n_actions, digest):
+    plan = cp.plan_crossing(Box(*size, (2.0, 0.0), 0.0, size[2], 200), geometry, PARAMS, (), lambda: True)
+    rows = [list(_flat(dataclasses.asdict(action))) for action in plan.actions]
+    assert (len(rows), hashlib.sha1(json.dumps(rows).encode()).hexdigest()[:16]) == (n_actions, digest)
+
+
 def test_a_box_no_swing_clears_fails_with_the_reasons(geometry):
     box = Box(0.5, 0.7, 0.12, (2.0, 0.0), 0.0, 0.12, 200)
     with pytest.raises(UserError, match=r"StepOver: no swing of the legs clears it at pelvis heights \[0.719, "
@@ -131,6 +159,11 @@ def test_vectorised_track_follows_the_branch_the_ik_follows_point_by_point():
             changed += len({(round(q[0], 1), q[2] > 0) for q in expected}) > 1
         stopped += len(expected) < len(points)
     assert stopped > 20 and changed > 0  # the lines did leave the workspace and change branch
+    geometry = cp.Geometry(card)  # the planner follows them a few points of each at a time: the same
+    followed = geometry.follow([(leg.name, points, near) for leg, points, near in paths if near is not None], chunk=5)
+    kept = [k for k, (_, _, near) in enumerate(paths) if near is not None]
+    for k, angles in zip(kept, followed):
+        assert np.array_equal(angles, tracks.path(k)[:, :4])
 
 
 def test_polylines_margins_and_swing_margin_match_their_point_by_point_forms():
@@ -142,6 +175,12 @@ def test_polylines_margins_and_swing_margin_match_their_point_by_point_forms():
     lines = np.round(rng.uniform(-0.5, 0.5, (40, 3, 3)), 2)  # the array form: 40 polylines of 3 corners
     for got, poly in zip(polylines(lines, 0.01), lines):
         assert np.array_equal(got, swing_points(poly, 0.01))
+    pairs = [(tuple(rng.uniform(-1, 1, 3)), tuple(rng.uniform(-1, 1, 3))) for _ in range(20)] + [
+        ((0.1, 0.35, -0.7), (0.1, 0.35, -0.65)), ((0.2, 0.1, -0.7), (0.2, 0.1, -0.7))]  # whole steps; no move
+    for got, (a, b) in zip(_lines(pairs), pairs):  # the replay's lines: a + (b - a) k / n, k = 0 ... n
+        delta = np.subtract(b, a)
+        n = max(1, math.ceil(np.linalg.norm(delta) / 0.01))
+        assert np.array_equal(got, np.asarray(a) + delta * np.arange(n + 1)[:, None] / n)
     triangle, coms = [(0.3, 0.3), (-0.3, 0.3), (0.0, -0.4)], rng.uniform(-0.5, 0.5, (50, 2))
     assert np.array_equal(support_margins(triangle, coms), [support_margin(triangle, c) for c in coms])
     stance = Stance(load_robot("centauro"))
