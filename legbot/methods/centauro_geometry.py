@@ -108,11 +108,12 @@ class Geometry:
         return self._memo[key]
 
     def prefetch(self, build, groups=(2,)):
-        """Call ``build()`` once to collect the searches it asks ``memo`` for, and run them
-        together, so that calling it again finds them remembered. Returns False as soon as one
-        fails, or at once when ``build`` asks for one that failed before: ``build`` then fails
-        too (it needs all of them, and which it asks for does not depend on their results), so
-        it need not be called again. The swings run first (they fail most: a leg that cannot
+        """What ``build()`` returns, its searches run together: ``build()`` is called once to
+        collect the searches it asks ``memo`` for, they run together, and it is called again to
+        find them remembered (unless it asked for none: then its first result is the answer).
+        None as soon as one fails, or at once when ``build`` asks for one that failed before:
+        ``build`` then fails too (it needs all of them, and which it asks for does not depend on
+        their results), so it need not be called again. The swings run first (they fail most: a leg that cannot
         lift over the box), each leg's first swing before any second one and the left legs'
         first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
         reach), then the next ``groups[1]``, ..., then the rest (more groups would stop sooner
@@ -120,11 +121,13 @@ class Geometry:
         shows, not the results."""
         self._collecting, self._doomed = {}, False
         try:
-            build()
+            first = build()
         finally:
             collected, self._collecting = list(self._collecting.items()), None
         if self._doomed:
-            return False
+            return None
+        if not collected:
+            return first  # every search it needs was remembered: this is the plan
         swings, rank = collections.Counter(), []
         for _, (search, args) in collected:  # (swing first, its leg's how manyth swing, right leg)
             rank.append((0, swings[args[0]], side_y(self, args[0]) < 0) if search is swing_path else (1, 0, False))
@@ -137,10 +140,10 @@ class Geometry:
             self._memo.update(zip((key for key, _ in group), results))
             start += size
             if any(result is None for result in results):
-                return False
+                return None
             if start >= len(collected):
-                return True
-        return True
+                break
+        return build()
 
     def branch_search(self, items):
         """Search: the joint angles of each (leg, point) of ``items`` (body frame) on the IK

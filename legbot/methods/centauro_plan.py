@@ -281,7 +281,7 @@ def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None
             def build():
                 return planner(box, geometry, params, height, tuck)
 
-            plan = build() if geometry.prefetch(build) else None  # the plan's leg searches run together
+            plan = geometry.prefetch(build)  # the plan's leg searches run together
             if plan is not None:
                 if executable(plan, geometry, params, start_q):
                     plan.reason += f"; pelvis {height:.3f} m up, support polygon shortened by {tuck:.2f} m"
