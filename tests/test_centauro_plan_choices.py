@@ -16,7 +16,7 @@ from legbot.legs.wheeled import JUMP_RAD, track_paths
 from legbot.locomotion.wheeled_motion import Stance, polylines, support_margin, support_margins, swing_margin, \
     swing_points
 from legbot.methods import centauro_plan as cp
-from legbot.methods.centauro_replay import _lines
+from legbot.methods.centauro_replay import _lift_margins, _lines, _moves
 from legbot.perception.segmentation import Box
 from legbot.robots import load_robot
 
@@ -121,6 +121,19 @@ def test_rejection_reasons_name_the_first_failing_action(geometry):
     assert not cp.executable(plan, geometry, PARAMS)
     far = cp.Plan([], [cp.Action("stance", feet={"FL": (1.2, 0.35)})], "")
     assert cp.unexecutable(far, geometry, PARAMS) == "leg FL cannot follow [0.35, 0.35, -0.719] -> [1.2, 0.35, -0.719]"
+
+
+def test_lift_margins_at_once_equal_the_stance_margins_one_by_one(geometry):
+    geometry.forget()
+    box = Box(0.4, 1.0, 0.15, (2.0, 0.0), 0.0, 0.15, 200)
+    _, lifts = _moves(cp.step_on(box, geometry, PARAMS, 0.74, 0.1), geometry)  # B: eight lifts
+    margins, swings = _lift_margins(geometry.stance, lifts)
+    stance = geometry.stance
+    for (_, action, feet), margin, swing in zip(lifts, margins, swings, strict=True):
+        stance.feet, stance.grounded = feet, set(feet)
+        assert margin == stance.margin(set(feet) - {action.leg})
+        assert swing == swing_margin(stance, action.leg, [feet[action.leg], *action.path])
+    assert len(lifts) == 8 and min(margins) < PARAMS.min_support_margin_m < max(margins)
 
 
 def _point_by_point(leg, points, near):

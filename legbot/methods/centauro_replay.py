@@ -79,20 +79,57 @@ def _moves(plan, geometry):
 def _support_failures(lifts, geometry, params):
     """(place, reason) of every lift that leaves the centre of mass less than the planner's
     margins inside the other wheels' support triangle, at the lift or during the swing: the
-    margins at the lifts first (one centre of mass each), then along the swings."""
-    stance, margins = geometry.stance, []
-    for a, action, feet in lifts:
-        stance.feet, stance.grounded = feet, set(feet)
-        margins.append(stance.margin(set(feet) - {action.leg}))
+    failures at the lifts first, then those only along the swings."""
+    margins, swings = _lift_margins(geometry.stance, lifts)
     order = sorted(range(len(lifts)), key=lambda k: margins[k] >= params.min_support_margin_m)  # stable
     for k in order:
-        a, action, feet = lifts[k]
-        stance.feet, stance.grounded = feet, set(feet)
-        swing = swing_margin(stance, action.leg, [feet[action.leg], *action.path])
-        if margins[k] < params.min_support_margin_m or swing < params.min_swing_margin_m:
+        if margins[k] < params.min_support_margin_m or swings[k] < params.min_swing_margin_m:
             # quasi-static: the CoM stays inside the support polygon (sec. 2.2)
-            yield (a, 0), (f"lifting {action.leg} leaves the centre of mass {margins[k]:.3f} m (during the "
-                           f"swing {swing:.3f} m) inside the support triangle")
+            yield (lifts[k][0], 0), (f"lifting {lifts[k][1].leg} leaves the centre of mass {margins[k]:.3f} m "
+                                     f"(during the swing {swings[k]:.3f} m) inside the support triangle")
+
+
+def _lift_margins(stance, lifts, spacing_m=0.05):
+    """Per lift (action index, step action, wheel positions) of ``_moves``: the support margin
+    (m) of the other wheels at the lift (Stance.margin) and the smallest along the swing
+    (swing_margin at ``spacing_m``), all lifts at once with the same arithmetic."""
+    names = list(stance.legs)
+    others = [sorted(set(feet) - {action.leg}) for _, action, feet in lifts]
+    if not lifts or len({len(o) for o in others}) > 1 or len(others[0]) < 3:  # no polygon of one size: one by one
+        margins, swings = [], []
+        for _, action, feet in lifts:
+            stance.feet, stance.grounded = feet, set(feet)
+            margins.append(stance.margin(set(feet) - {action.leg}))
+            swings.append(swing_margin(stance, action.leg, [feet[action.leg], *action.path], spacing_m))
+        return margins, swings
+    polygon = np.array([[feet[n][:2] for n in o] for o, (_, _, feet) in zip(others, lifts)], float)  # (L, K, 2)
+    centre = polygon.mean(axis=1)
+    turn = np.argsort(np.arctan2(polygon[:, :, 1] - centre[:, None, 1], polygon[:, :, 0] - centre[:, None, 0]), axis=1)
+    a = np.take_along_axis(polygon, turn[:, :, None], axis=1)  # counter-clockwise, as wheeled_motion._around
+    edge = np.roll(a, -1, axis=1) - a
+    length = np.sqrt(edge[:, :, 0] * edge[:, :, 0] + edge[:, :, 1] * edge[:, :, 1])  # as np.linalg.norm
+
+    def margin(com, lift):
+        """support_margin of each centre of mass ``com`` (P, 2) over the polygon of lift ``lift`` (P,)."""
+        out = np.full(len(com), math.inf)
+        for e in range(edge.shape[1]):
+            cross = edge[lift, e, 0] * (com[:, 1] - a[lift, e, 1]) - edge[lift, e, 1] * (com[:, 0] - a[lift, e, 0])
+            out = np.minimum(out, cross / length[lift, e])
+        return out
+
+    feet = np.array([[feet[n][:2] for n in names] for _, _, feet in lifts], float)  # (L, legs, 2)
+    lifted = np.array([names.index(action.leg) for _, action, _ in lifts])
+    paths = polylines([[feet_[action.leg], *action.path] for _, action, feet_ in lifts], spacing_m)
+    lift = np.repeat(np.arange(len(lifts)), [len(path) for path in paths])
+    points = np.concatenate(paths)[:, :2]
+    still, moving = np.zeros((len(lifts), 2)), np.zeros((len(points), 2))
+    for j, name in enumerate(names):  # Stance.com_xy: at the lift, and with the lifted wheel at each point
+        hip, mass = np.asarray(stance.legs[name].hip_xyz[:2]), stance.leg_mass[name]
+        still += mass * (hip + feet[:, j]) / 2
+        moving += mass * (hip + np.where((lifted[lift] == j)[:, None], points, feet[lift, j])) / 2
+    at_lift = margin(still / stance.total_mass, np.arange(len(lifts)))
+    along = margin(moving / stance.total_mass, lift)
+    return at_lift.tolist(), np.minimum.reduceat(along, np.flatnonzero(np.diff(lift, prepend=-1))).tolist()
 
 
 def _leg_failures(moves, geometry, start_q):
