@@ -47,15 +47,16 @@ def merged_map(scenario_path, body_x, n_scans=10):
 
 
 def timed(fn, repeat):
-    """Median and max wall time (ms) of ``repeat`` calls of ``fn``, and their median CPU time
-    (ms; on a shared machine the wall time also counts the other jobs)."""
+    """Median and max wall time (ms) of ``repeat`` calls of ``fn``, and their median and smallest
+    CPU time (ms; on a shared machine the wall time also counts the other jobs, and the CPU time
+    too grows with their load: the smallest is the steadiest)."""
     times, cpu = [], []
     for _ in range(repeat):
         started, started_cpu = time.perf_counter(), time.process_time()
         fn()
         times.append((time.perf_counter() - started) * 1e3)
         cpu.append((time.process_time() - started_cpu) * 1e3)
-    return statistics.median(times), max(times), statistics.median(cpu)
+    return statistics.median(times), max(times), statistics.median(cpu), min(cpu)
 
 
 def main():
@@ -66,7 +67,7 @@ def main():
     points = merged_map(ROOT / "scenarios" / "centauro" / "A.yaml", body_x=0.6)
     print(f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores (wall times count the other jobs too)")
     params = SegmentationParams()
-    median, worst, cpu = timed(lambda: segment(points, (0.6, 0.0), 0.0, params), args.repeat)
+    median, worst, cpu, _ = timed(lambda: segment(points, (0.6, 0.0), 0.0, params), args.repeat)
     print(f"segmentation          {median:.1f} ms median, {worst:.1f} ms max, {cpu:.1f} ms CPU  ({len(points):,} "
           f"merged points; target <= 50 ms)")
     geometry = Geometry(load_robot("centauro"))
@@ -74,11 +75,12 @@ def main():
     geometry.precompute(planner)  # as the controller does at start-up
     for name, (d, w, h) in BOXES.items():
         box = Box(d, w, h, (2.0, 0.0), 0.0, h, 200)
-        median, worst, cpu = timed(lambda: plan_crossing(box, geometry, planner, (), lambda: True), args.repeat)
-        print(f"planning {name}            {median:.2f} ms median, {worst:.2f} ms max, {cpu:.2f} ms CPU  "
-              f"(target <= 5 ms)")
+        median, worst, cpu, least = timed(lambda: plan_crossing(box, geometry, planner, (), lambda: True),
+                                          args.repeat)
+        print(f"planning {name}            {median:.2f} ms median, {worst:.2f} ms max, {cpu:.2f} ms CPU "
+              f"({least:.2f} min)  (target <= 5 ms)")
     cells = np.array([(2.0 + dx, dy) for dx in np.arange(-0.075, 0.075, 0.03) for dy in np.arange(-0.225, 0.225, 0.03)])
-    median, worst, _ = timed(lambda: astar(build_grid(cells, (-2.0, -2.0), (5.6, 2.0), 0.08, (0.55, 0.53)),
+    median, worst, _, _ = timed(lambda: astar(build_grid(cells, (-2.0, -2.0), (5.6, 2.0), 0.08, (0.55, 0.53)),
                                         (0.0, 0.0), (3.6, 0.0)), max(3, args.repeat // 4))
     print(f"A* detour (obstacle D) {median:.1f} ms median, {worst:.1f} ms max")
 
