@@ -113,9 +113,9 @@ class Geometry:
         find them remembered (unless it asked for none: then its first result is the answer).
         None as soon as one fails, or at once when ``build`` asks for one that failed before:
         ``build`` then fails too (it needs all of them, and which it asks for does not depend on
-        their results), so it need not be called again. The swings run first (they fail most: a leg that cannot
-        lift over the box), each leg's first swing before any second one and the left legs'
-        first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
+        their results), so it need not be called again. The swings run first (they fail most: a
+        leg that cannot lift over the box), each leg's first swing before any second one and the
+        left legs' first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
         reach), then the next ``groups[1]``, ..., then the rest (more groups would stop sooner
         on a failure but cost an IK round each). The order changes only how soon a failure
         shows, not the results."""
