@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from legbot.legs.wheeled import branches, track_paths
+from legbot.legs.wheeled import branches, start_angles, track_packed
 from legbot.locomotion.wheeled_motion import Stance, polylines
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
@@ -41,12 +41,12 @@ class Geometry:
         self.home_q = {leg.name: leg.ik((*self.home[leg.name], -self.height), heading=None) for leg in card.legs}
         self._reach = {}
         self._branch = {}
-        self._memo = {}
+        self._memo, self._keys = {}, {}
         self._collecting, self._doomed = None, False
 
     def forget(self):
         """Drop what the last plan remembered (the reach scans of ``precompute`` stay)."""
-        self._branch, self._memo = {}, {}
+        self._branch, self._memo, self._keys = {}, {}, {}
 
     def run(self, searches):
         """The results of the search generators ``searches``, run side by side (``together``),
@@ -63,28 +63,41 @@ class Geometry:
         """Per (leg, points, start angles) of ``paths``, the joint angles (n, 4) along the part
         of the points the leg follows (legbot.legs.wheeled.track_paths): all paths together,
         ``chunk`` points of each per vectorised IK call, a path dropped where the leg stops (as
-        the point-by-point IK would)."""
-        todo = [(self._legs[name], np.asarray(points, float), start) for name, points, start in paths]
-        done, near, parts = [0] * len(todo), [start for _, _, start in todo], [[] for _ in todo]
-        active = list(range(len(todo)))
-        while active:
-            tracks = track_paths([(todo[k][0], todo[k][1][done[k]:done[k] + chunk], near[k]) for k in active])
-            going = []
-            for k, start, reached, length in zip(active, tracks.starts.tolist(), tracks.reached.tolist(),
-                                                 tracks.lengths.tolist()):
-                q = tracks.q[start:start + reached]
-                parts[k].append(q)
-                done[k] += reached
-                if reached == length and done[k] < len(todo[k][1]):
-                    near[k] = q[-1]
-                    going.append(k)
-            active = going
-        return [part[0] if len(part) == 1 else np.concatenate(part) for part in parts]
+        the point-by-point IK would). The paths are packed into arrays once (track_packed)."""
+        if not paths:
+            return []
+        names = list(dict.fromkeys(name for name, _, _ in paths))
+        legs = [self._legs[name] for name in names]
+        slot = {name: k for k, name in enumerate(names)}
+        points = np.concatenate([np.asarray(p, float).reshape(-1, 3) for _, p, _ in paths])
+        lengths = np.array([len(p) for _, p, _ in paths])
+        starts = np.cumsum(lengths) - lengths
+        which = np.repeat(np.array([slot[name] for name, _, _ in paths]), lengths)
+        near = np.array([start_angles(self._legs[name], p, q) for name, p, q in paths])
+        angles, done = np.empty((len(points), 4)), np.zeros(len(paths), int)
+        active = np.flatnonzero(lengths > 0)
+        while len(active):
+            size = np.minimum(chunk, lengths[active] - done[active])
+            offsets = np.cumsum(size) - size
+            local = np.arange(int(size.sum()))
+            index = np.repeat(starts[active] + done[active] - offsets, size) + local
+            tracks = track_packed(legs, which[index], points[index], offsets, size, near[active])
+            reached = tracks.reached
+            kept = local - np.repeat(offsets, size) < np.repeat(reached, size)
+            angles[index[kept]] = tracks.q[kept]
+            done[active] += reached
+            going = (reached == size) & (done[active] < lengths[active])
+            near[active[going]] = tracks.q[(offsets + reached - 1)[going]]
+            active = active[going]
+        return [angles[s:s + n] for s, n in zip(starts.tolist(), done.tolist())]
 
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
         collects, a search not yet run is noted and PENDING returned instead."""
-        key = (search.__name__, *(round(float(a), 4) if isinstance(a, float) else a for a in args))
+        key = self._keys.get((search, args))
+        if key is None:  # the arguments rounded (a plan asks for the same ones again and again)
+            key = self._keys[search, args] = (search.__name__, *(round(float(a), 4) if isinstance(a, float) else a
+                                                                 for a in args))
         if key not in self._memo:
             if self._collecting is not None:
                 self._collecting.setdefault(key, (search, args))
@@ -95,23 +108,26 @@ class Geometry:
         return self._memo[key]
 
     def prefetch(self, build, groups=(2,)):
-        """Call ``build()`` once to collect the searches it asks ``memo`` for, and run them
-        together, so that calling it again finds them remembered. Returns False as soon as one
-        fails, or at once when ``build`` asks for one that failed before: ``build`` then fails
-        too (it needs all of them, and which it asks for does not depend on their results), so
-        it need not be called again. The swings run first (they fail most: a leg that cannot
-        lift over the box), each leg's first swing before any second one and the left legs'
-        first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
+        """What ``build()`` returns, its searches run together: ``build()`` is called once to
+        collect the searches it asks ``memo`` for, they run together, and it is called again to
+        find them remembered (unless it asked for none: then its first result is the answer).
+        None as soon as one fails, or at once when ``build`` asks for one that failed before:
+        ``build`` then fails too (it needs all of them, and which it asks for does not depend on
+        their results), so it need not be called again. The swings run first (they fail most: a
+        leg that cannot lift over the box), each leg's first swing before any second one and the
+        left legs' first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
         reach), then the next ``groups[1]``, ..., then the rest (more groups would stop sooner
         on a failure but cost an IK round each). The order changes only how soon a failure
         shows, not the results."""
         self._collecting, self._doomed = {}, False
         try:
-            build()
+            first = build()
         finally:
             collected, self._collecting = list(self._collecting.items()), None
         if self._doomed:
-            return False
+            return None
+        if not collected:
+            return first  # every search it needs was remembered: this is the plan
         swings, rank = collections.Counter(), []
         for _, (search, args) in collected:  # (swing first, its leg's how manyth swing, right leg)
             rank.append((0, swings[args[0]], side_y(self, args[0]) < 0) if search is swing_path else (1, 0, False))
@@ -124,10 +140,10 @@ class Geometry:
             self._memo.update(zip((key for key, _ in group), results))
             start += size
             if any(result is None for result in results):
-                return False
+                return None
             if start >= len(collected):
-                return True
-        return True
+                break
+        return build()
 
     def branch_search(self, items):
         """Search: the joint angles of each (leg, point) of ``items`` (body frame) on the IK
@@ -147,13 +163,15 @@ class Geometry:
                 self._branch[key] = q[-1] if len(q) == len(points) else None
         return [self._branch[key] for key in keys]
 
-    def follow_search(self, name, paths):
-        """Search: per point sequence of ``paths``, whether leg ``name`` follows it on one joint
-        configuration from the home branch at its first point (``branch_search``)."""
-        starts = yield from self.branch_search([(name, points[0]) for points in paths])
-        todo = [(points, q) for points, q in zip(paths, starts) if q is not None]
-        followed = iter((yield [(name, points, q) for points, q in todo]) if todo else [])
-        return [q is not None and len(next(followed)) == len(points) for points, q in zip(paths, starts)]
+    def follow_search(self, name, start, paths):
+        """Search: per point sequence of ``paths`` (each beginning at the point ``start``), whether
+        leg ``name`` follows it on one joint configuration from the home branch at ``start``
+        (``branch_search``)."""
+        (q,) = yield from self.branch_search([(name, start)])
+        if q is None or not paths:
+            return [False] * len(paths)
+        followed = yield [(name, points, q) for points in paths]
+        return [len(angles) == len(points) for angles, points in zip(followed, paths)]
 
     def precompute(self, params):
         """Scan the ground-level reach of both leg pairs at every stepping height once, so that
@@ -236,7 +254,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
     (the wheel must not touch a face) or ``free_m`` away; every point is followed on one joint
     configuration (2 cm steps). None when no such swing exists."""
     side = side_y(geometry, leg) * y
-    shifts = sorted(np.arange(-free_m, free_m + 1e-9, 0.01), key=abs)
+    shifts = _shifts(free_m)
     heights = np.arange(apex_z, min(side_z, apex_z) - 1e-9, -0.01)
 
     def corners(x, z, toward):
@@ -254,7 +272,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             ends[:, :, 1, 1] = side
             ends[:, :, 1, 2] = heights[todo][:, None]
             lines = polylines(ends.reshape(-1, 2, 3), spacing_m=0.02)
-            followed = yield from geometry.follow_search(leg, lines)
+            followed = yield from geometry.follow_search(leg, start, lines)
             for i, h in enumerate(todo):
                 found[h] = next((k for j, k in enumerate(ks) if followed[i * len(ks) + j]), None)
             todo = [h for h in todo if found[h] is None]
@@ -270,7 +288,8 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             if min(up[2], over[2]) < apex_z - 1e-9:
                 path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
             candidates.append(tuple(path + [over, (float(x_to), side, float(z_to))]))
-    hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, paths), len(candidates), lambda ks: (
+    hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, (x_from, side, z_from), paths),
+                                    len(candidates), lambda ks: (
         polylines([((x_from, side, z_from), *candidates[k]) for k in ks], spacing_m=0.02)))
     return None if hit is None else candidates[hit]
 
@@ -309,6 +328,23 @@ def _fractions(n):
     return np.linspace(0.0, 1.0, n)
 
 
+@functools.lru_cache(maxsize=None)
+def _shifts(free_m):
+    """The x shifts (m) -``free_m`` ... ``free_m`` in 1 cm steps, the smallest first (a tuple)."""
+    return tuple(sorted(np.arange(-free_m, free_m + 1e-9, 0.01), key=abs))
+
+
+def _rolls(x, y, z, dxs):
+    """Per shift of ``dxs``: the points (1 cm steps) of the roll from (x, y, z) to (x + dx, 0, z)."""
+    fractions = [_fractions(max(2, int(math.hypot(dx, y) / 0.01) + 1)) for dx in dxs]
+    f = np.concatenate(fractions)
+    points = np.empty((len(f), 3))
+    points[:, 0] = x + np.repeat(dxs, [len(part) for part in fractions]) * f
+    points[:, 1] = y * (1 - f)
+    points[:, 2] = z
+    return np.split(points, np.cumsum([len(part) for part in fractions[:-1]]))
+
+
 def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     """Search: where the Reshape rolls wheel ``leg`` from (x, y) (body frame): towards under the
     pelvis (y = 0), along the straight roll that gets nearest to it followed on one joint
@@ -322,9 +358,8 @@ def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     if start is None:
         return None
     card_leg = geometry.card.leg(leg)
-    dxs = sorted((dx for dx in np.arange(-free_m, free_m + 1e-9, 0.01) if toward * dx <= slack_m + 1e-9), key=abs)
-    fractions = [_fractions(max(2, int(math.hypot(dx, y) / 0.01) + 1)) for dx in dxs]
-    rolls = [np.column_stack([x + dx * f, y * (1 - f), np.full(len(f), z)]) for dx, f in zip(dxs, fractions)]
+    dxs = [dx for dx in _shifts(free_m) if toward * dx <= slack_m + 1e-9]
+    rolls = _rolls(x, y, z, dxs)
     best = None
     for chunk in (range(0, 1), range(1, len(dxs))):  # the straight roll first: it may reach under the pelvis
         followed = yield [(leg, rolls[k], start) for k in chunk]

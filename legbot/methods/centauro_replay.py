@@ -9,59 +9,69 @@ vectorised IK call (legbot.legs.wheeled.track_paths); the support margins are ch
 as they need no IK. A failure's place (action, then its step) orders the failures, so that the
 reason given is the one of the first action that fails, as when replaying in order."""
 
-import functools
 import math
 
 import numpy as np
 
 from legbot.legs.wheeled import track_paths
-from legbot.locomotion.wheeled_motion import swing_margin, swing_points
+from legbot.locomotion.wheeled_motion import polylines, swing_margin
 
 
-def _steps(delta, spacing_m):
-    """n = ceil(|delta| / spacing), at least 1."""
-    return max(1, int(math.ceil(math.sqrt(delta.dot(delta)) / spacing_m)))  # |delta| as np.linalg.norm
-
-
-def _line(a, b, spacing_m=0.01):
-    """Points (n + 1, 3) from ``a`` to ``b`` in n = ceil(|b - a| / spacing) equal steps."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
+def _lines(pairs, spacing_m=0.01):
+    """Per (a, b) of ``pairs`` (3-tuples), the points (n + 1, 3) from a to b in n = ceil(|b - a| /
+    spacing) equal steps (a + (b - a) k / n), all built together."""
+    a, b = np.array([pair[0] for pair in pairs]), np.array([pair[1] for pair in pairs])
     delta = b - a
-    n = _steps(delta, spacing_m)
-    return a + delta * np.arange(n + 1)[:, None] / n
+    length = np.sqrt(delta[:, 0] * delta[:, 0] + delta[:, 1] * delta[:, 1] + delta[:, 2] * delta[:, 2])  # as a norm
+    n = np.maximum(1, np.ceil(length / spacing_m).astype(int))
+    line = np.repeat(np.arange(len(pairs)), n + 1)
+    k = np.arange(len(line)) - np.repeat(np.cumsum(n + 1) - (n + 1), n + 1)
+    points = a[line] + delta[line] * k[:, None] / n[line][:, None]
+    return np.split(points, np.cumsum(n + 1)[:-1])
 
 
 def _line_end(a, b, spacing_m=0.01):
-    """The last point of ``_line(a, b)`` (the same arithmetic, without the others)."""
-    delta = b - a
-    n = _steps(delta, spacing_m)
-    return a + delta * n / n
+    """The last point of ``_lines([(a, b)])`` (the same arithmetic, in floats: a, b 3-tuples) and
+    the length of the move from ``a`` to it."""
+    d0, d1, d2 = b[0] - a[0], b[1] - a[1], b[2] - a[2]
+    n = max(1, int(math.ceil(math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) / spacing_m)))  # as delta.dot(delta)
+    end = (a[0] + d0 * n / n, a[1] + d1 * n / n, a[2] + d2 * n / n)
+    e0, e1, e2 = end[0] - a[0], end[1] - a[1], end[2] - a[2]
+    return end, math.sqrt(e0 * e0 + e1 * e1 + e2 * e2)  # as np.linalg.norm
 
 
 def _moves(plan, geometry):
-    """The plan's leg motions in order: ((action index, place in the action), leg, a function
-    giving its body-frame points, whether the wheel rolls), and the wheel positions before
-    each step action (the points are built only for the leg checks, after the support checks)."""
-    feet = {n: np.array([*xy, -geometry.height]) for n, xy in geometry.home.items()}
+    """The plan's leg motions in order: ((action index, place in the action), leg, its corners
+    (a roll or height change: from, to; a swing: every waypoint), whether the wheel rolls,
+    whether it is a swing), and the wheel positions before each step action (the points are
+    built only for the leg checks, after the support checks, by ``_points``). Wheel positions
+    are float 3-tuples here: a plan has tens of actions of one to four legs."""
+    feet = {n: (float(xy[0]), float(xy[1]), -geometry.height) for n, xy in geometry.home.items()}
     moves, lifts = [], []
     for a, action in enumerate(plan.actions):
-        lines = []  # (leg, from, to, rolls)
-        if action.kind == "height":
-            lines = [(n, f, np.array([*f[:2], -action.u]), False) for n, f in feet.items()]
-        elif action.kind == "stance":
-            lines = [(n, feet[n], np.array([*xy, feet[n][2]]), True) for n, xy in action.feet.items()]
-        elif action.kind == "reshape":
-            lines = [(action.leg, feet[action.leg], np.array([*action.target, feet[action.leg][2]]), True)]
-        todo = [(n, a_, _line_end(a_, b), functools.partial(_line, a_, b), roll) for n, a_, b, roll in lines]
-        if action.kind == "step":
-            lifts.append((a, action, {n: f.copy() for n, f in feet.items()}))
-            corners = [feet[action.leg], *action.path]
-            todo = [(action.leg, feet[action.leg], np.asarray(corners[-1], float),
-                     functools.partial(swing_points, corners), False)]
-        for k, (name, first, last, points, roll) in enumerate(todo):
-            if np.linalg.norm(last - first) < 1e-4:
+        kind = action.kind
+        if kind == "height":
+            lines = [(n, f, (f[0], f[1], -action.u), False) for n, f in feet.items()]
+        elif kind == "stance":
+            lines = [(n, feet[n], (float(xy[0]), float(xy[1]), feet[n][2]), True) for n, xy in action.feet.items()]
+        elif kind == "reshape":
+            target = action.target
+            lines = [(action.leg, feet[action.leg], (float(target[0]), float(target[1]), feet[action.leg][2]), True)]
+        elif kind == "step":
+            lifts.append((a, action, dict(feet)))
+            first, last = feet[action.leg], tuple(float(v) for v in action.path[-1])
+            d0, d1, d2 = last[0] - first[0], last[1] - first[1], last[2] - first[2]
+            if math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) >= 1e-4:  # as np.linalg.norm
+                moves.append(((a, 1), action.leg, (first, *action.path), False, True))
+                feet[action.leg] = last
+            continue
+        else:
+            continue
+        for k, (name, first, b, roll) in enumerate(lines):
+            last, length = _line_end(first, b)
+            if length < 1e-4:
                 continue
-            moves.append(((a, k + 1), name, points, roll))
+            moves.append(((a, k + 1), name, (first, b), roll, False))
             feet[name] = last
     return moves, lifts
 
@@ -69,20 +79,57 @@ def _moves(plan, geometry):
 def _support_failures(lifts, geometry, params):
     """(place, reason) of every lift that leaves the centre of mass less than the planner's
     margins inside the other wheels' support triangle, at the lift or during the swing: the
-    margins at the lifts first (one centre of mass each), then along the swings."""
-    stance, margins = geometry.stance, []
-    for a, action, feet in lifts:
-        stance.feet, stance.grounded = feet, set(feet)
-        margins.append(stance.margin(set(feet) - {action.leg}))
+    failures at the lifts first, then those only along the swings."""
+    margins, swings = _lift_margins(geometry.stance, lifts)
     order = sorted(range(len(lifts)), key=lambda k: margins[k] >= params.min_support_margin_m)  # stable
     for k in order:
-        a, action, feet = lifts[k]
-        stance.feet, stance.grounded = feet, set(feet)
-        swing = swing_margin(stance, action.leg, [feet[action.leg], *action.path])
-        if margins[k] < params.min_support_margin_m or swing < params.min_swing_margin_m:
+        if margins[k] < params.min_support_margin_m or swings[k] < params.min_swing_margin_m:
             # quasi-static: the CoM stays inside the support polygon (sec. 2.2)
-            yield (a, 0), (f"lifting {action.leg} leaves the centre of mass {margins[k]:.3f} m (during the "
-                           f"swing {swing:.3f} m) inside the support triangle")
+            yield (lifts[k][0], 0), (f"lifting {lifts[k][1].leg} leaves the centre of mass {margins[k]:.3f} m "
+                                     f"(during the swing {swings[k]:.3f} m) inside the support triangle")
+
+
+def _lift_margins(stance, lifts, spacing_m=0.05):
+    """Per lift (action index, step action, wheel positions) of ``_moves``: the support margin
+    (m) of the other wheels at the lift (Stance.margin) and the smallest along the swing
+    (swing_margin at ``spacing_m``), all lifts at once with the same arithmetic."""
+    names = list(stance.legs)
+    others = [sorted(set(feet) - {action.leg}) for _, action, feet in lifts]
+    if not lifts or len({len(o) for o in others}) > 1 or len(others[0]) < 3:  # no polygon of one size: one by one
+        margins, swings = [], []
+        for _, action, feet in lifts:
+            stance.feet, stance.grounded = feet, set(feet)
+            margins.append(stance.margin(set(feet) - {action.leg}))
+            swings.append(swing_margin(stance, action.leg, [feet[action.leg], *action.path], spacing_m))
+        return margins, swings
+    polygon = np.array([[feet[n][:2] for n in o] for o, (_, _, feet) in zip(others, lifts)], float)  # (L, K, 2)
+    centre = polygon.mean(axis=1)
+    turn = np.argsort(np.arctan2(polygon[:, :, 1] - centre[:, None, 1], polygon[:, :, 0] - centre[:, None, 0]), axis=1)
+    a = np.take_along_axis(polygon, turn[:, :, None], axis=1)  # counter-clockwise, as wheeled_motion._around
+    edge = np.roll(a, -1, axis=1) - a
+    length = np.sqrt(edge[:, :, 0] * edge[:, :, 0] + edge[:, :, 1] * edge[:, :, 1])  # as np.linalg.norm
+
+    def margin(com, lift):
+        """support_margin of each centre of mass ``com`` (P, 2) over the polygon of lift ``lift`` (P,)."""
+        out = np.full(len(com), math.inf)
+        for e in range(edge.shape[1]):
+            cross = edge[lift, e, 0] * (com[:, 1] - a[lift, e, 1]) - edge[lift, e, 1] * (com[:, 0] - a[lift, e, 0])
+            out = np.minimum(out, cross / length[lift, e])
+        return out
+
+    feet = np.array([[feet[n][:2] for n in names] for _, _, feet in lifts], float)  # (L, legs, 2)
+    lifted = np.array([names.index(action.leg) for _, action, _ in lifts])
+    paths = polylines([[feet_[action.leg], *action.path] for _, action, feet_ in lifts], spacing_m)
+    lift = np.repeat(np.arange(len(lifts)), [len(path) for path in paths])
+    points = np.concatenate(paths)[:, :2]
+    still, moving = np.zeros((len(lifts), 2)), np.zeros((len(points), 2))
+    for j, name in enumerate(names):  # Stance.com_xy: at the lift, and with the lifted wheel at each point
+        hip, mass = np.asarray(stance.legs[name].hip_xyz[:2]), stance.leg_mass[name]
+        still += mass * (hip + feet[:, j]) / 2
+        moving += mass * (hip + np.where((lifted[lift] == j)[:, None], points, feet[lift, j])) / 2
+    at_lift = margin(still / stance.total_mass, np.arange(len(lifts)))
+    along = margin(moving / stance.total_mass, lift)
+    return at_lift.tolist(), np.minimum.reduceat(along, np.flatnonzero(np.diff(lift, prepend=-1))).tolist()
 
 
 def _leg_failures(moves, geometry, start_q):
@@ -93,11 +140,12 @@ def _leg_failures(moves, geometry, start_q):
     legs = {n: m for n, m in legs.items() if m}
     if not legs:
         return
-    paths = {n: [m[2]() for m in leg_moves] for n, leg_moves in legs.items()}
+    points = iter(_points([m for leg_moves in legs.values() for m in leg_moves]))
+    paths = {n: [next(points) for _ in leg_moves] for n, leg_moves in legs.items()}
     tracks = track_paths([(geometry.card.leg(n), np.concatenate(paths[n]), start_q[n]) for n in legs])
     for k, (name, leg_moves) in enumerate(legs.items()):
         yaws, offset = tracks.q[tracks.starts[k]:tracks.starts[k] + tracks.reached[k], 0], 0
-        for (place, _, _, roll), points in zip(leg_moves, paths[name]):
+        for (place, _, _, roll, _), points in zip(leg_moves, paths[name]):
             if offset + len(points) > len(yaws):
                 yield place, f"leg {name} cannot follow {_span(points)}"
                 break
@@ -106,6 +154,18 @@ def _leg_failures(moves, geometry, start_q):
                                                               math.atan2(delta[1], delta[0])) is None:
                 yield place, f"leg {name}: no steering rolls {_span(points)}"
             offset += len(points)
+
+
+def _points(moves):
+    """The body-frame points of each move of ``_moves``: 1 cm steps along a roll or height
+    change (``_lines``), ``swing_points`` along a swing (built together by ``polylines``)."""
+    out = [None] * len(moves)
+    for swing, build in ((False, _lines), (True, polylines)):
+        ks = [k for k, m in enumerate(moves) if m[4] == swing]
+        if ks:
+            for k, points in zip(ks, build([moves[k][2] for k in ks])):
+                out[k] = points
+    return out
 
 
 def _span(points):
