@@ -536,7 +536,7 @@
   <joint name="tof_inner_left_mount_fixed" type="fixed">
     <parent link="head"/>
     <child link="tof_inner_left_mount"/>
-    <origin xyz="0.0378892417 0.011970705 0" rpy="0 0 0.34906585"/>
+    <origin xyz="0.0378892417 0.011970705 0" rpy="0 0.34906585 0.34906585"/>
   </joint>
   <link name="tof_inner_right_mount">
     <inertial>
@@ -553,7 +553,7 @@
   <joint name="tof_inner_right_mount_fixed" type="fixed">
     <parent link="head"/>
     <child link="tof_inner_right_mount"/>
-    <origin xyz="0.0378892417 -0.011970705 0" rpy="0 0 -0.34906585"/>
+    <origin xyz="0.0378892417 -0.011970705 0" rpy="0 0.34906585 -0.34906585"/>
   </joint>
   <link name="tof_outer_right_mount">
     <inertial>

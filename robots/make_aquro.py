@@ -15,9 +15,18 @@ Where the numbers come from (aquro-cat-cpg-ddgng.txt; /work/shared/ROBOT-FACTS.m
 - Quad-composite ToF head (Table 3, ROBOT-FACTS): four pico flexx class sensors; in the authors'
   viewer the inner pair is yawed +-20 deg at 0.035 m from the head centre and the outer pair
   +-60 deg at 0.045 m (about 165 deg combined). The neck's one sagittal actuator is a fixed
-  head pitch here (HEAD_PITCH_DEG, an assumption: 70 deg down, so that the inner pair sees the
-  ground from just in front of the fore paws' landing points, where the paper's sudden obstacle
-  is dropped, to about 0.8 m ahead).
+  head pitch here (HEAD_PITCH_DEG, an assumption: 70 deg down). The paper's robot sees the
+  ground "in front of the robot's front leg", where the sudden obstacle is put, and its
+  predicted foothold (the green ball of Fig. 13B) lies inside the map that is redirected
+  around it; Fig. 5 / 6 show the boards' yaw but give no pitch. Only the inner pair looks along
+  the fore paws' lanes (the outer pair's 60 deg yaw turns their views out to the sides), and at
+  the head's 70 deg their near edge meets the ground 0.32 m ahead of the body centre, past the
+  fore paws' landing points (0.31 m with a 16 cm stride): a block dropped there was unseen. So
+  the inner pair is pitched INNER_PITCH_DEG more on the head (an assumption, a tilt of the two
+  boards in the printed face, not a change of the neck): its view then spans 0.20-0.46 m ahead
+  of the body centre in the paws' lanes (head at standing height), so a 3 cm block on the
+  landing point of any stride from 8 cm (the cpg default, 0.27 m) to 24 cm (0.35 m) lies inside
+  it with 3 cm to spare for the body's pitch, while the outer pair keeps the sides.
 
 Leg layout (why the ``sagittal`` leg kind): each real leg has five DoF (shoulder ball joint with
 three actuators plus the elbow on the forelegs; hip and ankle on the hindlegs; one gripper
@@ -70,9 +79,11 @@ HOOK_UP = 0.03  # m along the tibia above the paw centre: clear of flat ground i
 HEAD_SIZE = (0.08, 0.10, 0.08)  # m
 HEAD_MASS = 0.60  # kg (assumption, with the four sensors and the PC battery)
 HEAD_XYZ = (BODY_SIZE[0] / 2 + 0.10, 0.0, 0.05)  # m: head centre on the neck; 0.60 m nose to tail
-HEAD_PITCH_DEG = 70.0  # deg down (assumption): the inner pair sees the ground from the fore paws' landing points on
-TOF = {"tof_outer_left": (60.0, 0.045), "tof_inner_left": (20.0, 0.035),
-       "tof_inner_right": (-20.0, 0.035), "tof_outer_right": (-60.0, 0.045)}  # yaw deg, offset m
+HEAD_PITCH_DEG = 70.0  # deg down (assumption): the neck's fixed sagittal angle
+INNER_PITCH_DEG = 20.0  # deg: the inner pair's extra downward tilt on the head (assumption, see above)
+TOF = {"tof_outer_left": (60.0, 0.045, 0.0), "tof_inner_left": (20.0, 0.035, INNER_PITCH_DEG),
+       "tof_inner_right": (-20.0, 0.035, INNER_PITCH_DEG),
+       "tof_outer_right": (-60.0, 0.045, 0.0)}  # yaw deg, offset m, extra pitch deg (about the board's own y)
 TOF_SIZE = (0.01, 0.06, 0.02)  # m: pico flexx class board
 TOF_MASS = 0.008  # kg
 
@@ -124,12 +135,12 @@ def head():
     pitch = math.radians(HEAD_PITCH_DEG)
     text = link("head", HEAD_MASS, box_inertia(HEAD_MASS, *HEAD_SIZE), box(HEAD_SIZE), color="white")
     text += urdf_writer.joint("neck_fixed", "fixed", "base", "head", HEAD_XYZ, (0, pitch, 0))
-    for name, (yaw_deg, offset) in TOF.items():
+    for name, (yaw_deg, offset, pitch_deg) in TOF.items():
         yaw = math.radians(yaw_deg)
         xyz = (HEAD_SIZE[0] / 2 - offset + offset * math.cos(yaw), offset * math.sin(yaw), 0.0)
         mount = f"{name}_mount"  # the sensor of the same name is a frame of its own in /tf_static
         text += link(mount, TOF_MASS, box_inertia(TOF_MASS, *TOF_SIZE), box(TOF_SIZE), color="blue", collision=False)
-        text += urdf_writer.joint(f"{mount}_fixed", "fixed", "head", mount, xyz, (0, 0, yaw))
+        text += urdf_writer.joint(f"{mount}_fixed", "fixed", "head", mount, xyz, (0, math.radians(pitch_deg), yaw))
     return text
 
 

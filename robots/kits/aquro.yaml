@@ -8,7 +8,8 @@
 #   top of the head, 35 deg below the horizon (the head is pitched 70 deg down): it sees the
 #   ground from about 0.2 m to 1.5 m ahead, which the foothold classifier (hyq) and the
 #   obstacle sizing of the titan8 rule both need. The ToF head is not a substitute: its pico
-#   flexx boards give no colour image and look 70 deg down, at the fore paws' landing points.
+#   flexx boards give no colour image and look 70 deg down (the inner pair 90), at the fore
+#   paws' landing points.
 # - sonar_left / sonar_right: two ultrasonic rangers of the HC-SR04 class (8.5 g each; titan8's
 #   600 mm range and 10 deg cone) on the body's front corners, beside the neck.
 robot: aquro
