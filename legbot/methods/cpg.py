@@ -313,11 +313,12 @@ class Cpg(Controller):
 
     def _landing(self, pose, leg):
         """World point where a swinging leg's foot is to land (the paper's predicted foothold, the
-        green ball of Fig. 13B), from its landing offset. Seed 0's fore paws touched down 2-5 cm
-        from it (before their swings end); adding the balance shift brought RF's closer and
-        LF's further, so it is left out."""
+        green ball of Fig. 13B), from its landing offset and the feet's balance shift (every foot
+        target carries it, and a paw lands while its sway is full: without it the prediction
+        missed seed 0's fore paws by up to 7 cm sideways, the body swayed 10 cm; with it 0.2-2.7 cm)."""
         state = self.state[leg.name]
-        return self._to_world(pose, np.array(leg.neutral_foot_xyz) + [state.land_dx, state.land_dy, 0.0])
+        return self._to_world(pose, np.array(leg.neutral_foot_xyz) + [state.land_dx + self.shift[0],
+                                                                      state.land_dy + self.shift[1], 0.0])
 
     def _perceive(self, t, readings, decisions):
         """A DD-GNG update from the merged ToF clouds when due, then swing redirects; the map Readings."""
@@ -342,9 +343,10 @@ class Cpg(Controller):
 
     def _redirect(self, leg, pose, t, decisions):
         """Move a swing's landing point to a safe node when the map shows an obstacle there
-        (legbot.methods.cpg_redirect.judge_landing), and re-plan the rest of the swing over it."""
+        (legbot.methods.cpg_redirect.judge_landing), and re-plan the rest of the swing over it;
+        only while the paw is still to land (lift phase below 1): a landed paw is no longer moved."""
         state = self.state[leg.name]
-        if state.redirected:
+        if state.redirected or self._swing_phases(state, t)[1] >= 1.0:
             return
         target = self._landing(pose, leg)
         state.unsafe_seen, choice, obstacle_m = judge_landing(self.map.gng.nodes, self.map.labels, target,
@@ -354,11 +356,11 @@ class Cpg(Controller):
         yaw = pose.values["yaw"]
         dxw, dyw = choice[0] - pose.values["position"][0], choice[1] - pose.values["position"][1]
         base = (math.cos(yaw) * dxw + math.sin(yaw) * dyw, -math.sin(yaw) * dxw + math.cos(yaw) * dyw)
-        land = (base[0] - leg.neutral_foot_xyz[0], base[1] - leg.neutral_foot_xyz[1])
         try:
-            leg.ik(np.array(leg.neutral_foot_xyz) + [land[0], land[1], 0.0])
+            leg.ik(np.array([base[0], base[1], leg.neutral_foot_xyz[2]]))
         except UnreachableError:
             return
+        land = (base[0] - leg.neutral_foot_xyz[0] - self.shift[0], base[1] - leg.neutral_foot_xyz[1] - self.shift[1])
         state.land_dx, state.land_dy, state.redirected = land[0], land[1], True
         _, lift, phase = self._swing_phases(state, t)
         slow_swing(state, t, lift, phase, obstacle_m, self.params)
