@@ -54,6 +54,22 @@ def test_a_tilted_plane_slopes_by_its_tilt(tilt):
     assert np.degrees(np.median(aff["slopes"])) == pytest.approx(tilt, abs=3.0)
 
 
+def test_a_peak_with_a_level_mean_normal_is_unsafe():
+    """A node 2 cm above a hexagon of floor nodes 2.5 cm away (a small block's top seen by one
+    node): its six facets slope 39 deg on every side, their mean normal is vertical, the normals
+    are not homogeneous (the paper's red nodes); the ring nodes' facets (the peak's and, beyond
+    them, a second flat ring's) spread less; a flat hexagon's centre is safe."""
+    ring = [(0.025 * math.cos(a), 0.025 * math.sin(a), 0.0) for a in np.radians(np.arange(0, 360, 60))]
+    outer = [(0.06 * math.cos(a), 0.06 * math.sin(a), 0.0) for a in np.radians(np.arange(30, 390, 60))]
+    edges = [(0, i) for i in range(1, 7)] + [(i, i % 6 + 1) for i in range(1, 7)]
+    edges += [(i, 7 + (i - 1)) for i in range(1, 7)] + [(i % 6 + 1, 7 + (i - 1)) for i in range(1, 7)]
+    for height, expected in ((0.02, UNSAFE), (0.0, SAFE)):
+        nodes = np.array([(0.0, 0.0, height)] + ring + outer)
+        aff = affordances(nodes, edges)
+        assert aff["labels"][0] == expected
+        assert np.degrees(aff["node_slope"][0]) < 1.0  # the mean normal is level either way
+
+
 def test_a_box_has_unsafe_sides_and_safe_floor_far_from_it():
     gng = fit(box_on_floor(), regions=[Region("box", (0.5, 0.0, 0.06), 0.25, 4.0)], iterations=900)
     aff = affordances(gng.nodes, gng.edges)

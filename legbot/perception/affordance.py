@@ -6,8 +6,12 @@ Frames: world z up, so the paper's vertical reference N_ver = [0 1 0] (y up) is 
 A facet is any 3-clique of the edge graph whose shape quality 4 sqrt(3) area / (a^2 + b^2 + c^2)
 (1 for an equilateral triangle, 0 for a degenerate one) is at least ``MIN_QUALITY``: the normal
 of a sliver is dominated by range noise. A node is ``safe`` to step on when it has at least
-one facet and the area-weighted mean normal of its facets slopes less than ``max_slope_deg``;
-``unsafe`` when it slopes more; ``unknown`` without facets.
+one facet, the area-weighted mean normal of its facets slopes less than ``max_slope_deg`` and
+its facets' normals are homogeneous (their spread, the angle whose cosine is the length of that
+area-weighted mean of unit normals, is below ``max_slope_deg`` too); ``unsafe`` otherwise
+("nodes with non-homogeneous normal vectors", the red nodes of the paper's Fig. 13B: a node on
+a small block's top edge has a level mean normal, its facets sloping down on every side);
+``unknown`` without facets.
 """
 
 import math
@@ -57,19 +61,23 @@ def facet_slopes(normals):
 def node_labels(nodes, tris, normals, max_slope_deg=20.0):
     """Per node: (label safe/unsafe/unknown, slope (rad) of its area-weighted mean facet normal
     or nan). Averaging over a node's facets keeps range noise on small facets from making a
-    flat floor look steep."""
+    flat floor look steep; the spread of the facets' normals about that mean (non-homogeneous
+    normals) marks a peak or an edge whose mean normal is level."""
     n0, n1, n2 = (nodes[tris[:, i]] for i in range(3))
-    area = np.linalg.norm(np.cross(n1 - n0, n2 - n0), axis=1, keepdims=True) / 2
-    summed = np.zeros((len(nodes), 3))
+    area = np.linalg.norm(np.cross(n1 - n0, n2 - n0), axis=1) / 2
+    summed, total = np.zeros((len(nodes), 3)), np.zeros(len(nodes))
     for i in range(3):
-        np.add.at(summed, tris[:, i], normals * area)
+        np.add.at(summed, tris[:, i], normals * area[:, None])
+        np.add.at(total, tris[:, i], area)
     length = np.linalg.norm(summed, axis=1)
     has = length > 0
-    slope = np.full(len(nodes), np.nan)
-    slope[has] = facet_slopes(summed[has] / length[has, None])
+    slope, spread = np.full(len(nodes), np.nan), np.full(len(nodes), np.nan)
+    slope[has] = facet_slopes(summed[has] / length[has, None])  # eq 2 on the mean normal
+    spread[has] = np.arccos(np.clip(length[has] / total[has], -1.0, 1.0))
+    steep = np.maximum(slope, spread) > math.radians(max_slope_deg)
     labels = np.full(len(nodes), UNKNOWN, dtype=object)
-    labels[has & (slope <= math.radians(max_slope_deg))] = SAFE
-    labels[has & (slope > math.radians(max_slope_deg))] = UNSAFE
+    labels[has & ~steep] = SAFE
+    labels[has & steep] = UNSAFE
     return labels, slope
 
 
