@@ -7,9 +7,8 @@ import math
 import pytest
 
 from legbot.analysis.analyze import analyze
-from legbot.analysis.metrics import yaw_from_quaternions
+from legbot.analysis.redirects import swing_aims
 from legbot.recording.reader import open_log
-from legbot.robots import load_robot
 from legbot.scenario import load_scenario
 from legbot.sim.loop import run_scenario
 
@@ -27,31 +26,18 @@ def blind_log(tmp_path_factory):
     return log
 
 
-def _first_lift_and_target(log, leg_name, after_s):
-    """When ``leg_name`` first lifts (after its sway) once the map has had ``after_s`` to grow,
-    and where it aims (world xy), from the blind run."""
-    start = next(t for _, t, p in open_log(log).messages(["/controller/decisions"])
-                 if p.get("kind") == "swing_start" and p["leg"] == leg_name and t >= after_s)
-    lift = start + 0.4 * 1.2  # sway_fraction x swing_s (the defaults)
-    pose = min(((abs(t - lift), p) for _, t, p in open_log(log).messages(["/robot/pose"])), key=lambda a: a[0])[1]
-    q = pose.pose.orientation
-    yaw = float(yaw_from_quaternions([[q.x, q.y, q.z, q.w]])[0])
-    fx, fy, _ = load_robot("aquro").leg(leg_name).neutral_foot_xyz
-    fx += STRIDE / 2
-    x, y = pose.pose.position.x, pose.pose.position.y
-    return lift, (x + math.cos(yaw) * fx - math.sin(yaw) * fy, y + math.sin(yaw) * fx + math.cos(yaw) * fy)
-
-
-# LF's first swing after 6 s (the shipped scenario), and its first after 3 s with the block 2 cm
-# further ahead: at the aim itself that block lies below the near edge of all four ToF views (seed
-# 0: no return closer than 0.43 m in the paw's lane, block 0.39-0.42 m), which no map can see
-@pytest.mark.parametrize("leg, after_s, ahead_m", [("LF", 6.0, 0.0), ("LF", 3.0, 0.02)])
+# LF's first swing after 3 s with the block on its aim (seed 0: before the inner ToF pair was
+# tilted, that aim lay below the near edge of every view) and RF's first after 5 s with the block
+# 2 cm further ahead; bench/aquro_sudden_trials.py runs these and more (both fore legs, seeds)
+@pytest.mark.parametrize("leg, after_s, ahead_m", [("LF", 3.0, 0.0), ("RF", 5.0, 0.02)])
 def test_the_swing_is_redirected_within_0_11_s(tmp_path, blind_log, leg, after_s, ahead_m):
-    lift, (x, y) = _first_lift_and_target(blind_log, leg, after_s)
-    appear = round(lift + 0.1, 3)  # the paper: 0.1 s after the swing starts
+    swing = swing_aims(open_log(blind_log), leg, after_s, 1)[0]  # the paper: 0.1 s after lift-off
+    appear = swing["appear"]
+    x = swing["aim"][0] + ahead_m * math.cos(swing["yaw"])
+    y = swing["aim"][1] + ahead_m * math.sin(swing["yaw"])
     log = tmp_path / "sudden.mcap"
     overrides = [f"duration_s={appear + 0.5}", f"controller.params.step_length_m={STRIDE}",
-                 f"obstacles=[{{type: box, position: [{x + ahead_m:.3f}, {y:.3f}], size: [0.03, 0.03, 0.02], "
+                 f"obstacles=[{{type: box, position: [{x:.3f}, {y:.3f}], size: [0.03, 0.03, 0.02], "
                  f"appear_at_s: {appear}}}]"]
     run_scenario(load_scenario(SCENARIOS / "aquro" / "tof-base.yaml", overrides), log)
     result = analyze(log).to_json()

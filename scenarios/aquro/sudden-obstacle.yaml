@@ -1,17 +1,15 @@
 # AQuRo paper, Avoiding a Sudden Obstacle / Fig. 13B: while the left fore paw swings, a small
 # block (a few pieces of wood) drops on its intended foothold 0.1 s after the paw lifts. With
-# seed 0 at S_STIM 2 and a 16 cm stride (so the landing point lies where the head's ToF sees
-# past the swinging leg), LF's first swing after 6 s (the map has grown) starts at 7.417 s, its
-# lift after the 0.48 s sway at 7.897 s, aiming at (0.505, 0.126) in the world (found from a
-# blind run; tests/test_sudden_obstacle.py derives the same from a blind run of its own, so it
-# works for other seeds and strides too). The DD-GNG map must see the block and the swing must
-# be redirected to a safe node within 0.11 s of its appearance, and the redirected paw rises over
-# it. (LF's earlier swing, at 4.6 s, is no trial: its aim then lies below the near edge of all
-# four ToF views, no return closer than 0.43 m in the paw's lane with the block at 0.39-0.42 m.)
+# seed 0 at S_STIM 2 and a 16 cm stride, LF's first swing after 6 s (the map has grown) starts
+# at 7.200 s, the paw lifts at 7.733 s and its predicted foothold (the controller's ``landing``)
+# 0.1 s later is (0.630, 0.109) in the world (legbot.analysis.redirects.swing_aims on a blind
+# run; tests/test_sudden_obstacle.py and bench/aquro_sudden_trials.py derive their trials the
+# same way, for other swings, legs and seeds). The DD-GNG map must see the block and the swing
+# must be redirected to a safe node within 0.11 s of its appearance.
 extends: tof-base.yaml
 name: aquro-sudden-obstacle
 description: a block appears on LF's intended foothold during its swing (paper Fig. 13B)
-duration_s: 8.9
+duration_s: 8.8
 controller:
   name: cpg
   rate_hz: 120
@@ -20,4 +18,4 @@ controller:
     step_length_m: 0.16
     perception_hz: 30
 obstacles:
-  - {type: box, position: [0.505, 0.126], size: [0.03, 0.03, 0.02], appear_at_s: 7.997}
+  - {type: box, position: [0.630, 0.109], size: [0.03, 0.03, 0.02], appear_at_s: 7.833}
