@@ -33,6 +33,18 @@ def test_a_block_seen_in_two_updates_moves_the_landing_point_clear_of_it():
     assert gap >= params.redirect_clearance_m and np.linalg.norm(choice[:2]) <= params.max_redirect_m
 
 
+def test_the_landing_point_moves_only_where_the_paw_can_reach():
+    nodes, labels = _floor_with_block()
+    params = CpgParams()
+    nearest = judge_landing(nodes, labels, np.zeros(3), params, seen_before=True)[1]
+    only_behind = judge_landing(nodes, labels, np.zeros(3), params, seen_before=True,
+                                reachable=lambda xy: xy[:, 0] < -0.01)[1]
+    assert nearest[0] >= -0.01  # the nearest clear node is not behind the block...
+    assert only_behind[0] < -0.01  # ...so with only the nodes behind it reachable, another is chosen
+    assert judge_landing(nodes, labels, np.zeros(3), params, seen_before=True,
+                         reachable=lambda xy: np.zeros(len(xy), dtype=bool))[1] is None
+
+
 def test_a_flat_floor_keeps_the_landing_point():
     nodes, labels = _floor_with_block(height=0.0)
     labels[:] = SAFE

@@ -60,7 +60,7 @@ from legbot.errors import UserError
 from legbot.locomotion.cpg_network import LEG_ORDER, CpgConstants, CpgNetwork, gain_a, gain_b
 from legbot.locomotion.support import balance_shift
 from legbot.methods.base import CONTROLLERS, Command, Controller
-from legbot.methods.cpg_redirect import judge_landing, over_obstacle, slow_swing
+from legbot.methods.cpg_redirect import judge_landing, land_offset, over_obstacle, reachable, slow_swing
 from legbot.perception.ladder import detect_rungs
 from legbot.perception.tof_map import TopologicalMap, crop, merge_tof
 from legbot.readings import first_of_kind
@@ -349,18 +349,11 @@ class Cpg(Controller):
         if state.redirected or self._swing_phases(state, t)[1] >= 1.0:
             return
         target = self._landing(pose, leg)
-        state.unsafe_seen, choice, obstacle_m = judge_landing(self.map.gng.nodes, self.map.labels, target,
-                                                              self.params, state.unsafe_seen)
+        state.unsafe_seen, choice, obstacle_m = judge_landing(self.map.gng.nodes, self.map.labels, target, self.params,
+                                                              state.unsafe_seen, lambda xy: reachable(leg, pose, xy, self.shift))
         if choice is None:
             return
-        yaw = pose.values["yaw"]
-        dxw, dyw = choice[0] - pose.values["position"][0], choice[1] - pose.values["position"][1]
-        base = (math.cos(yaw) * dxw + math.sin(yaw) * dyw, -math.sin(yaw) * dxw + math.cos(yaw) * dyw)
-        try:
-            leg.ik(np.array([base[0], base[1], leg.neutral_foot_xyz[2]]))
-        except UnreachableError:
-            return
-        land = (base[0] - leg.neutral_foot_xyz[0] - self.shift[0], base[1] - leg.neutral_foot_xyz[1] - self.shift[1])
+        land = land_offset(leg, pose, choice[:2], self.shift)
         state.land_dx, state.land_dy, state.redirected = land[0], land[1], True
         _, lift, phase = self._swing_phases(state, t)
         slow_swing(state, t, lift, phase, obstacle_m, self.params)
@@ -423,7 +416,13 @@ class Cpg(Controller):
         for leg in self.legs:
             state = self.state[leg.name]  # an injured leg's offsets stay where the CPG left them
             target = np.array(leg.neutral_foot_xyz) + [state.dx + sway[0], state.dy + sway[1], state.dz]
-            self.targets.update(zip(leg.joints, leg.ik(target)))
+            try:
+                self.targets.update(zip(leg.joints, leg.ik(target)))
+            except UnreachableError:
+                if not state.redirected:
+                    raise
+                # a redirected landing point checked reachable moved out of reach with the balance
+                # shift (seed 1, RF: haa 0.001 rad past its limit): the joints hold their last targets
         s_now = stimulus(self.params.stimulus, self.cpg_step)
         cpg_state = {"s_stim": s_now, "g_a": gain_a(s_now), "g_b": gain_b(s_now),
                      "y": {n: float(v) for n, v in zip(LEG_ORDER, self.network.y)},

@@ -10,10 +10,11 @@ import math
 
 import numpy as np
 
-from legbot.perception.affordance import UNSAFE, safe_foothold
+from legbot.robots import UnreachableError
+from legbot.perception.affordance import SAFE, UNKNOWN, UNSAFE, safe_foothold
 
 
-def judge_landing(nodes, labels, target, params, seen_before):
+def judge_landing(nodes, labels, target, params, seen_before, reachable=None):
     """(unsafe now, new landing point or None, obstacle height m) for a swing aiming at world
     ``target`` (3,). Only nodes standing ``obstacle_min_height_m`` above the ground (the median
     node height within ``max_redirect_m``) count: a steep facet among flat-ground nodes (a sliver
@@ -21,7 +22,8 @@ def judge_landing(nodes, labels, target, params, seen_before):
     normals, eqs 1-2) closer than ``redirect_clearance_m`` in the last update (``seen_before``)
     and a raised node of any label there now (the top of a small block is flat, and the gas may
     put its one node there); the new point is the nearest safe node clear of every raised or
-    unsafe node, raised nodes being no foothold."""
+    unsafe node, raised nodes being no foothold, and (given ``reachable``, world xy (K, 2) ->
+    bool (K,)) one the paw can reach."""
     dist = np.linalg.norm(nodes[:, :2] - target[:2], axis=1)
     near = dist <= params.max_redirect_m
     ground_z = float(np.median(nodes[near, 2])) if near.any() else float(target[2])
@@ -31,9 +33,36 @@ def judge_landing(nodes, labels, target, params, seen_before):
     if not (seen_before and close.any()):
         return unsafe_now, None, 0.0
     marked = np.where(raised, UNSAFE, labels)
+    if reachable is not None:  # a safe node out of the leg's reach is no choice (nor an obstacle)
+        safe = np.flatnonzero(near & (marked == SAFE))
+        marked[safe[~reachable(nodes[safe, :2])]] = UNKNOWN
     keep = near | (marked == UNSAFE)
     choice = safe_foothold(nodes[keep], marked[keep], target[:2], params.redirect_clearance_m)
     return unsafe_now, choice, float(nodes[raised, 2].max()) - ground_z
+
+
+def land_offset(leg, pose, xy, shift):
+    """Landing offset (dx, dy) from ``leg``'s neutral point that puts its paw on world point
+    ``xy`` with the feet's balance ``shift`` (base x-y) and the body at body_pose ``pose``."""
+    yaw = pose.values["yaw"]
+    dxw, dyw = xy[0] - pose.values["position"][0], xy[1] - pose.values["position"][1]
+    base = (math.cos(yaw) * dxw + math.sin(yaw) * dyw, -math.sin(yaw) * dxw + math.cos(yaw) * dyw)
+    return base[0] - leg.neutral_foot_xyz[0] - shift[0], base[1] - leg.neutral_foot_xyz[1] - shift[1]
+
+
+def reachable(leg, pose, points_xy, shift):
+    """Per world point (K, 2): can ``leg`` land there with the balance ``shift`` now and once it
+    has faded out (a few dozen nodes near a landing point, one analytic IK each)."""
+    ok = np.ones(len(points_xy), dtype=bool)
+    for i, xy in enumerate(points_xy):
+        land = land_offset(leg, pose, xy, shift)
+        for s in (shift, (0.0, 0.0)):
+            try:
+                leg.ik(np.array(leg.neutral_foot_xyz) + [land[0] + s[0], land[1] + s[1], 0.0])
+            except UnreachableError:
+                ok[i] = False
+                break
+    return ok
 
 
 def ease(u, start, end):
