@@ -343,10 +343,9 @@ class Cpg(Controller):
 
     def _redirect(self, leg, pose, t, decisions):
         """Move a swing's landing point to a safe node when the map shows an obstacle there
-        (legbot.methods.cpg_redirect.judge_landing), and re-plan the rest of the swing over it;
-        only while the paw is still to land (lift phase below 1): a landed paw is no longer moved."""
+        (legbot.methods.cpg_redirect.judge_landing), and re-plan the rest of the swing over it."""
         state = self.state[leg.name]
-        if state.redirected or self._swing_phases(state, t)[1] >= 1.0:
+        if state.redirected:
             return
         target = self._landing(pose, leg)
         state.unsafe_seen, choice, obstacle_m = judge_landing(self.map.gng.nodes, self.map.labels, target, self.params,
