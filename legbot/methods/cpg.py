@@ -36,7 +36,7 @@ Perception (``perception_hz`` > 0): the tof clouds are merged into a DD-GNG map 
 on the swinging legs' landing points (legbot.perception.tof_map); when an unsafe node standing
 above the ground lies within ``redirect_clearance_m`` of a landing point and a raised node is
 still there in the next map update, the landing point moves to the nearest clear safe node
-within ``max_redirect_m`` that stands on the ground (a ``swing_redirect`` decision); the
+within ``max_redirect_m`` that stands on the ground and the paw can reach (a ``swing_redirect`` decision); the
 redirected foot then rises ``redirect_lift_m`` above the obstacle's highest node, moves over to
 its new landing point and comes down, the rest of its swing slowed to at least
 ``redirect_swing_s`` of lift (not in the paper: without it the paw, already descending, brushes
