@@ -36,7 +36,7 @@ Perception (``perception_hz`` > 0): the tof clouds are merged into a DD-GNG map 
 on the swinging legs' landing points (legbot.perception.tof_map); when an unsafe node standing
 above the ground lies within ``redirect_clearance_m`` of a landing point and a raised node is
 still there in the next map update, the landing point moves to the nearest clear safe node
-within ``max_redirect_m`` that stands on the ground (a ``swing_redirect`` decision); the
+within ``max_redirect_m`` that stands on the ground and the paw can reach (a ``swing_redirect`` decision); the
 redirected foot then rises ``redirect_lift_m`` above the obstacle's highest node, moves over to
 its new landing point and comes down, the rest of its swing slowed to at least
 ``redirect_swing_s`` of lift (not in the paper: without it the paw, already descending, brushes
@@ -60,7 +60,7 @@ from legbot.errors import UserError
 from legbot.locomotion.cpg_network import LEG_ORDER, CpgConstants, CpgNetwork, gain_a, gain_b
 from legbot.locomotion.support import balance_shift
 from legbot.methods.base import CONTROLLERS, Command, Controller
-from legbot.methods.cpg_redirect import judge_landing, over_obstacle, slow_swing
+from legbot.methods.cpg_redirect import judge_landing, land_offset, over_obstacle, reachable, slow_swing
 from legbot.perception.ladder import detect_rungs
 from legbot.perception.tof_map import TopologicalMap, crop, merge_tof
 from legbot.readings import first_of_kind
@@ -313,11 +313,12 @@ class Cpg(Controller):
 
     def _landing(self, pose, leg):
         """World point where a swinging leg's foot is to land (the paper's predicted foothold, the
-        green ball of Fig. 13B), from its landing offset. Seed 0's fore paws touched down 2-5 cm
-        from it (before their swings end); adding the balance shift brought RF's closer and
-        LF's further, so it is left out."""
+        green ball of Fig. 13B), from its landing offset and the feet's balance shift (every foot
+        target carries it, and a paw lands while its sway is full: without it the prediction
+        missed seed 0's fore paws by up to 7 cm sideways, the body swayed 10 cm; with it 0.2-2.7 cm)."""
         state = self.state[leg.name]
-        return self._to_world(pose, np.array(leg.neutral_foot_xyz) + [state.land_dx, state.land_dy, 0.0])
+        return self._to_world(pose, np.array(leg.neutral_foot_xyz) + [state.land_dx + self.shift[0],
+                                                                      state.land_dy + self.shift[1], 0.0])
 
     def _perceive(self, t, readings, decisions):
         """A DD-GNG update from the merged ToF clouds when due, then swing redirects; the map Readings."""
@@ -347,18 +348,11 @@ class Cpg(Controller):
         if state.redirected:
             return
         target = self._landing(pose, leg)
-        state.unsafe_seen, choice, obstacle_m = judge_landing(self.map.gng.nodes, self.map.labels, target,
-                                                              self.params, state.unsafe_seen)
+        state.unsafe_seen, choice, obstacle_m = judge_landing(self.map.gng.nodes, self.map.labels, target, self.params,
+                                                              state.unsafe_seen, lambda xy: reachable(leg, pose, xy, self.shift))
         if choice is None:
             return
-        yaw = pose.values["yaw"]
-        dxw, dyw = choice[0] - pose.values["position"][0], choice[1] - pose.values["position"][1]
-        base = (math.cos(yaw) * dxw + math.sin(yaw) * dyw, -math.sin(yaw) * dxw + math.cos(yaw) * dyw)
-        land = (base[0] - leg.neutral_foot_xyz[0], base[1] - leg.neutral_foot_xyz[1])
-        try:
-            leg.ik(np.array(leg.neutral_foot_xyz) + [land[0], land[1], 0.0])
-        except UnreachableError:
-            return
+        land = land_offset(leg, pose, choice[:2], self.shift)
         state.land_dx, state.land_dy, state.redirected = land[0], land[1], True
         _, lift, phase = self._swing_phases(state, t)
         slow_swing(state, t, lift, phase, obstacle_m, self.params)
@@ -421,7 +415,13 @@ class Cpg(Controller):
         for leg in self.legs:
             state = self.state[leg.name]  # an injured leg's offsets stay where the CPG left them
             target = np.array(leg.neutral_foot_xyz) + [state.dx + sway[0], state.dy + sway[1], state.dz]
-            self.targets.update(zip(leg.joints, leg.ik(target)))
+            try:
+                self.targets.update(zip(leg.joints, leg.ik(target)))
+            except UnreachableError:
+                if not state.redirected:
+                    raise
+                # a redirected landing point checked reachable moved out of reach with the balance
+                # shift (seed 1, RF: haa 0.001 rad past its limit): the joints hold their last targets
         s_now = stimulus(self.params.stimulus, self.cpg_step)
         cpg_state = {"s_stim": s_now, "g_a": gain_a(s_now), "g_b": gain_b(s_now),
                      "y": {n: float(v) for n, v in zip(LEG_ORDER, self.network.y)},
