@@ -173,10 +173,10 @@ def test_vectorised_track_follows_the_branch_the_ik_follows_point_by_point():
         stopped += len(expected) < len(points)
     assert stopped > 20 and changed > 0  # the lines did leave the workspace and change branch
     geometry = cp.Geometry(card)  # the planner follows them a few points of each at a time: the same
-    followed = geometry.follow([(leg.name, points, near) for leg, points, near in paths if near is not None], chunk=5)
+    followed = geometry.follow([(leg.name, points, near) for leg, points, near in paths if near is not None], stride=5)
     kept = [k for k, (_, _, near) in enumerate(paths) if near is not None]
-    for k, angles in zip(kept, followed):
-        assert np.array_equal(angles, tracks.path(k)[:, :4])
+    for k, (angles, whole) in zip(kept, followed):
+        assert np.array_equal(angles, tracks.path(k)[:, :4]) and whole == tracks.followed(k)
 
 
 def test_polylines_margins_and_swing_margin_match_their_point_by_point_forms():

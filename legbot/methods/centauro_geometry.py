@@ -13,6 +13,7 @@ calls instead of thousands of IK calls. Body frame: x forward, y left, z up (m).
 import collections
 import functools
 import math
+import typing
 
 import numpy as np
 
@@ -20,6 +21,12 @@ from legbot.legs.wheeled import branches, start_angles, track_packed
 from legbot.locomotion.wheeled_motion import Stance, polylines
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
+
+
+class Polyline(typing.NamedTuple):
+    """A path given by its corner points (body frame, m): Geometry.follow builds its points."""
+
+    corners: object
 
 
 class Geometry:
@@ -59,13 +66,19 @@ class Geometry:
         except StopIteration as done:
             return done.value
 
-    def follow(self, paths, chunk=16):
-        """Per (leg, points, start angles) of ``paths``, the joint angles (n, 4) along the part
-        of the points the leg follows (legbot.legs.wheeled.track_paths): all paths together,
-        ``chunk`` points of each per vectorised IK call, a path dropped where the leg stops (as
-        the point-by-point IK would). The paths are packed into arrays once (track_packed)."""
+    def follow(self, paths, stride=8):
+        """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, or a Polyline:
+        its points at 2 cm steps, all built in one ``polylines`` call), the joint angles (n, 4)
+        along the part of the points the leg follows (legbot.legs.wheeled.track_packed) and
+        whether that is all of them. All paths in two vectorised IK calls: first every
+        ``stride``-th point and each path's last one, only whether some IK branch reaches it
+        (the leg stops at the first that none does, or before), then each path up to that
+        point, followed. The paths are packed once."""
         if not paths:
             return []
+        drawn = [k for k, (_, p, _) in enumerate(paths) if isinstance(p, Polyline)]
+        lines = dict(zip(drawn, polylines([paths[k][1].corners for k in drawn], spacing_m=0.02) if drawn else []))
+        paths = [(name, lines.get(k, p), q) for k, (name, p, q) in enumerate(paths)]
         names = list(dict.fromkeys(name for name, _, _ in paths))
         legs = [self._legs[name] for name in names]
         slot = {name: k for k, name in enumerate(names)}
@@ -74,22 +87,22 @@ class Geometry:
         starts = np.cumsum(lengths) - lengths
         which = np.repeat(np.array([slot[name] for name, _, _ in paths]), lengths)
         near = np.array([start_angles(self._legs[name], p, q) for name, p, q in paths])
-        angles, done = np.empty((len(points), 4)), np.zeros(len(paths), int)
-        active = np.flatnonzero(lengths > 0)
-        while len(active):
-            size = np.minimum(chunk, lengths[active] - done[active])
-            offsets = np.cumsum(size) - size
-            local = np.arange(int(size.sum()))
-            index = np.repeat(starts[active] + done[active] - offsets, size) + local
-            tracks = track_packed(legs, which[index], points[index], offsets, size, near[active])
-            reached = tracks.reached
-            kept = local - np.repeat(offsets, size) < np.repeat(reached, size)
-            angles[index[kept]] = tracks.q[kept]
-            done[active] += reached
-            going = (reached == size) & (done[active] < lengths[active])
-            near[active[going]] = tracks.q[(offsets + reached - 1)[going]]
-            active = active[going]
-        return [angles[s:s + n] for s, n in zip(starts.tolist(), done.tolist())]
+        local = np.arange(len(points)) - np.repeat(starts, lengths)
+        coarse = np.flatnonzero((local % stride == 0) | (local == np.repeat(lengths, lengths) - 1))
+        unreached = coarse[~branches(legs, which[coarse], points[coarse])[1].any(axis=0)]
+        path_of = np.repeat(np.arange(len(paths)), lengths)
+        cap = lengths.copy()  # the first coarse point no branch reaches, per path
+        first = np.unique(path_of[unreached], return_index=True)
+        cap[first[0]] = local[unreached[first[1]]]
+        keep = local < np.repeat(cap, lengths)
+        angles = [np.empty((0, 4))] * len(paths)
+        going = np.flatnonzero(cap > 0)
+        if len(going):
+            offsets = np.cumsum(cap[going]) - cap[going]
+            tracks = track_packed(legs, which[keep], points[keep], offsets, cap[going], near[going])
+            for k, s, n in zip(going.tolist(), offsets.tolist(), tracks.reached.tolist()):
+                angles[k] = tracks.q[s:s + n]
+        return [(q, len(q) == n) for q, n in zip(angles, lengths.tolist())]
 
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
@@ -157,10 +170,9 @@ class Geometry:
                 x, y, z = (float(v) for v in point)
                 missing[key] = (name, (home, (home[0], home[1], z), (x, y, z)))
         if missing:
-            lines = polylines(np.array([corners for _, corners in missing.values()]), spacing_m=0.02)
-            followed = yield [(name, points, self.home_q[name]) for (name, _), points in zip(missing.values(), lines)]
-            for key, points, q in zip(missing, lines, followed):
-                self._branch[key] = q[-1] if len(q) == len(points) else None
+            followed = yield [(name, Polyline(corners), self.home_q[name]) for name, corners in missing.values()]
+            for key, (q, whole) in zip(missing, followed):
+                self._branch[key] = q[-1] if whole else None
         return [self._branch[key] for key in keys]
 
     def follow_search(self, name, start, paths):
@@ -171,7 +183,7 @@ class Geometry:
         if q is None or not paths:
             return [False] * len(paths)
         followed = yield [(name, points, q) for points in paths]
-        return [len(angles) == len(points) for angles, points in zip(followed, paths)]
+        return [whole for _, whole in followed]
 
     def precompute(self, params):
         """Scan the ground-level reach of both leg pairs at every stepping height once, so that
@@ -271,7 +283,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             ends[:, :, 1, 0] = x + np.array(usable)[ks.start:ks.stop]
             ends[:, :, 1, 1] = side
             ends[:, :, 1, 2] = heights[todo][:, None]
-            lines = polylines(ends.reshape(-1, 2, 3), spacing_m=0.02)
+            lines = [Polyline(line) for line in ends.reshape(-1, 2, 3)]
             followed = yield from geometry.follow_search(leg, start, lines)
             for i, h in enumerate(todo):
                 found[h] = next((k for j, k in enumerate(ks) if followed[i * len(ks) + j]), None)
@@ -290,7 +302,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             candidates.append(tuple(path + [over, (float(x_to), side, float(z_to))]))
     hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, (x_from, side, z_from), paths),
                                     len(candidates), lambda ks: (
-        polylines([((x_from, side, z_from), *candidates[k]) for k in ks], spacing_m=0.02)))
+        [Polyline(((x_from, side, z_from), *candidates[k])) for k in ks]))
     return None if hit is None else candidates[hit]
 
 
@@ -363,7 +375,7 @@ def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     best = None
     for chunk in (range(0, 1), range(1, len(dxs))):  # the straight roll first: it may reach under the pelvis
         followed = yield [(leg, rolls[k], start) for k in chunk]
-        counts = roll_prefixes(card_leg, [q[:, 0] for q in followed], [math.atan2(-y, dxs[k]) for k in chunk])
+        counts = roll_prefixes(card_leg, [q[:, 0] for q, _ in followed], [math.atan2(-y, dxs[k]) for k in chunk])
         for k, count in zip(chunk, counts):
             if count and (best is None or abs(rolls[k][count - 1][1]) < abs(best[1]) - 1e-9):
                 best = rolls[k][count - 1]
