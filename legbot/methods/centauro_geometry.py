@@ -130,8 +130,9 @@ class Geometry:
         leg that cannot lift over the box), each leg's first swing before any second one and the
         left legs' first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
         reach), then the next ``groups[1]``, ..., then the rest (more groups would stop sooner
-        on a failure but cost an IK round each). The order changes only how soon a failure
-        shows, not the results."""
+        on a failure but cost an IK round each). The home-branch lookups the later groups start
+        with run in the first group's first round (a round less for a plan that is built). The
+        order changes only how soon a failure shows, not the results."""
         self._collecting, self._doomed = {}, False
         try:
             first = build()
@@ -146,10 +147,13 @@ class Geometry:
             rank.append((0, swings[args[0]], side_y(self, args[0]) < 0) if search is swing_path else (1, 0, False))
             swings[args[0]] += search is swing_path
         collected = [item for _, item in sorted(zip(rank, collected), key=lambda pair: pair[0])]  # stable
-        start = 0
+        # the home-branch lookups every search starts with, all in the first group's first round
+        starts = [point for _, (search, args) in collected[groups[0]:] for point in _start_points(self, search, args)]
+        hoisted, start = [self.branch_search(starts)], 0
         for size in (*groups, len(collected)):
             group = collected[start:start + size]
-            results = self.run([search(self, *args) for _, (search, args) in group])
+            results = self.run(hoisted + [search(self, *args) for _, (search, args) in group])[len(hoisted):]
+            hoisted = []
             self._memo.update(zip((key for key, _ in group), results))
             start += size
             if any(result is None for result in results):
@@ -202,6 +206,17 @@ class Geometry:
             reached = xs[branches([self.card.leg(name)], np.zeros(len(xs), int), points)[1].any(axis=0)]
             self._reach[key] = (float(reached.min()), float(reached.max())) if len(reached) else (math.nan, math.nan)
         return self._reach[key]
+
+
+def _start_points(geometry, search, args):
+    """The (leg, point) items whose home-branch angles ``search(geometry, *args)`` (swing_path
+    or reshape_target) looks up first (``Geometry.branch_search``)."""
+    if search is swing_path:
+        leg, x_from, z_from, x_to, z_to, y = args[:6]
+        side = side_y(geometry, leg) * y
+        return [(leg, (x_from, side, z_from)), (leg, (x_to, side, z_to))]
+    leg, x, y, z = args[:4]
+    return [(leg, (x, y, z))]
 
 
 def together(searches):
