@@ -21,6 +21,7 @@ from legbot.legs.wheeled import branches, start_angles, track_packed
 from legbot.locomotion.wheeled_motion import Stance, polylines
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
+FIRST = 2  # searches in prefetch's first group: the first swings of a front and a rear leg
 
 
 class Polyline(typing.NamedTuple):
@@ -120,7 +121,7 @@ class Geometry:
             self._doomed = True  # a search an earlier candidate ran has failed: this one fails too
         return self._memo[key]
 
-    def prefetch(self, build, groups=(2,)):
+    def prefetch(self, build, groups=(FIRST,)):
         """What ``build()`` returns, its searches run together: ``build()`` is called once to
         collect the searches it asks ``memo`` for, they run together, and it is called again to
         find them remembered (unless it asked for none: then its first result is the answer).
@@ -133,20 +134,11 @@ class Geometry:
         on a failure but cost an IK round each). The home-branch lookups the later groups start
         with run in the first group's first round (a round less for a plan that is built). The
         order changes only how soon a failure shows, not the results."""
-        self._collecting, self._doomed = {}, False
-        try:
-            first = build()
-        finally:
-            collected, self._collecting = list(self._collecting.items()), None
-        if self._doomed:
+        first, collected = self._collect(build)
+        if collected is None:
             return None
         if not collected:
             return first  # every search it needs was remembered: this is the plan
-        swings, rank = collections.Counter(), []
-        for _, (search, args) in collected:  # (swing first, its leg's how manyth swing, right leg)
-            rank.append((0, swings[args[0]], side_y(self, args[0]) < 0) if search is swing_path else (1, 0, False))
-            swings[args[0]] += search is swing_path
-        collected = [item for _, item in sorted(zip(rank, collected), key=lambda pair: pair[0])]  # stable
         # the home-branch lookups every search starts with, all in the first group's first round
         starts = [point for _, (search, args) in collected[groups[0]:] for point in _start_points(self, search, args)]
         hoisted, start = [self.branch_search(starts)], 0
@@ -161,6 +153,35 @@ class Geometry:
             if start >= len(collected):
                 break
         return build()
+
+    def speculate(self, builds, size=FIRST):
+        """Run the first ``size`` searches (in ``prefetch``'s order) that each of ``builds`` asks
+        for and that are not remembered, of all of them together in one set of IK rounds, and
+        remember them (``prefetch`` of each build then finds them: a build that fails there fails
+        at once). The results are those each search has alone."""
+        group = {}
+        for build in builds:
+            collected = self._collect(build)[1]
+            group.update((collected or [])[:size])
+        results = self.run([search(self, *args) for search, args in group.values()])
+        self._memo.update(zip(group, results))
+
+    def _collect(self, build):
+        """What ``build()`` returns while the searches it asks ``memo`` for are collected, and
+        those not remembered as (key, (search, args)), swings first (``prefetch``), or None
+        when it asks for one that failed before."""
+        self._collecting, self._doomed = {}, False
+        try:
+            first = build()
+        finally:
+            collected, self._collecting = list(self._collecting.items()), None
+        if self._doomed:
+            return first, None
+        swings, rank = collections.Counter(), []
+        for _, (search, args) in collected:  # (swing first, its leg's how manyth swing, right leg)
+            rank.append((0, swings[args[0]], side_y(self, args[0]) < 0) if search is swing_path else (1, 0, False))
+            swings[args[0]] += search is swing_path
+        return first, [item for _, item in sorted(zip(rank, collected), key=lambda pair: pair[0])]  # stable
 
     def branch_search(self, items):
         """Search: the joint angles of each (leg, point) of ``items`` (body frame) on the IK

@@ -14,6 +14,7 @@ rolls under the pelvis, sec. 2.2, Fig. 6) precedes every lift.
 """
 
 import dataclasses
+import functools
 
 from legbot.config import field
 from legbot.errors import UserError
@@ -276,6 +277,9 @@ def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None
         if needs & disabled:
             continue
         rejected = None
+        # the searches most likely to fail (prefetch's first group) of every pelvis height in one set of IK rounds
+        geometry.speculate([functools.partial(planner, box, geometry, params, height, params.tucks_m[0])
+                            for height in params.body_heights_m])
         # the pelvis height and the support polygon are regulated too: the lowest, least reshaped that works
         for height, tuck in ((height, tuck) for height in params.body_heights_m for tuck in params.tucks_m):
             def build():
