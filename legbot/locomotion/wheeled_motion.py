@@ -316,6 +316,14 @@ def polylines(polys, spacing_m=0.01):
     """``swing_points`` of each polyline of ``polys`` (sequences of corner points, or an (M, K, 3)
     array of M polylines of K corners), built at once (the same arithmetic): a list of (n, 3)
     arrays."""
+    points, ends = polyline_points(polys, spacing_m)
+    bounds = [0, *ends.tolist()]
+    return [points[start:end] for start, end in zip(bounds, bounds[1:])]
+
+
+def polyline_points(polys, spacing_m=0.01):
+    """The points of ``polylines(polys, spacing_m)`` one polyline after the other (N, 3), and
+    where each one ends in them."""
     if isinstance(polys, np.ndarray):
         flat = polys.reshape(-1, 3).astype(float)
         last = np.arange(1, len(polys) + 1) * polys.shape[1] - 1  # each one's last corner in ``flat``
@@ -335,8 +343,7 @@ def polylines(polys, spacing_m=0.01):
     points = a[segment] + delta[segment] * k[:, None] / steps[segment][:, None]
     ends = ends[last]
     points[ends - 1] = flat[last]  # the corner itself, untouched by the arithmetic
-    bounds = [0, *ends.tolist()]
-    return [points[start:end] for start, end in zip(bounds, bounds[1:])]
+    return points, ends
 
 
 def swing_margin(stance, name, points, spacing_m=0.05):

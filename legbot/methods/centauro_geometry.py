@@ -18,7 +18,7 @@ import typing
 import numpy as np
 
 from legbot.legs.wheeled import branches, start_angles, track_packed
-from legbot.locomotion.wheeled_motion import Stance, polylines
+from legbot.locomotion.wheeled_motion import Stance, polyline_points
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
 FIRST = 2  # searches in prefetch's first group: the first swings of a front and a rear leg
@@ -69,7 +69,7 @@ class Geometry:
 
     def follow(self, paths, stride=8):
         """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, or a Polyline:
-        its points at 2 cm steps, all built in one ``polylines`` call), the joint angles (n, 4)
+        its points at 2 cm steps, all built in one ``polyline_points`` call), the joint angles (n, 4)
         along the part of the points the leg follows (legbot.legs.wheeled.track_packed) and
         whether that is all of them. All paths in two vectorised IK calls: first every
         ``stride``-th point and each path's last one, only whether some IK branch reaches it
@@ -77,17 +77,23 @@ class Geometry:
         point, followed. The paths are packed once."""
         if not paths:
             return []
+        given = [k for k, (_, p, _) in enumerate(paths) if not isinstance(p, Polyline)]
         drawn = [k for k, (_, p, _) in enumerate(paths) if isinstance(p, Polyline)]
-        lines = dict(zip(drawn, polylines([paths[k][1].corners for k in drawn], spacing_m=0.02) if drawn else []))
-        paths = [(name, lines.get(k, p), q) for k, (name, p, q) in enumerate(paths)]
+        order, paths = given + drawn, [paths[k] for k in given + drawn]  # the given points first, then the drawn
+        parts = [np.asarray(p, float).reshape(-1, 3) for _, p, _ in paths[:len(given)]]
+        lengths = [len(p) for p in parts]
+        if drawn:
+            flat, ends = polyline_points([p.corners for _, p, _ in paths[len(given):]], spacing_m=0.02)
+            parts.append(flat)
+            lengths += np.diff(ends, prepend=0).tolist()
         names = list(dict.fromkeys(name for name, _, _ in paths))
         legs = [self._legs[name] for name in names]
         slot = {name: k for k, name in enumerate(names)}
-        points = np.concatenate([np.asarray(p, float).reshape(-1, 3) for _, p, _ in paths])
-        lengths = np.array([len(p) for _, p, _ in paths])
+        points = np.concatenate(parts)
+        lengths = np.array(lengths)
         starts = np.cumsum(lengths) - lengths
         which = np.repeat(np.array([slot[name] for name, _, _ in paths]), lengths)
-        near = np.array([start_angles(self._legs[name], p, q) for name, p, q in paths])
+        near = np.array([start_angles(self._legs[name], points[s:s + 1], q) for (name, _, q), s in zip(paths, starts)])
         local = np.arange(len(points)) - np.repeat(starts, lengths)
         coarse = np.flatnonzero((local % stride == 0) | (local == np.repeat(lengths, lengths) - 1))
         unreached = coarse[~branches(legs, which[coarse], points[coarse])[1].any(axis=0)]
@@ -103,7 +109,10 @@ class Geometry:
             tracks = track_packed(legs, which[keep], points[keep], offsets, cap[going], near[going])
             for k, s, n in zip(going.tolist(), offsets.tolist(), tracks.reached.tolist()):
                 angles[k] = tracks.q[s:s + n]
-        return [(q, len(q) == n) for q, n in zip(angles, lengths.tolist())]
+        answers = [None] * len(paths)
+        for k, q, n in zip(order, angles, lengths.tolist()):
+            answers[k] = (q, len(q) == n)
+        return answers
 
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
