@@ -93,14 +93,20 @@ class Geometry:
         lengths = np.array(lengths)
         starts = np.cumsum(lengths) - lengths
         which = np.repeat(np.array([slot[name] for name, _, _ in paths]), lengths)
-        near = np.array([start_angles(self._legs[name], points[s:s + 1], q) for (name, _, q), s in zip(paths, starts)])
+        begins, rows = {}, []  # most paths of a round start from the same angles
+        for (name, _, q), s in zip(paths, starts.tolist()):
+            if q is None or id(q) not in begins:
+                begins[id(q)] = start_angles(self._legs[name], points[s:s + 1], q)
+            rows.append(begins[id(q)])
+        near = np.array(rows)
         local = np.arange(len(points)) - np.repeat(starts, lengths)
         coarse = np.flatnonzero((local % stride == 0) | (local == np.repeat(lengths, lengths) - 1))
         unreached = coarse[~branches(legs, which[coarse], points[coarse])[1].any(axis=0)]
         path_of = np.repeat(np.arange(len(paths)), lengths)
         cap = lengths.copy()  # the first coarse point no branch reaches, per path
-        first = np.unique(path_of[unreached], return_index=True)
-        cap[first[0]] = local[unreached[first[1]]]
+        hit = path_of[unreached]  # ascending
+        first = np.flatnonzero(np.diff(hit, prepend=-1))
+        cap[hit[first]] = local[unreached[first]]
         keep = local < np.repeat(cap, lengths)
         angles = [np.empty((0, 4))] * len(paths)
         going = np.flatnonzero(cap > 0)
