@@ -67,11 +67,12 @@ class Geometry:
         except StopIteration as done:
             return done.value
 
-    def follow(self, paths, stride=8):
+    def follow(self, paths, stride=4):
         """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, or a Polyline:
         its points at 2 cm steps, all built in one ``polyline_points`` call), the joint angles (n, 4)
         along the part of the points the leg follows (legbot.legs.wheeled.track_packed) and
-        whether that is all of them. All paths in two vectorised IK calls: first every
+        whether that is all of them (of a Polyline that is not followed to its end, no angles:
+        its searches ask only whether it is). All paths in two vectorised IK calls: first every
         ``stride``-th point and each path's last one, only whether some IK branch reaches it
         (the leg stops at the first that none does, or before), then each path up to that
         point, followed. The paths are packed once."""
@@ -107,6 +108,7 @@ class Geometry:
         hit = path_of[unreached]  # ascending
         first = np.flatnonzero(np.diff(hit, prepend=-1))
         cap[hit[first]] = local[unreached[first]]
+        cap[len(given):][cap[len(given):] < lengths[len(given):]] = 0  # a Polyline: only whether it is followed
         keep = local < np.repeat(cap, lengths)
         angles = [np.empty((0, 4))] * len(paths)
         going = np.flatnonzero(cap > 0)
