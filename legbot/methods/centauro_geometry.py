@@ -21,7 +21,6 @@ from legbot.legs.wheeled import branches, start_angles, track_packed
 from legbot.locomotion.wheeled_motion import Stance, polyline_points
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
-FIRST = 2  # searches in prefetch's first group: the first swings of a front and a rear leg
 
 
 class Polyline(typing.NamedTuple):
@@ -138,44 +137,29 @@ class Geometry:
             self._doomed = True  # a search an earlier candidate ran has failed: this one fails too
         return self._memo[key]
 
-    def prefetch(self, build, groups=(FIRST,)):
+    def prefetch(self, build):
         """What ``build()`` returns, its searches run together: ``build()`` is called once to
         collect the searches it asks ``memo`` for, they run together, and it is called again to
         find them remembered (unless it asked for none: then its first result is the answer).
-        None as soon as one fails, or at once when ``build`` asks for one that failed before:
-        ``build`` then fails too (it needs all of them, and which it asks for does not depend on
-        their results), so it need not be called again. The swings run first (they fail most: a
-        leg that cannot lift over the box), each leg's first swing before any second one and the
-        left legs' first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
-        reach), then the next ``groups[1]``, ..., then the rest (more groups would stop sooner
-        on a failure but cost an IK round each). The home-branch lookups the later groups start
-        with run in the first group's first round (a round less for a plan that is built). The
-        order changes only how soon a failure shows, not the results."""
+        None when one fails, or at once when ``build`` asks for one that failed before (run by
+        ``speculate`` or an earlier build): ``build`` then fails too (it needs all of them, and
+        which it asks for does not depend on their results), so it need not be called again."""
         first, collected = self._collect(build)
         if collected is None:
             return None
         if not collected:
             return first  # every search it needs was remembered: this is the plan
-        # the home-branch lookups every search starts with, all in the first group's first round
-        starts = [point for _, (search, args) in collected[groups[0]:] for point in _start_points(self, search, args)]
-        hoisted, start = [self.branch_search(starts)], 0
-        for size in (*groups, len(collected)):
-            group = collected[start:start + size]
-            results = self.run(hoisted + [search(self, *args) for _, (search, args) in group])[len(hoisted):]
-            hoisted = []
-            self._memo.update(zip((key for key, _ in group), results))
-            start += size
-            if any(result is None for result in results):
-                return None
-            if start >= len(collected):
-                break
-        return build()
+        results = self.run([search(self, *args) for _, (search, args) in collected])
+        self._memo.update(zip((key for key, _ in collected), results))
+        return None if any(result is None for result in results) else build()
 
-    def speculate(self, builds, size=FIRST):
-        """Run the first ``size`` searches (in ``prefetch``'s order) that each of ``builds`` asks
-        for and that are not remembered, of all of them together in one set of IK rounds, and
-        remember them (``prefetch`` of each build then finds them: a build that fails there fails
-        at once). The results are those each search has alone."""
+    def speculate(self, builds, size=2):
+        """Run the first ``size`` searches that each of ``builds`` asks for (``_collect``'s order:
+        those that fail most) and that are not remembered, of all builds together in one set of
+        IK rounds, and remember them: ``prefetch`` of a build whose first searches failed then
+        fails at once, without its other searches. The results are those each search has alone;
+        the order changes only how soon a failure shows. The default: the first swings of a
+        front and a rear leg (the rear one at the edge of its reach)."""
         group = {}
         for build in builds:
             collected = self._collect(build)[1]
@@ -185,8 +169,9 @@ class Geometry:
 
     def _collect(self, build):
         """What ``build()`` returns while the searches it asks ``memo`` for are collected, and
-        those not remembered as (key, (search, args)), swings first (``prefetch``), or None
-        when it asks for one that failed before."""
+        those not remembered as (key, (search, args)), or None when it asks for one that failed
+        before. The swings come first (they fail most: a leg that cannot lift over the box),
+        each leg's first swing before any second one and the left legs' first."""
         self._collecting, self._doomed = {}, False
         try:
             first = build()
@@ -244,17 +229,6 @@ class Geometry:
             reached = xs[branches([self.card.leg(name)], np.zeros(len(xs), int), points)[1].any(axis=0)]
             self._reach[key] = (float(reached.min()), float(reached.max())) if len(reached) else (math.nan, math.nan)
         return self._reach[key]
-
-
-def _start_points(geometry, search, args):
-    """The (leg, point) items whose home-branch angles ``search(geometry, *args)`` (swing_path
-    or reshape_target) looks up first (``Geometry.branch_search``)."""
-    if search is swing_path:
-        leg, x_from, z_from, x_to, z_to, y = args[:6]
-        side = side_y(geometry, leg) * y
-        return [(leg, (x_from, side, z_from)), (leg, (x_to, side, z_to))]
-    leg, x, y, z = args[:4]
-    return [(leg, (x, y, z))]
 
 
 def together(searches):
