@@ -173,14 +173,21 @@ def _constants(leg):
 
 def _table(legs):
     """The numbers of ``legs`` that ``branches`` computes with, remembered per tuple of legs:
-    the rows of ``_constants`` (15, L), the joint limits (rad, with the 1e-9 tolerance of
-    ``ik``) as lower and upper (4, L), and whether the steering may stand at 0 (L,)."""
+    the entries of ``_constants``, the joint limits (rad, with the 1e-9 tolerance of ``ik``) as
+    (lower, upper) of the first four joints, and whether the steering may stand at 0; each a
+    float (bool) when all legs share it, else an array over the legs (L,) to be indexed per point."""
     key = tuple(id(leg) for leg in legs)
     if key not in _TABLES:
         bounds = np.array([[(lim.lower - 1e-9, lim.upper + 1e-9) for lim in leg.limits] for leg in legs])
         steer_ok = (bounds[:, 4, 0] <= 0.0) & (0.0 <= bounds[:, 4, 1])  # a lifted wheel's steering at 0
-        _TABLES[key] = (legs, np.array([_constants(leg) for leg in legs]).T.copy(), bounds[:, :4, 0].T.copy(),
-                        bounds[:, :4, 1].T.copy(), steer_ok)
+
+        def shared(values):
+            values = np.asarray(values)
+            return values[0].item() if (values == values[0]).all() else values.copy()
+
+        constants = np.array([_constants(leg) for leg in legs]).T
+        _TABLES[key] = (legs, [shared(row) for row in constants],
+                        [(shared(bounds[:, j, 0]), shared(bounds[:, j, 1])) for j in range(4)], shared(steer_ok))
     return _TABLES[key][1:]
 
 
@@ -195,10 +202,15 @@ def branches(legs, which, points):
     i (0: turned towards the wheel), knee j (0: bent forward)."""
     p = np.asarray(points, float).reshape(-1, 3)
     n = len(p)
-    table, low, high, steer_ok = _table(legs)
+    table, limits, steer_ok = _table(legs)
     if len(legs) == 1:  # one leg: its numbers as scalars
         which = np.zeros(1, int)
-    hx, hy, hz, ox, oz, lateral, lateral_bound, thigh, shank, lower, reach_min, reach_max, tt, ss, tts = table[:, which]
+
+    def per_point(value):
+        return value if isinstance(value, (float, bool)) else value[which]
+
+    hx, hy, hz, ox, oz, lateral, lateral_bound, thigh, shank, lower, reach_min, reach_max, tt, ss, tts = (
+        per_point(value) for value in table)
     dx, dy = p[:, 0] - hx, p[:, 1] - hy
     radial = np.hypot(dx, dy)
     outside = radial > lateral_bound  # else within the lateral offset of the hip-yaw axis
@@ -212,7 +224,7 @@ def branches(legs, which, points):
     sz = p[:, 2] - hz - oz + lower
     reach = np.hypot(sx, sz)
     ok = (reach_min <= reach) & (reach <= reach_max)
-    ok &= outside & steer_ok[which]
+    ok &= outside & per_point(steer_ok)
     cos_knee = (reach * reach - tt - ss) / tts
     bend = np.arccos(np.minimum(np.maximum(cos_knee, -1.0), 1.0))
     base = np.arctan2(-sx, -sz)
@@ -226,10 +238,12 @@ def branches(legs, which, points):
     np.negative(bend, out=q[2, :, 1])
     np.add(q[1], q[2], out=q[3])
     np.negative(q[3], out=q[3])  # the steering axis vertical
-    q = q.reshape(4, 4, n)
-    valid = np.repeat(ok, 2, axis=0)
-    valid &= ((low[:, None, which] <= q) & (q <= high[:, None, which])).all(axis=0)  # every joint in its limits
-    return q, valid
+    (low0, high0), (low1, high1), (low2, high2), (low3, high3) = (
+        (per_point(low), per_point(high)) for low, high in limits)
+    ok &= (low0 <= yaw) & (yaw <= high0)  # every joint in its limits: the hip yaw per yaw, the others per branch
+    valid = (low1 <= q[1]) & (q[1] <= high1) & (low2 <= q[2]) & (q[2] <= high2) & (low3 <= q[3]) & (q[3] <= high3)
+    valid &= ok[:, None, :]
+    return q.reshape(4, 4, n), valid.reshape(4, n)
 
 
 @dataclasses.dataclass

@@ -277,7 +277,7 @@ def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None
         if needs & disabled:
             continue
         rejected = None
-        # the searches most likely to fail (prefetch's first group) of every pelvis height in one set of IK rounds
+        # the searches most likely to fail (the first swings) of every pelvis height, in one set of IK rounds
         geometry.speculate([functools.partial(planner, box, geometry, params, height, params.tucks_m[0])
                             for height in params.body_heights_m])
         # the pelvis height and the support polygon are regulated too: the lowest, least reshaped that works
