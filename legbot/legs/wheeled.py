@@ -173,21 +173,18 @@ def _constants(leg):
 
 def _table(legs):
     """The numbers of ``legs`` that ``branches`` computes with, remembered per tuple of legs:
-    the entries of ``_constants``, the joint limits (rad, with the 1e-9 tolerance of ``ik``) as
-    (lower, upper) of the first four joints, and whether the steering may stand at 0; each a
-    float (bool) when all legs share it, else an array over the legs (L,) to be indexed per point."""
-    key = tuple(id(leg) for leg in legs)
+    the entries of ``_constants``, then the lower and upper joint limits of the first four
+    joints (rad, with the 1e-9 tolerance of ``ik``), then whether the steering may stand at 0;
+    each a float (bool) when all legs share it, else an array over the legs (L,) to be indexed
+    per point; and the indices of those arrays."""
+    key = tuple(map(id, legs))
     if key not in _TABLES:
         bounds = np.array([[(lim.lower - 1e-9, lim.upper + 1e-9) for lim in leg.limits] for leg in legs])
         steer_ok = (bounds[:, 4, 0] <= 0.0) & (0.0 <= bounds[:, 4, 1])  # a lifted wheel's steering at 0
-
-        def shared(values):
-            values = np.asarray(values)
-            return values[0].item() if (values == values[0]).all() else values.copy()
-
-        constants = np.array([_constants(leg) for leg in legs]).T
-        _TABLES[key] = (legs, [shared(row) for row in constants],
-                        [(shared(bounds[:, j, 0]), shared(bounds[:, j, 1])) for j in range(4)], shared(steer_ok))
+        rows = [*np.array([_constants(leg) for leg in legs]).T, *bounds[:, :4, :].transpose(1, 2, 0).reshape(8, -1),
+                steer_ok]
+        values = [row[0].item() if (row == row[0]).all() else row.copy() for row in rows]
+        _TABLES[key] = (legs, values, [k for k, value in enumerate(values) if isinstance(value, np.ndarray)])
     return _TABLES[key][1:]
 
 
@@ -202,15 +199,13 @@ def branches(legs, which, points):
     i (0: turned towards the wheel), knee j (0: bent forward)."""
     p = np.asarray(points, float).reshape(-1, 3)
     n = len(p)
-    table, limits, steer_ok = _table(legs)
-    if len(legs) == 1:  # one leg: its numbers as scalars
-        which = np.zeros(1, int)
-
-    def per_point(value):
-        return value if isinstance(value, (float, bool)) else value[which]
-
-    hx, hy, hz, ox, oz, lateral, lateral_bound, thigh, shank, lower, reach_min, reach_max, tt, ss, tts = (
-        per_point(value) for value in table)
+    values, varying = _table(legs)
+    if varying:  # the numbers the legs do not share, per point
+        values = list(values)
+        for k in varying:
+            values[k] = values[k][which]
+    (hx, hy, hz, ox, oz, lateral, lateral_bound, thigh, shank, lower, reach_min, reach_max, tt, ss, tts,
+     low0, high0, low1, high1, low2, high2, low3, high3, steer_ok) = values
     dx, dy = p[:, 0] - hx, p[:, 1] - hy
     radial = np.hypot(dx, dy)
     outside = radial > lateral_bound  # else within the lateral offset of the hip-yaw axis
@@ -224,7 +219,7 @@ def branches(legs, which, points):
     sz = p[:, 2] - hz - oz + lower
     reach = np.hypot(sx, sz)
     ok = (reach_min <= reach) & (reach <= reach_max)
-    ok &= outside & per_point(steer_ok)
+    ok &= outside & steer_ok
     cos_knee = (reach * reach - tt - ss) / tts
     bend = np.arccos(np.minimum(np.maximum(cos_knee, -1.0), 1.0))
     base = np.arctan2(-sx, -sz)
@@ -238,8 +233,6 @@ def branches(legs, which, points):
     np.negative(bend, out=q[2, :, 1])
     np.add(q[1], q[2], out=q[3])
     np.negative(q[3], out=q[3])  # the steering axis vertical
-    (low0, high0), (low1, high1), (low2, high2), (low3, high3) = (
-        (per_point(low), per_point(high)) for low, high in limits)
     ok &= (low0 <= yaw) & (yaw <= high0)  # every joint in its limits: the hip yaw per yaw, the others per branch
     valid = (low1 <= q[1]) & (q[1] <= high1) & (low2 <= q[2]) & (q[2] <= high2) & (low3 <= q[3]) & (q[3] <= high3)
     valid &= ok[:, None, :]
