@@ -3,11 +3,12 @@ parameters are regulated from the obstacle estimate; here each is also checked o
 the reach of each leg, the joint angles of its home IK branch at a point, a swing over the
 obstacle and the Reshape roll of a partner wheel, each followed on one joint configuration.
 
-The searches are generators: each yields a list of paths, (leg, points, start angles), and
-receives per path the joint angles along the part the leg follows. ``Geometry.run`` drives many
-searches side by side and evaluates all the paths they yield in one round with one vectorised
-IK call (legbot.legs.wheeled.track_paths), so the searches of a candidate plan cost a few numpy
-calls instead of thousands of IK calls. Body frame: x forward, y left, z up (m).
+The searches are generators: each yields a list of paths, (leg, points or Polyline, start
+angles), and receives per path the joint angles along the part the leg follows and whether that
+is all of it. ``Geometry.run`` drives many searches side by side and evaluates all the paths
+they yield in one round (``Geometry.follow``: a coarse reachability check, then one vectorised
+branch-following IK call, legbot.legs.wheeled.track_packed), so the searches of a candidate plan
+cost a few numpy calls instead of thousands of IK calls. Body frame: x forward, y left, z up (m).
 """
 
 import collections
