@@ -16,6 +16,7 @@ from legbot.legs.wheeled import JUMP_RAD, track_paths
 from legbot.locomotion.wheeled_motion import Stance, polylines, support_margin, support_margins, swing_margin, \
     swing_points
 from legbot.methods import centauro_plan as cp
+from legbot.methods.centauro_geometry import Polyline
 from legbot.methods.centauro_replay import _lift_margins, _lines, _moves
 from legbot.perception.segmentation import Box
 from legbot.robots import load_robot
@@ -172,11 +173,18 @@ def test_vectorised_track_follows_the_branch_the_ik_follows_point_by_point():
             changed += len({(round(q[0], 1), q[2] > 0) for q in expected}) > 1
         stopped += len(expected) < len(points)
     assert stopped > 20 and changed > 0  # the lines did leave the workspace and change branch
-    geometry = cp.Geometry(card)  # the planner follows them a few points of each at a time: the same
-    followed = geometry.follow([(leg.name, points, near) for leg, points, near in paths if near is not None], stride=5)
+    geometry = cp.Geometry(card)  # the planner's rounds (cut at the first unreachable point): the same
+    followed = geometry.follow([(leg.name, points, near) for leg, points, near in paths if near is not None])
     kept = [k for k, (_, _, near) in enumerate(paths) if near is not None]
     for k, (angles, whole) in zip(kept, followed):
         assert np.array_equal(angles, tracks.path(k)[:, :4]) and whole == tracks.followed(k)
+    corners = [(leg, (tuple(points[0]), tuple(points[len(points) // 2]), tuple(points[-1])), None)
+               for leg, points, _ in paths]  # as Polylines from the IK's first choice: whether followed to the end
+    drawn = geometry.follow([(leg.name, Polyline(c), near) for leg, c, near in corners])
+    lines = track_paths([(leg, points, near) for (leg, _, near), points in zip(corners, polylines(
+        [c for _, c, _ in corners], 0.02))])
+    assert [whole for _, whole in drawn] == [lines.followed(k) for k in range(len(corners))]
+    assert 0 < sum(whole for _, whole in drawn) < len(drawn)
 
 
 def test_polylines_margins_and_swing_margin_match_their_point_by_point_forms():

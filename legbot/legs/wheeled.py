@@ -280,7 +280,12 @@ def track_packed(legs, which, points, starts, lengths, nears, max_jump=JUMP_RAD)
     """``track_paths`` of paths packed into arrays: ``points`` (N, 3) of all paths one after the
     other, point k of leg ``legs[which[k]]``, path i the ``lengths[i]`` points from ``starts[i]``
     followed from the angles ``nears[i]`` (4,). Returns Tracks."""
-    q, valid = branches(legs, which, points)
+    return track_branches(*branches(legs, which, points), starts, lengths, nears, max_jump)
+
+
+def track_branches(q, valid, starts, lengths, nears, max_jump=JUMP_RAD):
+    """``track_packed`` of paths whose IK solutions ``branches`` already gave (``q``, ``valid``
+    of their points one after the other)."""
     return _chase(q, valid, starts, lengths, nears, max_jump)
 
 

@@ -18,7 +18,7 @@ import typing
 
 import numpy as np
 
-from legbot.legs.wheeled import branches, start_angles, track_packed
+from legbot.legs.wheeled import branches, start_angles, track_branches
 from legbot.locomotion.wheeled_motion import Stance, polyline_points
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
@@ -67,15 +67,15 @@ class Geometry:
         except StopIteration as done:
             return done.value
 
-    def follow(self, paths, stride=4):
+    def follow(self, paths):
         """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, or a Polyline:
         its points at 2 cm steps, all built in one ``polyline_points`` call), the joint angles (n, 4)
         along the part of the points the leg follows (legbot.legs.wheeled.track_packed) and
         whether that is all of them (of a Polyline that is not followed to its end, no angles:
-        its searches ask only whether it is). All paths in two vectorised IK calls: first every
-        ``stride``-th point and each path's last one, only whether some IK branch reaches it
-        (the leg stops at the first that none does, or before), then each path up to that
-        point, followed. The paths are packed once."""
+        its searches ask only whether it is). One vectorised IK evaluation of all points, then
+        each path followed up to its first point that no IK branch reaches (the leg stops there
+        or before); a Polyline with such a point is not followed at all. The paths are packed
+        once."""
         if not paths:
             return []
         given = [k for k, (_, p, _) in enumerate(paths) if not isinstance(p, Polyline)]
@@ -101,20 +101,20 @@ class Geometry:
             rows.append(begins[id(q)])
         near = np.array(rows)
         local = np.arange(len(points)) - np.repeat(starts, lengths)
-        coarse = np.flatnonzero((local % stride == 0) | (local == np.repeat(lengths, lengths) - 1))
-        unreached = coarse[~branches(legs, which[coarse], points[coarse])[1].any(axis=0)]
+        q, valid = branches(legs, which, points)
+        unreached = np.flatnonzero(~valid.any(axis=0))
         path_of = np.repeat(np.arange(len(paths)), lengths)
-        cap = lengths.copy()  # the first coarse point no branch reaches, per path
+        cap = lengths.copy()  # the first point no branch reaches, per path: the leg stops there or before
         hit = path_of[unreached]  # ascending
         first = np.flatnonzero(np.diff(hit, prepend=-1))
         cap[hit[first]] = local[unreached[first]]
         cap[len(given):][cap[len(given):] < lengths[len(given):]] = 0  # a Polyline: only whether it is followed
-        keep = local < np.repeat(cap, lengths)
+        keep = np.flatnonzero(local < np.repeat(cap, lengths))
         angles = [np.empty((0, 4))] * len(paths)
         going = np.flatnonzero(cap > 0)
         if len(going):
             offsets = np.cumsum(cap[going]) - cap[going]
-            tracks = track_packed(legs, which[keep], points[keep], offsets, cap[going], near[going])
+            tracks = track_branches(q[:, :, keep], valid[:, keep], offsets, cap[going], near[going])
             for k, s, n in zip(going.tolist(), offsets.tolist(), tracks.reached.tolist()):
                 angles[k] = tracks.q[s:s + n]
         answers = [None] * len(paths)
