@@ -6,10 +6,10 @@ obstacle and the Reshape roll of a partner wheel, each followed on one joint con
 The searches are generators: each yields a list of paths, (leg, points or Polyline, start
 angles), and receives per path the joint angles along the part the leg follows and whether that
 is all of it. ``Geometry.run`` drives many searches side by side and evaluates all the paths
-they yield in one round (``Geometry.follow``: a coarse reachability check, then one vectorised
-branch-following IK call, legbot.legs.wheeled.track_packed), so the searches of a candidate plan
-cost a few numpy calls instead of thousands of IK calls. Body frame: x forward, y left, z up (m).
-"""
+they yield in one round (``Geometry.follow``: one vectorised IK evaluation of all their points,
+then the branch following, legbot.legs.wheeled.track_branches), so the searches of a candidate
+plan cost a few numpy calls instead of thousands of IK calls. Body frame: x forward, y left, z up
+(m)."""
 
 import collections
 import functools
@@ -70,7 +70,7 @@ class Geometry:
     def follow(self, paths):
         """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, or a Polyline:
         its points at 2 cm steps, all built in one ``polyline_points`` call), the joint angles (n, 4)
-        along the part of the points the leg follows (legbot.legs.wheeled.track_packed) and
+        along the part of the points the leg follows (legbot.legs.wheeled.track_branches) and
         whether that is all of them (of a Polyline that is not followed to its end, no angles:
         its searches ask only whether it is). One vectorised IK evaluation of all points, then
         each path followed up to its first point that no IK branch reaches (the leg stops there
