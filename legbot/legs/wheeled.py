@@ -173,14 +173,18 @@ def _constants(leg):
 
 def _table(legs):
     """The numbers of ``legs`` that ``branches`` computes with, remembered per tuple of legs:
-    the rows of ``_constants`` (15, L), the joint limits (rad, with the 1e-9 tolerance of
-    ``ik``) as lower and upper (4, L), and whether the steering may stand at 0 (L,)."""
-    key = tuple(id(leg) for leg in legs)
+    the entries of ``_constants``, then the lower and upper joint limits of the first four
+    joints (rad, with the 1e-9 tolerance of ``ik``), then whether the steering may stand at 0;
+    each a float (bool) when all legs share it, else an array over the legs (L,) to be indexed
+    per point; and the indices of those arrays."""
+    key = tuple(map(id, legs))
     if key not in _TABLES:
         bounds = np.array([[(lim.lower - 1e-9, lim.upper + 1e-9) for lim in leg.limits] for leg in legs])
         steer_ok = (bounds[:, 4, 0] <= 0.0) & (0.0 <= bounds[:, 4, 1])  # a lifted wheel's steering at 0
-        _TABLES[key] = (legs, np.array([_constants(leg) for leg in legs]).T.copy(), bounds[:, :4, 0].T.copy(),
-                        bounds[:, :4, 1].T.copy(), steer_ok)
+        rows = [*np.array([_constants(leg) for leg in legs]).T, *bounds[:, :4, :].transpose(1, 2, 0).reshape(8, -1),
+                steer_ok]
+        values = [row[0].item() if (row == row[0]).all() else row.copy() for row in rows]
+        _TABLES[key] = (legs, values, [k for k, value in enumerate(values) if isinstance(value, np.ndarray)])
     return _TABLES[key][1:]
 
 
@@ -195,10 +199,13 @@ def branches(legs, which, points):
     i (0: turned towards the wheel), knee j (0: bent forward)."""
     p = np.asarray(points, float).reshape(-1, 3)
     n = len(p)
-    table, low, high, steer_ok = _table(legs)
-    if len(legs) == 1:  # one leg: its numbers as scalars
-        which = np.zeros(1, int)
-    hx, hy, hz, ox, oz, lateral, lateral_bound, thigh, shank, lower, reach_min, reach_max, tt, ss, tts = table[:, which]
+    values, varying = _table(legs)
+    if varying:  # the numbers the legs do not share, per point
+        values = list(values)
+        for k in varying:
+            values[k] = values[k][which]
+    (hx, hy, hz, ox, oz, lateral, lateral_bound, thigh, shank, lower, reach_min, reach_max, tt, ss, tts,
+     low0, high0, low1, high1, low2, high2, low3, high3, steer_ok) = values
     dx, dy = p[:, 0] - hx, p[:, 1] - hy
     radial = np.hypot(dx, dy)
     outside = radial > lateral_bound  # else within the lateral offset of the hip-yaw axis
@@ -212,7 +219,7 @@ def branches(legs, which, points):
     sz = p[:, 2] - hz - oz + lower
     reach = np.hypot(sx, sz)
     ok = (reach_min <= reach) & (reach <= reach_max)
-    ok &= outside & steer_ok[which]
+    ok &= outside & steer_ok
     cos_knee = (reach * reach - tt - ss) / tts
     bend = np.arccos(np.minimum(np.maximum(cos_knee, -1.0), 1.0))
     base = np.arctan2(-sx, -sz)
@@ -226,10 +233,10 @@ def branches(legs, which, points):
     np.negative(bend, out=q[2, :, 1])
     np.add(q[1], q[2], out=q[3])
     np.negative(q[3], out=q[3])  # the steering axis vertical
-    q = q.reshape(4, 4, n)
-    valid = np.repeat(ok, 2, axis=0)
-    valid &= ((low[:, None, which] <= q) & (q <= high[:, None, which])).all(axis=0)  # every joint in its limits
-    return q, valid
+    ok &= (low0 <= yaw) & (yaw <= high0)  # every joint in its limits: the hip yaw per yaw, the others per branch
+    valid = (low1 <= q[1]) & (q[1] <= high1) & (low2 <= q[2]) & (q[2] <= high2) & (low3 <= q[3]) & (q[3] <= high3)
+    valid &= ok[:, None, :]
+    return q.reshape(4, 4, n), valid.reshape(4, n)
 
 
 @dataclasses.dataclass
@@ -273,7 +280,12 @@ def track_packed(legs, which, points, starts, lengths, nears, max_jump=JUMP_RAD)
     """``track_paths`` of paths packed into arrays: ``points`` (N, 3) of all paths one after the
     other, point k of leg ``legs[which[k]]``, path i the ``lengths[i]`` points from ``starts[i]``
     followed from the angles ``nears[i]`` (4,). Returns Tracks."""
-    q, valid = branches(legs, which, points)
+    return track_branches(*branches(legs, which, points), starts, lengths, nears, max_jump)
+
+
+def track_branches(q, valid, starts, lengths, nears, max_jump=JUMP_RAD):
+    """``track_packed`` of paths whose IK solutions ``branches`` already gave (``q``, ``valid``
+    of their points one after the other)."""
     return _chase(q, valid, starts, lengths, nears, max_jump)
 
 

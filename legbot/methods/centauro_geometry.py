@@ -3,23 +3,31 @@ parameters are regulated from the obstacle estimate; here each is also checked o
 the reach of each leg, the joint angles of its home IK branch at a point, a swing over the
 obstacle and the Reshape roll of a partner wheel, each followed on one joint configuration.
 
-The searches are generators: each yields a list of paths, (leg, points, start angles), and
-receives per path the joint angles along the part the leg follows. ``Geometry.run`` drives many
-searches side by side and evaluates all the paths they yield in one round with one vectorised
-IK call (legbot.legs.wheeled.track_paths), so the searches of a candidate plan cost a few numpy
-calls instead of thousands of IK calls. Body frame: x forward, y left, z up (m).
-"""
+The searches are generators: each yields a list of paths, (leg, points or Polyline, start
+angles), and receives per path the joint angles along the part the leg follows and whether that
+is all of it. ``Geometry.run`` drives many searches side by side and evaluates all the paths
+they yield in one round (``Geometry.follow``: one vectorised IK evaluation of all their points,
+then the branch following, legbot.legs.wheeled.track_branches), so the searches of a candidate
+plan cost a few numpy calls instead of thousands of IK calls. Body frame: x forward, y left, z up
+(m)."""
 
 import collections
 import functools
 import math
+import typing
 
 import numpy as np
 
-from legbot.legs.wheeled import branches, start_angles, track_packed
-from legbot.locomotion.wheeled_motion import Stance, polylines
+from legbot.legs.wheeled import branches, start_angles, track_branches
+from legbot.locomotion.wheeled_motion import Stance, polyline_points
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
+
+
+class Polyline(typing.NamedTuple):
+    """A path given by its corner points (body frame, m): Geometry.follow builds its points."""
+
+    corners: object
 
 
 class Geometry:
@@ -59,37 +67,60 @@ class Geometry:
         except StopIteration as done:
             return done.value
 
-    def follow(self, paths, chunk=16):
-        """Per (leg, points, start angles) of ``paths``, the joint angles (n, 4) along the part
-        of the points the leg follows (legbot.legs.wheeled.track_paths): all paths together,
-        ``chunk`` points of each per vectorised IK call, a path dropped where the leg stops (as
-        the point-by-point IK would). The paths are packed into arrays once (track_packed)."""
+    def follow(self, paths):
+        """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, or a Polyline:
+        its points at 2 cm steps, all built in one ``polyline_points`` call), the joint angles (n, 4)
+        along the part of the points the leg follows (legbot.legs.wheeled.track_branches) and
+        whether that is all of them (of a Polyline that is not followed to its end, no angles:
+        its searches ask only whether it is). One vectorised IK evaluation of all points, then
+        each path followed up to its first point that no IK branch reaches (the leg stops there
+        or before); a Polyline with such a point is not followed at all. The paths are packed
+        once."""
         if not paths:
             return []
+        given = [k for k, (_, p, _) in enumerate(paths) if not isinstance(p, Polyline)]
+        drawn = [k for k, (_, p, _) in enumerate(paths) if isinstance(p, Polyline)]
+        order, paths = given + drawn, [paths[k] for k in given + drawn]  # the given points first, then the drawn
+        parts = [np.asarray(p, float).reshape(-1, 3) for _, p, _ in paths[:len(given)]]
+        lengths = [len(p) for p in parts]
+        if drawn:
+            flat, ends = polyline_points([p.corners for _, p, _ in paths[len(given):]], spacing_m=0.02)
+            parts.append(flat)
+            lengths += np.diff(ends, prepend=0).tolist()
         names = list(dict.fromkeys(name for name, _, _ in paths))
         legs = [self._legs[name] for name in names]
         slot = {name: k for k, name in enumerate(names)}
-        points = np.concatenate([np.asarray(p, float).reshape(-1, 3) for _, p, _ in paths])
-        lengths = np.array([len(p) for _, p, _ in paths])
+        points = np.concatenate(parts)
+        lengths = np.array(lengths)
         starts = np.cumsum(lengths) - lengths
         which = np.repeat(np.array([slot[name] for name, _, _ in paths]), lengths)
-        near = np.array([start_angles(self._legs[name], p, q) for name, p, q in paths])
-        angles, done = np.empty((len(points), 4)), np.zeros(len(paths), int)
-        active = np.flatnonzero(lengths > 0)
-        while len(active):
-            size = np.minimum(chunk, lengths[active] - done[active])
-            offsets = np.cumsum(size) - size
-            local = np.arange(int(size.sum()))
-            index = np.repeat(starts[active] + done[active] - offsets, size) + local
-            tracks = track_packed(legs, which[index], points[index], offsets, size, near[active])
-            reached = tracks.reached
-            kept = local - np.repeat(offsets, size) < np.repeat(reached, size)
-            angles[index[kept]] = tracks.q[kept]
-            done[active] += reached
-            going = (reached == size) & (done[active] < lengths[active])
-            near[active[going]] = tracks.q[(offsets + reached - 1)[going]]
-            active = active[going]
-        return [angles[s:s + n] for s, n in zip(starts.tolist(), done.tolist())]
+        begins, rows = {}, []  # most paths of a round start from the same angles
+        for (name, _, q), s in zip(paths, starts.tolist()):
+            if q is None or id(q) not in begins:
+                begins[id(q)] = start_angles(self._legs[name], points[s:s + 1], q)
+            rows.append(begins[id(q)])
+        near = np.array(rows)
+        local = np.arange(len(points)) - np.repeat(starts, lengths)
+        q, valid = branches(legs, which, points)
+        unreached = np.flatnonzero(~valid.any(axis=0))
+        path_of = np.repeat(np.arange(len(paths)), lengths)
+        cap = lengths.copy()  # the first point no branch reaches, per path: the leg stops there or before
+        hit = path_of[unreached]  # ascending
+        first = np.flatnonzero(np.diff(hit, prepend=-1))
+        cap[hit[first]] = local[unreached[first]]
+        cap[len(given):][cap[len(given):] < lengths[len(given):]] = 0  # a Polyline: only whether it is followed
+        keep = np.flatnonzero(local < np.repeat(cap, lengths))
+        angles = [np.empty((0, 4))] * len(paths)
+        going = np.flatnonzero(cap > 0)
+        if len(going):
+            offsets = np.cumsum(cap[going]) - cap[going]
+            tracks = track_branches(q[:, :, keep], valid[:, keep], offsets, cap[going], near[going])
+            for k, s, n in zip(going.tolist(), offsets.tolist(), tracks.reached.tolist()):
+                angles[k] = tracks.q[s:s + n]
+        answers = [None] * len(paths)
+        for k, q, n in zip(order, angles, lengths.tolist()):
+            answers[k] = (q, len(q) == n)
+        return answers
 
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
@@ -107,43 +138,53 @@ class Geometry:
             self._doomed = True  # a search an earlier candidate ran has failed: this one fails too
         return self._memo[key]
 
-    def prefetch(self, build, groups=(2,)):
+    def prefetch(self, build):
         """What ``build()`` returns, its searches run together: ``build()`` is called once to
         collect the searches it asks ``memo`` for, they run together, and it is called again to
         find them remembered (unless it asked for none: then its first result is the answer).
-        None as soon as one fails, or at once when ``build`` asks for one that failed before:
-        ``build`` then fails too (it needs all of them, and which it asks for does not depend on
-        their results), so it need not be called again. The swings run first (they fail most: a
-        leg that cannot lift over the box), each leg's first swing before any second one and the
-        left legs' first; the first ``groups[0]`` (a front and a rear lift, the rear one at the edge of its
-        reach), then the next ``groups[1]``, ..., then the rest (more groups would stop sooner
-        on a failure but cost an IK round each). The order changes only how soon a failure
-        shows, not the results."""
+        None when one fails, or at once when ``build`` asks for one that failed before (run by
+        ``speculate`` or an earlier build): ``build`` then fails too (it needs all of them, and
+        which it asks for does not depend on their results), so it need not be called again."""
+        first, collected = self._collect(build)
+        if collected is None:
+            return None
+        if not collected:
+            return first  # every search it needs was remembered: this is the plan
+        results = self.run([search(self, *args) for _, (search, args) in collected])
+        self._memo.update(zip((key for key, _ in collected), results))
+        return None if any(result is None for result in results) else build()
+
+    def speculate(self, builds, size=2):
+        """Run the first ``size`` searches that each of ``builds`` asks for (``_collect``'s order:
+        those that fail most) and that are not remembered, of all builds together in one set of
+        IK rounds, and remember them: ``prefetch`` of a build whose first searches failed then
+        fails at once, without its other searches. The results are those each search has alone;
+        the order changes only how soon a failure shows. The default: the first swings of a
+        front and a rear leg (the rear one at the edge of its reach)."""
+        group = {}
+        for build in builds:
+            collected = self._collect(build)[1]
+            group.update((collected or [])[:size])
+        results = self.run([search(self, *args) for search, args in group.values()])
+        self._memo.update(zip(group, results))
+
+    def _collect(self, build):
+        """What ``build()`` returns while the searches it asks ``memo`` for are collected, and
+        those not remembered as (key, (search, args)), or None when it asks for one that failed
+        before. The swings come first (they fail most: a leg that cannot lift over the box),
+        each leg's first swing before any second one and the left legs' first."""
         self._collecting, self._doomed = {}, False
         try:
             first = build()
         finally:
             collected, self._collecting = list(self._collecting.items()), None
         if self._doomed:
-            return None
-        if not collected:
-            return first  # every search it needs was remembered: this is the plan
+            return first, None
         swings, rank = collections.Counter(), []
         for _, (search, args) in collected:  # (swing first, its leg's how manyth swing, right leg)
             rank.append((0, swings[args[0]], side_y(self, args[0]) < 0) if search is swing_path else (1, 0, False))
             swings[args[0]] += search is swing_path
-        collected = [item for _, item in sorted(zip(rank, collected), key=lambda pair: pair[0])]  # stable
-        start = 0
-        for size in (*groups, len(collected)):
-            group = collected[start:start + size]
-            results = self.run([search(self, *args) for _, (search, args) in group])
-            self._memo.update(zip((key for key, _ in group), results))
-            start += size
-            if any(result is None for result in results):
-                return None
-            if start >= len(collected):
-                break
-        return build()
+        return first, [item for _, item in sorted(zip(rank, collected), key=lambda pair: pair[0])]  # stable
 
     def branch_search(self, items):
         """Search: the joint angles of each (leg, point) of ``items`` (body frame) on the IK
@@ -157,10 +198,9 @@ class Geometry:
                 x, y, z = (float(v) for v in point)
                 missing[key] = (name, (home, (home[0], home[1], z), (x, y, z)))
         if missing:
-            lines = polylines(np.array([corners for _, corners in missing.values()]), spacing_m=0.02)
-            followed = yield [(name, points, self.home_q[name]) for (name, _), points in zip(missing.values(), lines)]
-            for key, points, q in zip(missing, lines, followed):
-                self._branch[key] = q[-1] if len(q) == len(points) else None
+            followed = yield [(name, Polyline(corners), self.home_q[name]) for name, corners in missing.values()]
+            for key, (q, whole) in zip(missing, followed):
+                self._branch[key] = q[-1] if whole else None
         return [self._branch[key] for key in keys]
 
     def follow_search(self, name, start, paths):
@@ -171,7 +211,7 @@ class Geometry:
         if q is None or not paths:
             return [False] * len(paths)
         followed = yield [(name, points, q) for points in paths]
-        return [len(angles) == len(points) for angles, points in zip(followed, paths)]
+        return [whole for _, whole in followed]
 
     def precompute(self, params):
         """Scan the ground-level reach of both leg pairs at every stepping height once, so that
@@ -271,7 +311,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             ends[:, :, 1, 0] = x + np.array(usable)[ks.start:ks.stop]
             ends[:, :, 1, 1] = side
             ends[:, :, 1, 2] = heights[todo][:, None]
-            lines = polylines(ends.reshape(-1, 2, 3), spacing_m=0.02)
+            lines = [Polyline(line) for line in ends.reshape(-1, 2, 3)]
             followed = yield from geometry.follow_search(leg, start, lines)
             for i, h in enumerate(todo):
                 found[h] = next((k for j, k in enumerate(ks) if followed[i * len(ks) + j]), None)
@@ -290,7 +330,7 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
             candidates.append(tuple(path + [over, (float(x_to), side, float(z_to))]))
     hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, (x_from, side, z_from), paths),
                                     len(candidates), lambda ks: (
-        polylines([((x_from, side, z_from), *candidates[k]) for k in ks], spacing_m=0.02)))
+        [Polyline(((x_from, side, z_from), *candidates[k])) for k in ks]))
     return None if hit is None else candidates[hit]
 
 
@@ -363,7 +403,7 @@ def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     best = None
     for chunk in (range(0, 1), range(1, len(dxs))):  # the straight roll first: it may reach under the pelvis
         followed = yield [(leg, rolls[k], start) for k in chunk]
-        counts = roll_prefixes(card_leg, [q[:, 0] for q in followed], [math.atan2(-y, dxs[k]) for k in chunk])
+        counts = roll_prefixes(card_leg, [q[:, 0] for q, _ in followed], [math.atan2(-y, dxs[k]) for k in chunk])
         for k, count in zip(chunk, counts):
             if count and (best is None or abs(rolls[k][count - 1][1]) < abs(best[1]) - 1e-9):
                 best = rolls[k][count - 1]
