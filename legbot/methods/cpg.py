@@ -21,9 +21,10 @@ lift profile is the bell-shaped PF activation of eq 8 over the swing's phase.
 
 ``injured``: from the CPG step ``at_step`` the leg's nociceptor fires (N = 1: its afferents no
 longer reach the RG neurons) and the CPG sends it nothing more: its paw stays at the offset
-from its neutral point where the CPG left it (torque stays on, as in the paper), shifted only
-with every other paw by the body's balance sway; it counts as support while it carries at least
-``LOADED`` of the weight, but a healthy leg's spike waits until two healthy legs stand.
+from its neutral point where the CPG left it (in the air if the injury came mid-swing; torque
+stays on, as in the paper), shifted only with every other paw by the body's balance sway; it
+counts as support while it carries at least ``LOADED`` of the weight, but a healthy leg's spike
+waits until two healthy legs stand.
 
 Not in the paper (needed by this position-controlled robot, which has no body-sway muscles):
 each swing starts with a ``sway_fraction`` in which every foot shifts so that the body's centre
@@ -157,6 +158,7 @@ class _Leg:
     redirect_lift: float = 0.0  # lift phase at the redirect
     over_dz: float = 0.0  # height the redirected foot keeps until it is over its new landing point
     swinging: bool = False
+    unlanded: bool = False  # swung, its paw not yet measured back on the ground
     swing_start_t: float = 0.0
     swing_duration: float = 0.0
     swing_from_dx: float = 0.0
@@ -228,7 +230,10 @@ class Cpg(Controller):
         for injury in self.params.injured:
             leg = self.state[injury.leg]
             if not leg.injured and self.cpg_step >= injury.at_step:
-                leg.injured = True
+                # a swing under way ends where it is: the CPG sends the leg nothing more, and a
+                # leg left "swinging" kept the balance shift and the stepping rules waiting on
+                # it (RH injured at step 1600, LF at 1200: a deadlocked or fallen robot)
+                leg.injured, leg.swinging, leg.pending = True, False, False
                 decisions.append({"kind": "leg_injured", "leg": injury.leg, "cpg_step": self.cpg_step,
                                   "s_stim": stimulus(self.params.stimulus, self.cpg_step)})
 
@@ -249,7 +254,7 @@ class Cpg(Controller):
             leg.cycle_s = t - leg.last_spike_t
         leg.last_spike_t = t
         limit = self.params.swing_fraction * leg.cycle_s if leg.cycle_s else self.params.swing_s
-        leg.swinging, leg.swing_start_t = True, t
+        leg.swinging, leg.unlanded, leg.swing_start_t = True, True, t
         leg.swing_duration = min(self.params.swing_s, limit)
         leg.swing_from_dx, leg.swing_from_dy = leg.dx, leg.dy
         leg.land_dx, leg.land_dy, leg.redirected, leg.unsafe_seen = self.params.step_length_m / 2, 0.0, False, False
@@ -388,6 +393,9 @@ class Cpg(Controller):
             decisions.append({"kind": "cpg_start", "stimulus": dataclasses.asdict(self.params.stimulus),
                               "step_length_m": self.params.step_length_m, "dt": self.constants.dt})
         force, swing = self._feedback(readings)
+        for name, off in zip(LEG_ORDER, swing):
+            state = self.state[name]
+            state.unlanded = state.unlanded and (state.swinging or bool(off))
         self.grounded = {n: bool(f >= LOADED) for n, f in zip(LEG_ORDER, force)}
         # the CPG runs at its own dt: as many steps as have elapsed by time t
         while self.cpg_step * self.constants.dt <= t:
@@ -395,8 +403,10 @@ class Cpg(Controller):
             injured = np.array([1.0 if self.state[n].injured else 0.0 for n in LEG_ORDER])
             s_stim = stimulus(self.params.stimulus, self.cpg_step)
             # S_j of eq 3: leg j's swing phase, from its PF spike (the sway before lift-off
-            # included) until its paw is measured back on the ground
-            in_swing = np.maximum(swing, [1.0 if self.state[n].swinging else 0.0 for n in LEG_ORDER])
+            # included) until its paw is measured back on the ground; a stance paw the body's
+            # tilt lifts is not swinging (it was counted, and with LF injured at step 1200 a
+            # dangling RH's afferent held LF's RG up through W_SR, silencing the other three)
+            in_swing = np.array([1.0 if self.state[n].unlanded else 0.0 for n in LEG_ORDER])
             spikes = self.network.step(s_stim, force, in_swing * (1 - injured), injured)
             for i, name in enumerate(LEG_ORDER):
                 if spikes[i] and not self.stopping and not self.state[name].injured and not self.state[name].swinging:
