@@ -1,13 +1,16 @@
 """AQuRo sudden-obstacle trials (paper, Avoiding a Sudden Obstacle / Fig. 13B): a 3 x 3 x 2 cm
-block appears 0.1 s after a fore paw lifts, on its intended foothold or 2 cm further ahead, for
-several swings of LF and RF and several seeds; prints a table of the redirect latencies.
+block appears a third of the way through a fore paw's flight (legbot.analysis.redirects.
+FLIGHT_FRACTION: the paper's 0.1 s into a swing of more than 0.21 s), on its intended foothold
+or 2 cm further ahead, for several swings of LF and RF and several seeds; prints a table of the
+redirect latencies and names every trial that is not redirected to a clear foothold in 0.11 s.
 
-Each seed's blind run (no ToF map) gives, for each chosen swing, its lift-off (the paw's foot
-contact ends), its touchdown and the controller's predicted foothold (the ``landing`` of the
-controller state, the paper's green ball) 0.1 s after lift-off; a trial then runs the ToF
-scenario with the same seed and the block there. Usage (about 0.5 CPU min per trial):
+Each seed's blind run (no ToF map) gives, for each chosen swing, the paw's planned flight (the
+``flight_s`` of its swing_start decision) and the controller's predicted foothold (the
+``landing`` of the controller state, the paper's green ball) when the block appears; a trial
+then runs the ToF scenario with the same seed and the block there. Usage (about 0.5 CPU min
+per trial):
 
-    PYTHONPATH=. nice -n 5 python bench/aquro_sudden_trials.py [--seeds 0 1] [--swings 3] [--jobs 2] [--out DIR] [--reuse]
+    PYTHONPATH=. nice -n 5 python bench/aquro_sudden_trials.py [--seeds 0 1] [--swings 3] [--fraction F] [--jobs 2] [--out DIR] [--reuse]
 """
 
 import argparse
@@ -19,7 +22,7 @@ import tempfile
 import numpy as np
 
 from legbot.analysis.analyze import analyze
-from legbot.analysis.redirects import swing_aims
+from legbot.analysis.redirects import FLIGHT_FRACTION, swing_aims
 from legbot.recording.reader import open_log
 from legbot.scenario import load_scenario
 from legbot.sim.loop import run_scenario
@@ -27,12 +30,8 @@ from legbot.sim.loop import run_scenario
 SCENARIOS = pathlib.Path(__file__).resolve().parents[1] / "scenarios" / "aquro"
 STRIDE = 0.16  # m, as scenarios/aquro/sudden-obstacle.yaml
 BLOCK = [0.03, 0.03, 0.02]  # m
-DELAY = 0.1  # s after lift-off (the paper)
 OFFSETS = (0.0, 0.02)  # m ahead of the aim
-# A trial is out of scope when the blind run's paw is down again sooner than this after the
-# block appears: the map sees a block at its first update (every 1/30 s) and confirms it at the
-# next, so no redirect can come before the paw lands on or against it
-MIN_AIRBORNE_S = 0.05
+LATENCY_S = 0.11  # the paper's redirect time
 
 
 def trial(job):
@@ -51,8 +50,8 @@ def trial(job):
     found = analyze(log).to_json()["swing_redirects"] or {"redirects": []}
     mine = [r for r in found["redirects"] if r["leg"] == leg and r["latency_s"] is not None]
     false = [r for r in found["redirects"] if r not in mine[:1]]
-    return {"seed": seed, "leg": leg, "start": swing["start"], "lift": swing["lift"], "ahead": ahead,
-            "to_touchdown": swing["touchdown"] - swing["appear"],
+    return {"seed": seed, "leg": leg, "start": swing["start"], "lift": swing["lift"], "land": swing["land"],
+            "appear": swing["appear"], "ahead": ahead,
             "latency": mine[0]["latency_s"] if mine else None, "clear": bool(mine and mine[0]["clear"]),
             "false": len(false), "log": str(log)}
 
@@ -62,6 +61,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1])
     ap.add_argument("--swings", type=int, default=3, help="swings per fore leg starting after 2.5 s")
+    ap.add_argument("--fraction", type=float, default=FLIGHT_FRACTION,
+                    help="the block appears this fraction of the paw's flight after its lift-off")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default=None, help="directory for the logs (default: a temporary one)")
     ap.add_argument("--reuse", action="store_true", help="analyse the logs already in --out instead of re-running them")
@@ -75,24 +76,27 @@ def main():
             run_scenario(load_scenario(SCENARIOS / "base.yaml", [f"seed={seed}", "duration_s=11",
                                                                   f"controller.params.step_length_m={STRIDE}"]), blind)
         for leg in ("LF", "RF"):
-            jobs += [(seed, leg, s, ahead, str(out), args.reuse) for s in swing_aims(open_log(blind), leg, 2.5, args.swings, DELAY)
+            jobs += [(seed, leg, s, ahead, str(out), args.reuse) for s in swing_aims(open_log(blind), leg, 2.5, args.swings, args.fraction)
                      for ahead in OFFSETS]
     with multiprocessing.Pool(args.jobs) as pool:
         rows = pool.map(trial, jobs, chunksize=1)
-    print("| seed | leg | swing start s | lift-off s | block | appear -> touchdown s | latency s | clear | false redirects |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| seed | leg | swing start s | flight s | block | appears s | appear -> landing s | latency s | clear | false redirects |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         latency = "none" if r["latency"] is None else f"{r['latency']:.3f}"
-        scope = "" if r["to_touchdown"] >= MIN_AIRBORNE_S else " (out of scope: paw down)"
-        print(f"| {r['seed']} | {r['leg']} | {r['start']:.3f} | {r['lift']:.3f} | {'on aim' if r['ahead'] == 0 else '+2 cm'} | "
-              f"{r['to_touchdown']:.3f}{scope} | {latency} | {'yes' if r['clear'] else '-'} | {r['false']} |")
-    scoped = [r for r in rows if r["to_touchdown"] >= MIN_AIRBORNE_S]
-    met = [r for r in scoped if r["latency"] is not None and r["latency"] <= 0.11 and r["clear"]]
+        print(f"| {r['seed']} | {r['leg']} | {r['start']:.3f} | {r['lift']:.3f}-{r['land']:.3f} | "
+              f"{'on aim' if r['ahead'] == 0 else '+2 cm'} | {r['appear']:.3f} | {r['land'] - r['appear']:.3f} | "
+              f"{latency} | {'yes' if r['clear'] else '-'} | {r['false']} |")
+    met = [r for r in rows if r["latency"] is not None and r["latency"] <= LATENCY_S and r["clear"]]
     latencies = np.array([r["latency"] for r in met])
-    print(f"\n{len(met)} of {len(scoped)} trials in scope redirected to a clear foothold within 0.11 s"
+    print(f"\n{len(met)} of {len(rows)} trials redirected to a clear foothold within {LATENCY_S} s"
           + (f" (latency {latencies.min():.3f}-{latencies.max():.3f} s, median {np.median(latencies):.3f})" if len(met) else "")
-          + f"; {len(rows) - len(scoped)} out of scope (paw down < {MIN_AIRBORNE_S} s after the appearance);"
-          + f" false redirects {sum(r['false'] for r in rows)}; logs in {out}")
+          + f"; false redirects {sum(r['false'] for r in rows)}; block at {args.fraction:.3f} of the flight; logs in {out}")
+    for r in rows:
+        if r not in met:
+            print(f"FAILED: seed {r['seed']} {r['leg']} swing {r['start']:.3f} s, block {r['ahead'] * 100:.0f} cm ahead: "
+                  f"latency {r['latency']}, clear {r['clear']} ({r['log']})")
+
 
 if __name__ == "__main__":
     main()

@@ -2,14 +2,17 @@
 /scene update after the start that adds obstacles), each ``swing_redirect`` decision, its
 latency from the latest appearance before it, and whether its new landing point is clear of
 every obstacle footprint in the scene; and, for sudden-obstacle trials, when a blind run's
-swings lift off and where they aim (``swing_aims``)."""
+paws fly and where they aim (``swing_aims``)."""
 
 import math
 
-import numpy as np
-
-from legbot.analysis.gaits import contact_series, foot_heights
 from legbot.recording import channels
+
+# The paper drops its obstacle "0.1 S after the leg starts swinging" and redirects the swing
+# 0.11 s later, so its swing lasted more than 0.21 s; it gives no swing duration. A trial here
+# drops the block a third of the way through the paw's flight, as 0.1 s is of a 0.3 s swing
+# (0.1 s after this robot's measured lift-off left seed 1's paws 0.000-0.034 s of flight).
+FLIGHT_FRACTION = 1 / 3
 
 
 def _inside(xy, obstacle, margin=0.0):
@@ -41,34 +44,24 @@ def analyze_redirects(log):
     return {"appearances": appearances, "redirects": redirects}
 
 
-def swing_aims(log, leg, first_s, count, delay_s=0.1, lifted_m=0.005):
+def swing_aims(log, leg, first_s, count, fraction=FLIGHT_FRACTION):
     """Up to ``count`` swings of ``leg`` starting (``swing_start`` decision) at or after
-    ``first_s`` in an open ``log``: dicts of start, lift (s: the paw first ``lifted_m`` above
-    its height at the start), touchdown (s: back within ``lifted_m`` of it after its highest
-    point in the next second), appear (``delay_s`` after the lift, ms-rounded: the paper drops
-    its obstacle 0.1 s after the swing starts), aim (world xy: the controller state's predicted
-    ``landing`` of the leg then) and yaw (rad, the heading then)."""
-    _, _, links = contact_series(log)
-    ts, z = foot_heights(log, links)[leg]
-    starts = [t for _, t, p in log.messages([channels.DECISIONS.topic])
+    ``first_s`` in an open ``log``: dicts of start, lift and land (s: the paw's planned flight,
+    the decision's ``flight_s``), appear (``fraction`` of the flight after its lift-off,
+    ms-rounded: the paper drops its obstacle 0.1 s into the swing, see FLIGHT_FRACTION), aim
+    (world xy: the controller state's predicted ``landing`` of the leg then) and yaw (rad, the
+    heading then)."""
+    starts = [(t, p["flight_s"]) for _, t, p in log.messages([channels.DECISIONS.topic])
               if p.get("kind") == "swing_start" and p["leg"] == leg and t >= first_s]
     states = [(t, p) for _, t, p in log.messages([channels.STATE.topic])]
     poses = [(t, p) for _, t, p in log.messages([channels.POSE.topic])]
     found = []
-    for start in starts[:count]:
-        i = int(np.searchsorted(ts, start))
-        up = np.flatnonzero(z[i:] - z[i] > lifted_m)
-        if not len(up):
-            continue
-        window = np.flatnonzero((ts >= ts[i + up[0]]) & (ts <= ts[i + up[0]] + 1.0))
-        peak = window[int(np.argmax(z[window]))]
-        down = np.flatnonzero(z[peak:] - z[i] < lifted_m)
-        appear = round(float(ts[i + up[0]]) + delay_s, 3)
+    for start, (lift, land) in starts[:count]:
+        appear = round(lift + fraction * (land - lift), 3)
         aim = next((p["landing"][leg] for t, p in states if t >= appear and leg in p.get("landing", {})), None)
-        if not len(down) or aim is None:
+        if aim is None:
             continue
         q = min(poses, key=lambda a: abs(a[0] - appear))[1].pose.orientation
-        found.append({"start": start, "lift": float(ts[i + up[0]]), "touchdown": float(ts[peak + down[0]]),
-                      "appear": appear, "aim": [float(v) for v in aim],
+        found.append({"start": start, "lift": lift, "land": land, "appear": appear, "aim": [float(v) for v in aim],
                       "yaw": math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))})
     return found

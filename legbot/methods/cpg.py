@@ -258,7 +258,10 @@ class Cpg(Controller):
         leg.swing_duration = min(self.params.swing_s, limit)
         leg.swing_from_dx, leg.swing_from_dy = leg.dx, leg.dy
         leg.land_dx, leg.land_dy, leg.redirected, leg.unsafe_seen = self.params.step_length_m / 2, 0.0, False, False
-        decisions.append({"kind": "swing_start", "leg": name, "cpg_step": self.cpg_step, "s_stim": s_stim})
+        lead = self.params.sway_fraction * leg.swing_duration
+        # the paw's planned flight (s): the lift phase between the sways (a redirect may stretch it)
+        decisions.append({"kind": "swing_start", "leg": name, "cpg_step": self.cpg_step, "s_stim": s_stim,
+                          "flight_s": [t + lead, t + leg.swing_duration - lead]})
 
     def _swing_phases(self, leg, t):
         """(sway 0..1, lift phase 0..1 or None) of a swinging leg at time ``t``."""
