@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 from legbot.methods.cpg import CpgParams
-from legbot.methods.cpg_redirect import judge_landing, over_obstacle
+from legbot.methods.cpg_redirect import judge_landing, land_offset, over_obstacle, reachable
 from legbot.perception.affordance import SAFE, UNSAFE
+from legbot.robots import UnreachableError, load_robot
 
 
 def _floor_with_block(height=0.02):
@@ -60,3 +61,28 @@ def test_the_redirected_foot_stays_up_until_over_its_new_landing_point():
     blend, dz = over_obstacle(leg, 0.5 + 0.5 * 0.8, 0.005)  # over the new point, still up
     assert blend == pytest.approx(1.0) and dz == pytest.approx(0.05)
     assert over_obstacle(leg, 1.0, 0.0) == (1.0, 0.0)  # landed
+
+
+def test_a_landing_point_counts_as_reachable_exactly_when_the_legs_ik_reaches_it():
+    leg = load_robot("aquro").leg("LF")
+    pose = types.SimpleNamespace(values={"position": [1.0, -0.5, 0.27], "yaw": 0.6})
+    shift = np.array([0.03, -0.05])
+    yaw = pose.values["yaw"]
+    g = np.linspace(-0.3, 0.3, 31)  # base-frame offsets around the neutral foot, most out of reach
+    base = np.array(leg.neutral_foot_xyz[:2]) + np.array([(x, y) for x in g for y in g])
+    world = np.column_stack([1.0 + np.cos(yaw) * base[:, 0] - np.sin(yaw) * base[:, 1],
+                             -0.5 + np.sin(yaw) * base[:, 0] + np.cos(yaw) * base[:, 1]])
+    got = reachable(leg, pose, world, shift)
+
+    def ik_ok(xy):
+        land = land_offset(leg, pose, xy, shift)
+        try:
+            for s in (shift, (0.0, 0.0)):
+                leg.ik(np.array(leg.neutral_foot_xyz) + [land[0] + s[0], land[1] + s[1], 0.0])
+        except UnreachableError:
+            return False
+        return True
+
+    assert 0 < got.sum() < len(got)  # both kinds of point
+    assert list(got) == [ik_ok(xy) for xy in world]
+    assert land_offset(leg, pose, world[0], shift) == pytest.approx(base[0] - leg.neutral_foot_xyz[:2] - shift)

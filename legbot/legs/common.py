@@ -3,6 +3,8 @@
 import dataclasses
 import xml.etree.ElementTree as ET
 
+import numpy as np
+
 from legbot.errors import UserError
 
 
@@ -22,6 +24,21 @@ class JointLimit:
     def contains(self, angle, tol=1e-9):
         """Whether ``angle`` (rad) lies within the limits."""
         return self.lower - tol <= angle <= self.upper + tol
+
+
+def reaches(leg, feet_xyz):
+    """Per foot point of ``feet_xyz`` (K, 3) m, base frame: whether ``leg`` reaches it; in one
+    call for a leg kind with an array form (``leg.reaches``), else one ``leg.ik`` each."""
+    if hasattr(leg, "reaches"):
+        return leg.reaches(feet_xyz)
+    ok = []
+    for foot in feet_xyz:
+        try:
+            leg.ik(foot)
+            ok.append(True)
+        except UnreachableError:
+            ok.append(False)
+    return np.array(ok, dtype=bool)
 
 
 def floats(text, default):

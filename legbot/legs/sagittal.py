@@ -103,6 +103,37 @@ class SagittalLeg:
         check_limits(self, (allowed or candidates)[0], where)
 
 
+    def reaches(self, feet_xyz):
+        """Per foot point of ``feet_xyz`` (K, 3) m, base frame: whether ``ik`` finds joint angles
+        for it. The same tests as ``ik``, on all points in one numpy pass."""
+        thigh, shin = self.lengths
+        ox, oy, oz = self.hfe_offset
+        hx, hy, hz = self.hip_xyz
+        feet = np.asarray(feet_xyz, dtype=float).reshape(-1, 3)
+        py, pz = feet[:, 1] - hy, feet[:, 2] - hz
+        depth_sq = py * py + pz * pz - oy * oy
+        ok = depth_sq > 1e-12
+        z_leg = -np.sqrt(np.where(ok, depth_sq, 1.0))
+        q_haa = _remainder(np.arctan2(pz, py) - np.arctan2(z_leg, oy))
+        sx, sz = feet[:, 0] - hx - ox, z_leg - oz
+        reach = np.hypot(sx, sz)
+        ok &= (abs(thigh - shin) - 1e-9 <= reach) & (reach <= thigh + shin + 1e-9)
+        cos_knee = (reach * reach - thigh * thigh - shin * shin) / (2 * thigh * shin)
+        bend = np.arccos(np.clip(cos_knee, -1.0, 1.0))
+        fits = np.zeros(len(feet), dtype=bool)
+        for q_kfe in (bend, -bend):
+            q_hfe = _remainder(np.arctan2(-sx, -sz) - np.arctan2(shin * np.sin(q_kfe), thigh + shin * np.cos(q_kfe)))
+            fits |= np.all([(limit.lower - 1e-9 <= q) & (q <= limit.upper + 1e-9)
+                            for q, limit in zip((q_haa, q_hfe, q_kfe), self.limits)], axis=0)
+        return ok & fits
+
+
+def _remainder(angle):
+    """math.remainder(angle, tau) of angles (rad) within [-2 pi, 2 pi], exactly (a subtraction
+    of tau from an angle in (pi, 2 pi] is exact)."""
+    return np.where(angle > math.pi, angle - math.tau, np.where(angle < -math.pi, angle + math.tau, angle))
+
+
 def build(spec, where, urdf, base_link, problems):
     """A SagittalLeg from one card entry, checking the URDF has the layout the IK assumes."""
     joints = chain(spec, ROLES, where, urdf, base_link, problems)

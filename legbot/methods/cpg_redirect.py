@@ -10,8 +10,9 @@ import math
 
 import numpy as np
 
-from legbot.robots import UnreachableError
+from legbot.legs.common import reaches
 from legbot.perception.affordance import SAFE, UNKNOWN, UNSAFE, safe_foothold
+from legbot.perception.heightmap import to_horizontal
 
 
 def judge_landing(nodes, labels, target, params, seen_before, reachable=None):
@@ -42,26 +43,26 @@ def judge_landing(nodes, labels, target, params, seen_before, reachable=None):
 
 
 def land_offset(leg, pose, xy, shift):
-    """Landing offset (dx, dy) from ``leg``'s neutral point that puts its paw on world point
-    ``xy`` with the feet's balance ``shift`` (base x-y) and the body at body_pose ``pose``."""
-    yaw = pose.values["yaw"]
-    dxw, dyw = xy[0] - pose.values["position"][0], xy[1] - pose.values["position"][1]
-    base = (math.cos(yaw) * dxw + math.sin(yaw) * dyw, -math.sin(yaw) * dxw + math.cos(yaw) * dyw)
-    return base[0] - leg.neutral_foot_xyz[0] - shift[0], base[1] - leg.neutral_foot_xyz[1] - shift[1]
+    """Landing offsets (dx, dy) from ``leg``'s neutral point that put its paw on world points
+    ``xy`` ((2,) or (K, 2)) with the feet's balance ``shift`` (base x-y) and the body at
+    body_pose ``pose``; (2,) or (K, 2) as ``xy``."""
+    xy = np.asarray(xy, dtype=float)
+    flat = np.column_stack([xy.reshape(-1, 2), np.zeros(xy.size // 2)])
+    base = to_horizontal(flat, pose.values["position"], pose.values["yaw"])[:, :2]
+    land = base - np.asarray(leg.neutral_foot_xyz[:2]) - np.asarray(shift)
+    return land.reshape(xy.shape)
 
 
 def reachable(leg, pose, points_xy, shift):
     """Per world point (K, 2): can ``leg`` land there with the balance ``shift`` now and once it
-    has faded out (a few dozen nodes near a landing point, one analytic IK each)."""
-    ok = np.ones(len(points_xy), dtype=bool)
-    for i, xy in enumerate(points_xy):
-        land = land_offset(leg, pose, xy, shift)
-        for s in (shift, (0.0, 0.0)):
-            try:
-                leg.ik(np.array(leg.neutral_foot_xyz) + [land[0] + s[0], land[1] + s[1], 0.0])
-            except UnreachableError:
-                ok[i] = False
-                break
+    has faded out (one array IK test over all points, legbot.legs.common.reaches)."""
+    land = land_offset(leg, pose, points_xy, shift).reshape(-1, 2)
+    neutral = np.asarray(leg.neutral_foot_xyz, dtype=float)
+    ok = np.ones(len(land), dtype=bool)
+    for s in (shift, (0.0, 0.0)):
+        feet = np.column_stack([neutral[0] + (land[:, 0] + s[0]), neutral[1] + (land[:, 1] + s[1]),
+                                np.full(len(land), neutral[2] + 0.0)])
+        ok &= reaches(leg, feet)
     return ok
 
 
