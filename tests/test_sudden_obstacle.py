@@ -31,7 +31,7 @@ def blind_log(tmp_path_factory):
 # 2 cm further ahead; bench/aquro_sudden_trials.py runs these and more (both fore legs, seeds)
 @pytest.mark.parametrize("leg, after_s, ahead_m", [("LF", 3.0, 0.0), ("RF", 5.0, 0.02)])
 def test_the_swing_is_redirected_within_0_11_s(tmp_path, blind_log, leg, after_s, ahead_m):
-    swing = swing_aims(open_log(blind_log), leg, after_s, 1)[0]  # the paper: 0.1 s after lift-off
+    swing = swing_aims(open_log(blind_log), leg, after_s, 1)[0]  # a third of the way through its flight
     appear = swing["appear"]
     x = swing["aim"][0] + ahead_m * math.cos(swing["yaw"])
     y = swing["aim"][1] + ahead_m * math.sin(swing["yaw"])
