@@ -32,28 +32,30 @@ STRIDE = 0.16  # m, as scenarios/aquro/sudden-obstacle.yaml
 BLOCK = [0.03, 0.03, 0.02]  # m
 OFFSETS = (0.0, 0.02)  # m ahead of the aim
 LATENCY_S = 0.11  # the paper's redirect time
+AFTER_S = 1.5  # s simulated after the appearance: the redirected paw lands and the next swings follow
 
 
 def trial(job):
     """Run one trial; its row: latency of the first redirect of the swinging leg after the
-    block appeared (None without one), whether it lands clear, and the false redirects (other
-    legs, or before the appearance)."""
+    block appeared (None without one), whether it lands clear, the other redirects (other legs,
+    later swings, or before the appearance) and how the run ended (a fall fails the trial)."""
     seed, leg, swing, ahead, out, reuse = job
     x = swing["aim"][0] + ahead * math.cos(swing["yaw"])
     y = swing["aim"][1] + ahead * math.sin(swing["yaw"])
     log = pathlib.Path(out) / f"s{seed}-{leg}-{swing['lift']:.2f}-{int(ahead * 100)}cm.mcap"
-    overrides = [f"seed={seed}", f"duration_s={swing['appear'] + 0.5:.3f}",
+    overrides = [f"seed={seed}", f"duration_s={swing['appear'] + AFTER_S:.3f}",
                  f"controller.params.step_length_m={STRIDE}",
                  f"obstacles=[{{type: box, position: [{x:.4f}, {y:.4f}], size: {BLOCK}, appear_at_s: {swing['appear']}}}]"]
     if not (reuse and log.exists()):
         run_scenario(load_scenario(SCENARIOS / "tof-base.yaml", overrides), log)
-    found = analyze(log).to_json()["swing_redirects"] or {"redirects": []}
+    result = analyze(log).to_json()
+    found = result["swing_redirects"] or {"redirects": []}
     mine = [r for r in found["redirects"] if r["leg"] == leg and r["latency_s"] is not None]
     false = [r for r in found["redirects"] if r not in mine[:1]]
     return {"seed": seed, "leg": leg, "start": swing["start"], "lift": swing["lift"], "land": swing["land"],
             "appear": swing["appear"], "ahead": ahead,
             "latency": mine[0]["latency_s"] if mine else None, "clear": bool(mine and mine[0]["clear"]),
-            "false": len(false), "log": str(log)}
+            "false": len(false), "end": result["status"], "end_t": result["duration_s"], "log": str(log)}
 
 
 def main():
@@ -80,22 +82,24 @@ def main():
                      for ahead in OFFSETS]
     with multiprocessing.Pool(args.jobs) as pool:
         rows = pool.map(trial, jobs, chunksize=1)
-    print("| seed | leg | swing start s | flight s | block | appears s | appear -> landing s | latency s | clear | false redirects |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| seed | leg | swing start s | flight s | block | appears s | appear -> landing s | latency s | clear | run end | other redirects |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         latency = "none" if r["latency"] is None else f"{r['latency']:.3f}"
         print(f"| {r['seed']} | {r['leg']} | {r['start']:.3f} | {r['lift']:.3f}-{r['land']:.3f} | "
               f"{'on aim' if r['ahead'] == 0 else '+2 cm'} | {r['appear']:.3f} | {r['land'] - r['appear']:.3f} | "
-              f"{latency} | {'yes' if r['clear'] else '-'} | {r['false']} |")
-    met = [r for r in rows if r["latency"] is not None and r["latency"] <= LATENCY_S and r["clear"]]
-    latencies = np.array([r["latency"] for r in met])
-    print(f"\n{len(met)} of {len(rows)} trials redirected to a clear foothold within {LATENCY_S} s"
-          + (f" (latency {latencies.min():.3f}-{latencies.max():.3f} s, median {np.median(latencies):.3f})" if len(met) else "")
-          + f"; false redirects {sum(r['false'] for r in rows)}; block at {args.fraction:.3f} of the flight; logs in {out}")
+              f"{latency} | {'yes' if r['clear'] else '-'} | {r['end']} at {r['end_t']:.2f} s | {r['false']} |")
+    redirected = [r for r in rows if r["latency"] is not None and r["latency"] <= LATENCY_S and r["clear"]]
+    met = [r for r in redirected if r["end"] != "fall"]
+    latencies = np.array([r["latency"] for r in redirected])
+    print(f"\n{len(redirected)} of {len(rows)} trials redirected to a clear foothold within {LATENCY_S} s"
+          + (f" (latency {latencies.min():.3f}-{latencies.max():.3f} s, median {np.median(latencies):.3f})" if len(redirected) else "")
+          + f", {len(met)} of them without a fall in the {AFTER_S} s after the appearance; other redirects "
+          + f"{sum(r['false'] for r in rows)}; block at {args.fraction:.3f} of the flight; logs in {out}")
     for r in rows:
         if r not in met:
             print(f"FAILED: seed {r['seed']} {r['leg']} swing {r['start']:.3f} s, block {r['ahead'] * 100:.0f} cm ahead: "
-                  f"latency {r['latency']}, clear {r['clear']} ({r['log']})")
+                  f"latency {r['latency']}, clear {r['clear']}, {r['end']} at {r['end_t']:.2f} s ({r['log']})")
 
 
 if __name__ == "__main__":
