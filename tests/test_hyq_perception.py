@@ -60,14 +60,52 @@ def test_mapper_replaces_what_the_new_cloud_covers_and_keeps_what_lies_behind():
     first = np.column_stack([grid, np.zeros(len(grid))])  # ground seen from x = 0
     mapper.update(first, [0, 0, 0.6], np.eye(3))
     assert 50 * 30 <= len(mapper.points) <= 51 * 31  # one point per 2 cm voxel of the 1 m x 0.6 m patch
-    # the robot moved 0.5 m: the new cloud (x 0.5..1.5) shows a 5 cm step; the old ground there goes
+    # the robot moved 0.5 m: the new cloud (x 0.5..1.5) shows a 5 cm step; the old ground under
+    # it goes (but for its one-cell edge, where old and new points both stay)
     second = np.column_stack([grid + [0.5, 0], np.full(len(grid), 0.05)])
     points = mapper.update(second, [0.5, 0, 0.6], np.eye(3))
     old = points[:, 0] < 0.5
-    assert points[old, 2] == pytest.approx(0.0) and points[~old, 2] == pytest.approx(0.05)
+    under = (points[:, 0] >= 0.54) & (np.abs(points[:, 1]) < 0.26)
+    assert points[old, 2] == pytest.approx(0.0) and points[under, 2] == pytest.approx(0.05)
+    assert under.sum() >= 20 * 25
     # map box: 1.5 m behind the base; points farther back are cut
     points = mapper.update(second + [3.0, 0, 0], [3.5, 0, 0.6], np.eye(3))
     assert points[:, 0].min() >= 3.5 - 1.5 - 1e-9
+
+
+def test_mapper_keeps_the_map_beside_the_slanted_edge_of_the_camera_view():
+    # the view is a trapezoid, narrow near the robot: a bar beside its near end lies inside the
+    # cloud's bounding box, and a few new points fall in the 4 cm cells on the slanted edge
+    mapper = CloudMapper()
+    grid = np.stack(np.meshgrid(np.arange(0.3, 1.3, 0.01), np.arange(-0.7, 0.7, 0.01)), -1).reshape(-1, 2)
+    bar = np.abs(grid[:, 0] - 0.5) <= 0.025
+    mapper.update(np.column_stack([grid, np.where(bar, 0.10, 0.0)]), [0, 0, 0.6], np.eye(3))
+    in_view = np.abs(grid[:, 1]) <= 0.1 + 0.5 * (grid[:, 0] - 0.3)
+    before = mapper.points[mapper.points[:, 2] > 0.05]
+    outside = np.abs(before[:, 1]) > 0.1 + 0.5 * (before[:, 0] - 0.3) + 0.01
+    points = mapper.update(np.column_stack([grid[in_view], np.where(bar[in_view], 0.10, 0.0)]), [0, 0, 0.6],
+                           np.eye(3))
+    top = points[points[:, 2] > 0.05]
+    assert len(top) >= len(before) and outside.sum() > 40
+    kept = {tuple(np.round(p, 6)) for p in top}
+    assert all(tuple(np.round(p, 6)) in kept for p in before[outside])  # every bar point outside the view stays
+
+
+def test_a_map_the_camera_no_longer_refreshes_stays_as_it_was():
+    # the robot walks on (1.3 cm and 0.5 deg a frame) and looks only far ahead: the voxel grid
+    # is fixed in the world, so the map behind it is not re-gridded and thinned frame after frame
+    mapper = CloudMapper()
+    rng = np.random.default_rng(0)
+    ground = np.column_stack([rng.uniform(0.0, 1.0, 6000), rng.uniform(-0.3, 0.3, 6000), rng.normal(0.0, 0.02, 6000)])
+    first = mapper.update(ground, [0, 0, 0.6], np.eye(3)).copy()
+    far = np.column_stack([rng.uniform(2.0, 2.5, 500), rng.uniform(-0.3, 0.3, 500), np.zeros(500)])
+    for k in range(1, 41):
+        yaw = math.radians(0.5 * k)
+        rotation = np.array([[math.cos(yaw), -math.sin(yaw), 0], [math.sin(yaw), math.cos(yaw), 0], [0, 0, 1.0]])
+        points = mapper.update(far, [0.013 * k, 0, 0.6], rotation)
+    behind = points[points[:, 0] < 1.0]
+    assert len(behind) == len(first)
+    assert np.sort(behind[:, 0]) == pytest.approx(np.sort(first[:, 0]), abs=1e-9)
 
 
 def test_heightmap_has_mean_heights_a_default_where_empty_and_the_foothold_in_the_middle():

@@ -102,14 +102,22 @@ class MapIndex:
         near = self._near(base_position, yaw, center_hf, reach)
         return heightmap(near, center_hf, default_z, side_px, pixel_m, edges)
 
-    def ground_z(self, base_position, half_m, default_z, min_points=100):
-        """The lower quartile of the z (m, world) of the map points within ``half_m`` in x and y
-        of the base (bars and a pallet that cover less than three quarters of it do not move
-        it), or ``default_z`` when fewer than ``min_points`` lie there."""
+    def ground_z(self, base_position, half_m, default_z, min_points=100, pixel_m=PIXEL_M):
+        """The lower quartile of the mean z (m, world) of the map's ``pixel_m`` pixels within
+        ``half_m`` in x and y of the base (bars and a pallet that cover less than three quarters
+        of it do not move it), or ``default_z`` when fewer than ``min_points`` lie there. Pixel
+        means, as the heightmaps it is the ground of are: the lower quartile of the points
+        themselves lies 2 cm below flat ground (2 cm depth noise), which read a flat landing
+        spot as a step up."""
         lo, hi = np.searchsorted(self.points[:, 0], [base_position[0] - half_m, base_position[0] + half_m])
         near = self.points[lo:hi]
         near = near[np.abs(near[:, 1] - base_position[1]) <= half_m]
-        return float(np.percentile(near[:, 2], 25)) if len(near) >= min_points else float(default_z)
+        if len(near) < min_points:
+            return float(default_z)
+        side = int(math.ceil(2.0 * half_m / pixel_m))
+        grid, seen = mean_grid(near, np.asarray(base_position[:2], dtype=float) - half_m, (side, side), pixel_m, 0.0,
+                               seen=True)
+        return float(np.percentile(grid[seen], 25))
 
     def seen(self, base_position, yaw, center_hf, side_px=SIDE_PX, pixel_m=PIXEL_M):
         """(side_px, side_px) bool: which pixels of ``heightmap`` around ``center_hf`` hold map points."""
