@@ -74,6 +74,13 @@ def path_top(points_hf, start_xy, end_xy, half_width_m, default_z, pixel_m=PIXEL
     return (float(np.sort(grid)[-2]) if grid.size > 1 else float(grid[0])), float(seen.mean())
 
 
+def _square_reach(half_m, yaw):
+    """Half side (m) of the world-aligned square around a square of half side ``half_m`` turned
+    by ``yaw`` (rad): the points a heightmap can hold, no more (the map has 2-4 points per 2 cm
+    column, and each point read costs)."""
+    return half_m * (abs(math.cos(yaw)) + abs(math.sin(yaw))) + 1e-6
+
+
 class MapIndex:
     """World map points sorted by x, so a heightmap reads only the points near its foothold.
 
@@ -98,8 +105,7 @@ class MapIndex:
     def heightmap(self, base_position, yaw, center_hf, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M, edges=False):
         """The heightmap around ``center_hf`` (m, horizontal frame of the base at
         ``base_position`` with ``yaw``), as ``heightmap(to_horizontal(all points), ...)``."""
-        reach = side_px * pixel_m / 2.0 * math.sqrt(2.0) + 1e-6  # the square's half diagonal
-        near = self._near(base_position, yaw, center_hf, reach)
+        near = self._near(base_position, yaw, center_hf, _square_reach(side_px * pixel_m / 2.0, yaw))
         return heightmap(near, center_hf, default_z, side_px, pixel_m, edges)
 
     def ground_z(self, base_position, half_m, default_z, min_points=100, pixel_m=PIXEL_M):
@@ -122,7 +128,7 @@ class MapIndex:
     def seen(self, base_position, yaw, center_hf, side_px=SIDE_PX, pixel_m=PIXEL_M):
         """(side_px, side_px) bool: which pixels of ``heightmap`` around ``center_hf`` hold map points."""
         half = side_px * pixel_m / 2.0
-        near = self._near(base_position, yaw, center_hf, half * math.sqrt(2.0) + 1e-6)
+        near = self._near(base_position, yaw, center_hf, _square_reach(half, yaw))
         corner = np.asarray(center_hf[:2], dtype=float) - half
         return mean_grid(near, corner, (side_px, side_px), pixel_m, 0.0, seen=True)[1]
 
