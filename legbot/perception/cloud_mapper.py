@@ -20,7 +20,7 @@ paper's motion capture). Lengths in m.
 
 import numpy as np
 
-COVER_CELLS = 2  # side of the cells (in voxels) that, with their four neighbours, a new cloud must hold points in to replace the map there
+COVER_CELLS = 2  # side (voxels) of the cells a new cloud replaces where it holds points in them and their 4 neighbours
 
 
 class CloudMapper:
