@@ -137,6 +137,27 @@ def test_the_map_index_cuts_the_same_heightmap_as_the_whole_map():
         assert index.heightmap(base, yaw, center, default_z=-0.6) == pytest.approx(expected, abs=1e-12)
 
 
+@pytest.mark.parametrize("yaw", [0.0, 0.4, -1.3, math.pi / 2])
+def test_the_map_index_cuts_the_same_heightmaps_from_a_map_of_several_points_per_column(yaw):
+    from legbot.perception.heightmap import MapIndex
+
+    # as a run's map: 2 cm columns of 1-5 points (voxel means at several heights), here on the
+    # 2 cm lattice itself, so that with yaw 0 many points lie on a pixel border
+    rng = np.random.default_rng(5)
+    x, y = np.meshgrid(np.arange(-1.0, 1.5, 0.02), np.arange(-1.0, 1.0, 0.02), indexing="ij")
+    per_column = rng.integers(1, 6, x.size)
+    xy = np.repeat(np.column_stack([x.ravel(), y.ravel()]), per_column, axis=0)
+    points = np.column_stack([xy, rng.uniform(0.0, 0.12, len(xy))])
+    base = np.array([0.1, 0.04, 0.6])
+    index = MapIndex(points)
+    whole = to_horizontal(points, base, yaw)
+    for center in ((0.45, 0.32), (-0.30, -0.32), (0.0, 0.0)):
+        for side, edges in ((15, False), (21, False), (21, True)):
+            expected = heightmap(whole, center, default_z=-0.6, side_px=side, edges=edges)
+            got = index.heightmap(base, yaw, center, default_z=-0.6, side_px=side, edges=edges)
+            assert got == pytest.approx(expected, abs=1e-12)
+
+
 def test_the_landing_height_is_the_ground_under_the_foot_where_the_cell_mean_straddles_a_bar_edge():
     from legbot.perception.foothold import cell_heights, landing_height
 

@@ -47,7 +47,11 @@ def heightmap(points_hf, center_xy, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M,
     half = side_px * pixel_m / 2.0
     points_hf = np.asarray(points_hf, dtype=float)
     rel = np.column_stack([points_hf[:, :2] - np.asarray(center_xy, dtype=float) + half, points_hf[:, 2]])
-    grid = mean_grid(rel, (0.0, 0.0), (side_px, side_px), pixel_m, default_z)
+    return _smooth(mean_grid(rel, (0.0, 0.0), (side_px, side_px), pixel_m, default_z), edges)
+
+
+def _smooth(grid, edges):
+    """A heightmap's smoothing of its grid of pixel means: the 3 x 3 Gaussian, or with ``edges`` the 3 x 3 median."""
     if edges:
         return cv2.medianBlur(grid.astype(np.float32), 3).astype(float)
     return cv2.GaussianBlur(grid, (3, 3), 0)  # mean z per pixel, default where empty, 3 x 3 Gaussian
@@ -85,28 +89,51 @@ class MapIndex:
     """World map points sorted by x, so a heightmap reads only the points near its foothold.
 
     Build it once per map update; ``heightmap`` then gives exactly what ``heightmap`` of the
-    whole map in the horizontal frame gives, at a fraction of the cost.
+    whole map in the horizontal frame gives (the same points summed in the same order, so the
+    same values bit for bit), at a fraction of the cost: a real map holds 2-4 points per 2 cm
+    column, and every array operation on them costs.
     """
 
     def __init__(self, points_w):
         points_w = np.asarray(points_w, dtype=float).reshape(-1, 3)
         self.points = points_w[np.argsort(points_w[:, 0], kind="stable")]
+        self.x, self.y, self.z = (np.ascontiguousarray(self.points[:, k]) for k in range(3))
+
+    def _rows(self, cx, cy, reach):
+        """Rows of ``self.points`` within ``reach`` (m, in x and in y) of (``cx``, ``cy``) (m, world), in order."""
+        lo, hi = np.searchsorted(self.x, [cx - reach, cx + reach])
+        return lo + np.flatnonzero(np.abs(self.y[lo:hi] - cy) <= reach)
+
+    def _world_xy(self, base_position, yaw, center_hf):
+        """World x and y (m) of the horizontal-frame point ``center_hf``."""
+        c, s = math.cos(yaw), math.sin(yaw)
+        return base_position[0] + c * center_hf[0] - s * center_hf[1], base_position[1] + s * center_hf[0] + c * center_hf[1]
 
     def _near(self, base_position, yaw, center_hf, reach):
         """The map points within ``reach`` (m, in x and in y) of ``center_hf``, in the horizontal frame."""
-        c, s = math.cos(yaw), math.sin(yaw)
-        cx = base_position[0] + c * center_hf[0] - s * center_hf[1]
-        cy = base_position[1] + s * center_hf[0] + c * center_hf[1]
-        lo, hi = np.searchsorted(self.points[:, 0], [cx - reach, cx + reach])
-        near = self.points[lo:hi]
-        near = near[np.abs(near[:, 1] - cy) <= reach]
-        return to_horizontal(near, base_position, yaw)
+        return to_horizontal(self.points[self._rows(*self._world_xy(base_position, yaw, center_hf), reach)],
+                             base_position, yaw)
 
     def heightmap(self, base_position, yaw, center_hf, default_z, side_px=SIDE_PX, pixel_m=PIXEL_M, edges=False):
         """The heightmap around ``center_hf`` (m, horizontal frame of the base at
         ``base_position`` with ``yaw``), as ``heightmap(to_horizontal(all points), ...)``."""
-        near = self._near(base_position, yaw, center_hf, _square_reach(side_px * pixel_m / 2.0, yaw))
-        return heightmap(near, center_hf, default_z, side_px, pixel_m, edges)
+        half = side_px * pixel_m / 2.0
+        rows = self._rows(*self._world_xy(base_position, yaw, center_hf), _square_reach(half, yaw))
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx, dy = self.x[rows] - base_position[0], self.y[rows] - base_position[1]
+        # each point's pixel (row i, column j) by the float operations of heightmap(to_horizontal(...)),
+        # so that a point on a pixel border falls where it falls there; i and j in one array
+        hf = np.array([[c], [-s]]) * dx + np.array([[s], [c]]) * dy
+        ij = np.floor((hf - np.array([[center_hf[0]], [center_hf[1]]]) + half) / pixel_m).astype(np.int64)
+        outside = (ij.view(np.uint64) >= side_px).any(axis=0)  # also i < 0 or j < 0
+        cell = ij[0] * side_px + ij[1]
+        cell[outside] = side_px * side_px  # one more bin for the points off the grid
+        counts = np.bincount(cell, minlength=side_px * side_px + 1)[:-1]
+        sums = np.bincount(cell, weights=self.z[rows] - base_position[2], minlength=side_px * side_px + 1)[:-1]
+        grid = np.full(side_px * side_px, float(default_z))
+        has = counts > 0
+        grid[has] = sums[has] / counts[has]  # the points of a pixel summed in the order heightmap sums them
+        return _smooth(grid.reshape(side_px, side_px), edges)
 
     def ground_z(self, base_position, half_m, default_z, min_points=100, pixel_m=PIXEL_M):
         """The lower quartile of the mean z (m, world) of the map's ``pixel_m`` pixels within
@@ -115,9 +142,7 @@ class MapIndex:
         means, as the heightmaps it is the ground of are: the lower quartile of the points
         themselves lies 2 cm below flat ground (2 cm depth noise), which read a flat landing
         spot as a step up."""
-        lo, hi = np.searchsorted(self.points[:, 0], [base_position[0] - half_m, base_position[0] + half_m])
-        near = self.points[lo:hi]
-        near = near[np.abs(near[:, 1] - base_position[1]) <= half_m]
+        near = self.points[self._rows(base_position[0], base_position[1], half_m)]
         if len(near) < min_points:
             return float(default_z)
         side = int(math.ceil(2.0 * half_m / pixel_m))
