@@ -141,14 +141,16 @@ def test_the_map_index_cuts_the_same_heightmap_as_the_whole_map():
 def test_the_map_index_cuts_the_same_heightmaps_from_a_map_of_several_points_per_column(yaw):
     from legbot.perception.heightmap import MapIndex
 
-    # as a run's map: 2 cm columns of 1-5 points (voxel means at several heights), here on the
-    # 2 cm lattice itself, so that with yaw 0 many points lie on a pixel border
+    # several points per 2 cm column, as in a run's map (2-4 voxel means), here 4-8 on a
+    # 1 cm lattice, so that with yaw 0 many points lie on a pixel border (the cut must put them
+    # where the whole map's heightmap puts them)
     rng = np.random.default_rng(5)
-    x, y = np.meshgrid(np.arange(-1.0, 1.5, 0.02), np.arange(-1.0, 1.0, 0.02), indexing="ij")
-    per_column = rng.integers(1, 6, x.size)
+    x, y = np.meshgrid(np.round(np.arange(-100, 150) * 0.01, 10), np.round(np.arange(-100, 100) * 0.01, 10),
+                       indexing="ij")
+    per_column = rng.integers(1, 3, x.size)
     xy = np.repeat(np.column_stack([x.ravel(), y.ravel()]), per_column, axis=0)
     points = np.column_stack([xy, rng.uniform(0.0, 0.12, len(xy))])
-    base = np.array([0.1, 0.04, 0.6])
+    base = np.array([0.0, 0.0, 0.6])
     index = MapIndex(points)
     whole = to_horizontal(points, base, yaw)
     for center in ((0.45, 0.32), (-0.30, -0.32), (0.0, 0.0)):
