@@ -7,7 +7,7 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from legbot.perception.cloud_mapper import CloudMapper
+from legbot.perception.cloud_mapper import CloudMapper, voxel_means
 from legbot.perception.depth_cloud import camera_points, world_points
 from legbot.perception.heightmap import heightmap, to_horizontal
 from legbot.readings import Reading
@@ -106,6 +106,20 @@ def test_a_map_the_camera_no_longer_refreshes_stays_as_it_was():
     behind = points[points[:, 0] < 1.0]
     assert len(behind) == len(first)
     assert np.sort(behind[:, 0]) == pytest.approx(np.sort(first[:, 0]), abs=1e-9)
+
+
+def test_the_voxel_filter_gives_open3ds_voxel_means_on_a_world_fixed_grid():
+    # Open3D's voxel_down_sample_and_trace with the grid's bounds fixed is the reference
+    o3d = pytest.importorskip("open3d")
+    rng = np.random.default_rng(3)
+    points = rng.uniform([-1.0, -1.0, -0.1], [2.0, 1.0, 0.3], (20000, 3))
+    voxel = 0.02
+    low, high = np.floor(points.min(axis=0) / voxel) * voxel, np.ceil(points.max(axis=0) / voxel) * voxel + voxel
+    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
+    reference = np.asarray(cloud.voxel_down_sample_and_trace(voxel, low, high, False)[0].points)
+    ours = voxel_means(points, voxel)
+    assert len(ours) == len(reference)
+    assert ours[np.lexsort(ours.T)] == pytest.approx(reference[np.lexsort(reference.T)], abs=1e-12)
 
 
 def test_heightmap_has_mean_heights_a_default_where_empty_and_the_foothold_in_the_middle():
