@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from legbot.methods.cpg import CpgParams
-from legbot.methods.cpg_redirect import judge_landing, land_offset, over_obstacle, reachable
+from legbot.methods.cpg_redirect import judge_landing, land_offset, over_obstacle, reachable, touch_down
 from legbot.perception.affordance import SAFE, UNSAFE
 from legbot.robots import UnreachableError, load_robot
 
@@ -61,6 +61,22 @@ def test_the_redirected_foot_stays_up_until_over_its_new_landing_point():
     blend, dz = over_obstacle(leg, 0.5 + 0.5 * 0.8, 0.005)  # over the new point, still up
     assert blend == pytest.approx(1.0) and dz == pytest.approx(0.05)
     assert over_obstacle(leg, 1.0, 0.0) == (1.0, 0.0)  # landed
+
+
+def test_a_redirected_paw_measured_down_early_lands_where_it_is():
+    leg = types.SimpleNamespace(redirect_lift=0.5, airborne=False, touch_dz=None, dx=0.01, dy=0.0, dz=0.03,
+                                land_dx=0.08, land_dy=-0.04, swing_from_dx=0.0, swing_from_dy=0.0)
+    touch_down(leg, 0.6, 0.5, down=True, sway_fraction=0.4)
+    assert leg.touch_dz is None and leg.land_dx == 0.08  # never seen up in this lift: still on its way
+    touch_down(leg, 0.6, 0.5, down=False, sway_fraction=0.4)
+    leg.dx, leg.dy, leg.dz = 0.03, -0.01, 0.025
+    touch_down(leg, 0.7, 0.55, down=True, sway_fraction=0.4)
+    assert (leg.land_dx, leg.land_dy, leg.swing_from_dx, leg.swing_from_dy) == (0.03, -0.01, 0.03, -0.01)
+    assert leg.dz == pytest.approx(0.025)  # it holds its lift through the rest of the flight...
+    touch_down(leg, 1.0, 0.8, down=False, sway_fraction=0.4)  # ...a later bounce changes nothing...
+    assert leg.land_dx == 0.03 and leg.dz == pytest.approx(0.025 * 0.5)  # ...and it fades in the closing sway
+    touch_down(leg, 1.0, 1.0, down=True, sway_fraction=0.4)
+    assert leg.dz == 0.0
 
 
 def test_a_landing_point_counts_as_reachable_exactly_when_the_legs_ik_reaches_it():

@@ -41,8 +41,9 @@ within ``max_redirect_m`` that stands on the ground and the paw can reach (a ``s
 redirected foot then rises ``redirect_lift_m`` above the obstacle's highest node, moves over to
 its new landing point and comes down, the rest of its swing slowed to at least
 ``redirect_swing_s`` of lift (not in the paper: without it the paw, already descending, brushes
-the obstacle's side on its way). The predicted landing point of every swinging leg (the
-paper's green ball, Fig. 13B) is logged in the controller state as ``landing``. With
+the obstacle's side on its way); a paw measured on the ground before then lands where it is
+(legbot.methods.cpg_redirect.touch_down). The predicted landing point of every swinging leg
+(the paper's green ball, Fig. 13B) is logged in the controller state as ``landing``. With
 ``detect_rungs`` the map's ladder rungs are a ``ladder_rungs`` decision.
 
 Goal (``stop_at_goal``, not in the paper, whose runs have no goal): once the body_pose sensor
@@ -61,7 +62,7 @@ from legbot.errors import UserError
 from legbot.locomotion.cpg_network import LEG_ORDER, CpgConstants, CpgNetwork, gain_a, gain_b
 from legbot.locomotion.support import balance_shift
 from legbot.methods.base import CONTROLLERS, Command, Controller
-from legbot.methods.cpg_redirect import judge_landing, land_offset, over_obstacle, reachable, slow_swing
+from legbot.methods.cpg_redirect import judge_landing, land_offset, over_obstacle, reachable, slow_swing, touch_down
 from legbot.perception.ladder import detect_rungs
 from legbot.perception.tof_map import TopologicalMap, crop, merge_tof
 from legbot.readings import first_of_kind
@@ -157,6 +158,8 @@ class _Leg:
     unsafe_seen: bool = False
     redirect_lift: float = 0.0  # lift phase at the redirect
     over_dz: float = 0.0  # height the redirected foot keeps until it is over its new landing point
+    touch_dz: float | None = None  # a redirected paw's lift when it was measured down before its flight's end
+    airborne: bool = False  # the paw was measured off the ground in this swing's lift
     swinging: bool = False
     unlanded: bool = False  # swung, its paw not yet measured back on the ground
     swing_start_t: float = 0.0
@@ -198,6 +201,7 @@ class Cpg(Controller):
         self.n_rungs = 0
         self.shift = np.zeros(2)  # the feet's balance shift now (m, base x-y)
         self.grounded = {}  # leg -> paw measured on the ground at the last step
+        self.contact = {}  # leg -> paw's contact switch on at the last step
         self.stopping = False  # at the goal: no new swings
         # centre of mass over the centroid of the neutral feet (how the cards place the feet)
         self.com_xy = np.mean([leg.neutral_foot_xyz[:2] for leg in self.legs], axis=0)
@@ -258,6 +262,7 @@ class Cpg(Controller):
         leg.swing_duration = min(self.params.swing_s, limit)
         leg.swing_from_dx, leg.swing_from_dy = leg.dx, leg.dy
         leg.land_dx, leg.land_dy, leg.redirected, leg.unsafe_seen = self.params.step_length_m / 2, 0.0, False, False
+        leg.touch_dz, leg.airborne = None, False
         lead = self.params.sway_fraction * leg.swing_duration
         # the paw's planned flight (s): the lift phase between the sways (a redirect may stretch it)
         decisions.append({"kind": "swing_start", "leg": name, "cpg_step": self.cpg_step, "s_stim": s_stim,
@@ -280,6 +285,7 @@ class Cpg(Controller):
             leg.dz = self.params.step_height_m * pf_lift(lift)
             if leg.redirected:
                 blend, leg.dz = over_obstacle(leg, lift, leg.dz)
+                touch_down(leg, lift, phase, self.contact.get(name, False), self.params.sway_fraction)
             leg.dx = leg.swing_from_dx + (leg.land_dx - leg.swing_from_dx) * blend
             leg.dy = leg.swing_from_dy + (leg.land_dy - leg.swing_from_dy) * blend
             if phase >= 1.0:
@@ -400,6 +406,7 @@ class Cpg(Controller):
             state = self.state[name]
             state.unlanded = state.unlanded and (state.swinging or bool(off))
         self.grounded = {n: bool(f >= LOADED) for n, f in zip(LEG_ORDER, force)}
+        self.contact = {n: not bool(off) for n, off in zip(LEG_ORDER, swing)}
         # the CPG runs at its own dt: as many steps as have elapsed by time t
         while self.cpg_step * self.constants.dt <= t:
             self._injuries(decisions, t)

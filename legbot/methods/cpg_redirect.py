@@ -93,3 +93,19 @@ def slow_swing(leg, t, lift, phase, obstacle_m, params):
     if 0 < left < params.redirect_swing_s:
         leg.swing_duration *= params.redirect_swing_s / left  # the same phase now, the rest stretched
         leg.swing_start_t = t - phase * leg.swing_duration
+
+
+def touch_down(leg, lift, phase, down, sway_fraction):
+    """A redirected paw measured on the ground (``down``) after it was up in this lift and after
+    the redirect lands where it is (not in the paper; its swing phase ends at the paw's contact,
+    eq 3): leg state ``leg`` then holds its x-y and the lift it had, which fades out over the
+    closing sway (``sway_fraction`` of the swing; swing ``phase`` 0..1). A body tilted towards
+    the swinging leg puts the ground under a paw still lifted in the base frame (seed 0, RF's
+    swing from 5.54 s: 5.7 cm short of its new point, the lift not over), and moving on over
+    and down to the planned point then pushed the body back off its only loaded paw (a fall)."""
+    leg.airborne = leg.airborne or (lift > 0 and not down)
+    if leg.touch_dz is None and leg.airborne and lift > leg.redirect_lift and down:
+        leg.touch_dz, leg.land_dx, leg.land_dy = leg.dz, leg.dx, leg.dy
+        leg.swing_from_dx, leg.swing_from_dy = leg.dx, leg.dy
+    if leg.touch_dz is not None:
+        leg.dz = leg.touch_dz * (min(1.0, (1.0 - phase) / sway_fraction) if sway_fraction > 0 else 0.0)
