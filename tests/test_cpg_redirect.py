@@ -66,9 +66,11 @@ def test_the_redirected_foot_stays_up_until_over_its_new_landing_point():
 def test_a_redirected_paw_measured_down_early_lands_where_it_is():
     leg = types.SimpleNamespace(redirect_lift=0.5, airborne=False, touch_dz=None, dx=0.01, dy=0.0, dz=0.03,
                                 land_dx=0.08, land_dy=-0.04, swing_from_dx=0.0, swing_from_dy=0.0)
-    touch_down(leg, 0.6, 0.5, down=True, sway_fraction=0.4)
+    touch_down(leg, 0.8, 0.5, down=True, sway_fraction=0.4)
     assert leg.touch_dz is None and leg.land_dx == 0.08  # never seen up in this lift: still on its way
     touch_down(leg, 0.6, 0.5, down=False, sway_fraction=0.4)
+    touch_down(leg, 0.6, 0.5, down=True, sway_fraction=0.4)
+    assert leg.touch_dz is None  # not yet risen over the obstacle: against its edge, not down
     leg.dx, leg.dy, leg.dz = 0.03, -0.01, 0.025
     touch_down(leg, 0.7, 0.55, down=True, sway_fraction=0.4)
     assert (leg.land_dx, leg.land_dy, leg.swing_from_dx, leg.swing_from_dy) == (0.03, -0.01, 0.03, -0.01)

@@ -201,7 +201,6 @@ class Cpg(Controller):
         self.n_rungs = 0
         self.shift = np.zeros(2)  # the feet's balance shift now (m, base x-y)
         self.grounded = {}  # leg -> paw measured on the ground at the last step
-        self.contact = {}  # leg -> paw's contact switch on at the last step
         self.stopping = False  # at the goal: no new swings
         # centre of mass over the centroid of the neutral feet (how the cards place the feet)
         self.com_xy = np.mean([leg.neutral_foot_xyz[:2] for leg in self.legs], axis=0)
@@ -285,7 +284,7 @@ class Cpg(Controller):
             leg.dz = self.params.step_height_m * pf_lift(lift)
             if leg.redirected:
                 blend, leg.dz = over_obstacle(leg, lift, leg.dz)
-                touch_down(leg, lift, phase, self.contact.get(name, False), self.params.sway_fraction)
+                touch_down(leg, lift, phase, self.grounded.get(name, False), self.params.sway_fraction)
             leg.dx = leg.swing_from_dx + (leg.land_dx - leg.swing_from_dx) * blend
             leg.dy = leg.swing_from_dy + (leg.land_dy - leg.swing_from_dy) * blend
             if phase >= 1.0:
@@ -406,7 +405,6 @@ class Cpg(Controller):
             state = self.state[name]
             state.unlanded = state.unlanded and (state.swinging or bool(off))
         self.grounded = {n: bool(f >= LOADED) for n, f in zip(LEG_ORDER, force)}
-        self.contact = {n: not bool(off) for n, off in zip(LEG_ORDER, swing)}
         # the CPG runs at its own dt: as many steps as have elapsed by time t
         while self.cpg_step * self.constants.dt <= t:
             self._injuries(decisions, t)

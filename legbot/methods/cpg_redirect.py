@@ -96,15 +96,18 @@ def slow_swing(leg, t, lift, phase, obstacle_m, params):
 
 
 def touch_down(leg, lift, phase, down, sway_fraction):
-    """A redirected paw measured on the ground (``down``) after it was up in this lift and after
-    the redirect lands where it is (not in the paper; its swing phase ends at the paw's contact,
-    eq 3): leg state ``leg`` then holds its x-y and the lift it had, which fades out over the
-    closing sway (``sway_fraction`` of the swing; swing ``phase`` 0..1). A body tilted towards
-    the swinging leg puts the ground under a paw still lifted in the base frame (seed 0, RF's
-    swing from 5.54 s: 5.7 cm short of its new point, the lift not over), and moving on over
-    and down to the planned point then pushed the body back off its only loaded paw (a fall)."""
+    """A redirected paw measured on the ground (``down``: loaded, not the contact switch, which
+    the force noise flips in the air) after it was up in this lift and has risen over the
+    obstacle since the redirect (before, a paw against the block's edge: seed 0, RF from 2.98 s) lands
+    where it is (not in the paper; its swing phase ends at the paw's contact, eq 3): leg state
+    ``leg`` then holds its x-y and the lift it had, which fades out over the closing sway
+    (``sway_fraction`` of the swing; swing ``phase`` 0..1). A body tilted towards the swinging
+    leg puts the ground under a paw still lifted in the base frame (seed 0, RF's swing from
+    5.54 s: 5.7 cm short of its new point, the lift not over), and moving on over and down to the
+    planned point then pushed the body back off its only loaded paw (a fall)."""
     leg.airborne = leg.airborne or (lift > 0 and not down)
-    if leg.touch_dz is None and leg.airborne and lift > leg.redirect_lift and down:
+    risen = (lift - leg.redirect_lift) / max(1.0 - leg.redirect_lift, 1e-9) >= 0.3  # over_obstacle's rise
+    if leg.touch_dz is None and leg.airborne and risen and down:
         leg.touch_dz, leg.land_dx, leg.land_dy = leg.dz, leg.dx, leg.dy
         leg.swing_from_dx, leg.swing_from_dy = leg.dx, leg.dy
     if leg.touch_dz is not None:
