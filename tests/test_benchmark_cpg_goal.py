@@ -7,7 +7,7 @@ import dataclasses
 import pytest
 
 from legbot.methods.base import CONTROLLERS, ControlContext
-from legbot.methods.cpg import CpgParams
+from legbot.methods.cpg_params import CpgParams
 from legbot.readings import Reading
 from legbot.robots import load_robot
 

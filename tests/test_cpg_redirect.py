@@ -6,7 +6,7 @@ import types
 import numpy as np
 import pytest
 
-from legbot.methods.cpg import CpgParams
+from legbot.methods.cpg_params import CpgParams
 from legbot.methods.cpg_redirect import judge_landing, land_offset, over_obstacle, reachable, touch_down
 from legbot.perception.affordance import SAFE, UNSAFE
 from legbot.robots import UnreachableError, load_robot
