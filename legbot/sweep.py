@@ -230,9 +230,9 @@ def check_runs(sweep, runs):
 def run_is_done(path):
     """True when ``path`` is a complete log whose run ended on its own (not interrupted, not an
     error): such a run is skipped when the sweep is run again."""
-    from legbot.sweep_analysis import load_analysis
+    from legbot.sweep_analysis import has_result, load_analysis
 
-    if not path.is_file():
+    if not has_result(path):
         return False
     try:
         result = load_analysis(path)
@@ -244,8 +244,9 @@ def run_is_done(path):
 class _Events:
     """What the backends report, passed on to the progress display and the error table."""
 
-    def __init__(self, progress):
+    def __init__(self, progress, on_finished=None):
         self.progress = progress
+        self.on_finished = on_finished
         self.errors = {}
 
     def started(self, run):
@@ -257,6 +258,8 @@ class _Events:
         """A run ended; ``error`` is its failure text or None."""
         if error:
             self.errors[run.log_path] = error
+        if self.on_finished:
+            self.on_finished(run, error)
         if self.progress:
             self.progress.finished(run, error)
 
@@ -282,11 +285,13 @@ def run_sweep(sweep, out_dir, jobs=1, progress=None, backend="processes", addres
     return run_planned(shipped, runs, out_dir, jobs, progress, backend, address)
 
 
-def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes", address=None):
+def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes", address=None,
+                on_finished=None):
     """Run every RunSpec of ``runs`` whose log is not done yet, as ``run_sweep`` does, and write
     the summary. ``source`` (a Sweep or legbot.sweep_named.NamedScenarios, with paths a worker
     anywhere can open) gives each run's scenario and metadata (``scenario_of``,
-    ``metadata_of``); the runs were checked before."""
+    ``metadata_of``); the runs were checked before. ``on_finished(run, error)`` is called in
+    this process after each run."""
     from legbot.sweep_backends import StopRequests, run_local
 
     try:
@@ -294,7 +299,7 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
     except OSError as exc:
         raise UserError(f"--out {out_dir}: cannot create the directory ({exc.strerror})") from None
     todo = [run for run in runs if not run_is_done(run.log_path)]
-    events = _Events(progress)
+    events = _Events(progress, on_finished)
     if progress:
         progress.start(len(runs), len(runs) - len(todo))
     with StopRequests() as stop:
@@ -317,14 +322,17 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
 
 def execute(sweep, run, log_path):
     """Run one entry of a Sweep or NamedScenarios in this process (a worker) into ``log_path``
-    (the run's log path made absolute, so that every backend records the same); returns the
-    error text or None."""
+    (the run's log path made absolute, so that every backend records the same), analyse it and
+    call the source's ``after_run(log_path)`` if it has one; returns the error text or None."""
     from legbot.sim.loop import run_scenario
     from legbot.sweep_analysis import analyse_after_run
 
     try:
         run_scenario(sweep.scenario_of(run), log_path, extra_metadata=sweep.metadata_of(run))
         analyse_after_run(log_path)  # here, in parallel, not in the sweep process afterwards
+        after_run = getattr(sweep, "after_run", None)
+        if after_run:
+            after_run(log_path)
         return None
     except UserError as exc:
         return "; ".join(exc.problems)
@@ -344,15 +352,16 @@ def summary_rows(runs, errors):
     """One row per run that has a log or an error: its grid point, seed, log, error and the
     flattened `analyze --json` result (as JSON values: kept beside the log by the worker, see
     legbot.sweep_analysis). Runs that never started (a stopped sweep) have none."""
-    from legbot.sweep_analysis import load_analysis
+    from legbot.sweep_analysis import has_result, load_analysis
 
     rows = []
     for run in runs:
-        if run.log_path not in errors and not run.log_path.is_file():
+        done = has_result(run.log_path)
+        if run.log_path not in errors and not done:
             continue
         row = {key: value for key, value in run.point}
         row.update(seed=run.seed, log=str(run.log_path), error=errors.get(run.log_path, ""))
-        if run.log_path.is_file():
+        if done:
             try:
                 _flatten("", load_analysis(run.log_path), row)
             except UserError as exc:

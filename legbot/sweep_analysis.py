@@ -4,6 +4,8 @@ The worker that ran the scenario analyses its log right away, so the analyses of
 parallel on its workers instead of one after another in the sweep process when it writes the
 summary, and a resumed sweep decides which runs are done without re-reading every log. The file
 records the log's size and modification time: a log written again (a re-run) is analysed again.
+A log removed on purpose to save disk (``drop_log``, `legbot benchmark`'s ``keep_logs``) leaves its
+analysis marked ``log_dropped``: the run counts as done and its analysis still stands.
 """
 
 import json
@@ -17,7 +19,8 @@ def analysis_path(log_path):
     return log_path.with_name(log_path.stem + ".analysis.json")
 
 
-def _stamp(log_path):
+def log_stamp(log_path):
+    """The size and modification time of ``log_path``: what a kept result is checked against."""
     stat = log_path.stat()
     return {"log_bytes": stat.st_size, "log_mtime_ns": stat.st_mtime_ns}
 
@@ -27,7 +30,7 @@ def store_analysis(log_path):
     values. Raises UserError when the log cannot be analysed (nothing is kept then)."""
     from legbot.analysis.analyze import analyze
 
-    stamp = _stamp(log_path)
+    stamp = log_stamp(log_path)
     result = json.loads(json.dumps(analyze(log_path).to_json(), default=str))
     target = analysis_path(log_path)
     partial = target.with_name(target.name + ".partial")
@@ -36,14 +39,48 @@ def store_analysis(log_path):
     return result
 
 
-def load_analysis(log_path):
-    """The analysis of ``log_path``: the kept one when it belongs to this very log, else a new
-    one (kept for next time). Raises UserError when the log cannot be analysed."""
+def _kept(log_path):
     try:
         kept = json.loads(analysis_path(log_path).read_text())
-        if {key: kept.get(key) for key in ("log_bytes", "log_mtime_ns")} == _stamp(log_path):
+        return kept if isinstance(kept, dict) else None
+    except (OSError, ValueError):
+        return None
+
+
+def log_dropped(log_path):
+    """True when ``log_path`` was removed by ``drop_log`` (its analysis is kept)."""
+    if log_path.is_file():
+        return False
+    kept = _kept(log_path)
+    return bool(kept and kept.get("log_dropped") and "analysis" in kept)
+
+
+def has_result(log_path):
+    """True when the run of ``log_path`` left a log, or a dropped log's kept analysis."""
+    return log_path.is_file() or log_dropped(log_path)
+
+
+def drop_log(log_path):
+    """Remove the log ``log_path`` after making sure its analysis is kept, marked
+    ``log_dropped`` (the analysis stands for the run from then on)."""
+    load_analysis(log_path)
+    kept = _kept(log_path)
+    target = analysis_path(log_path)
+    partial = target.with_name(target.name + ".partial")
+    partial.write_text(json.dumps({**kept, "log_dropped": True}))
+    os.replace(partial, target)
+    log_path.unlink()
+
+
+def load_analysis(log_path):
+    """The analysis of ``log_path``: the kept one when it belongs to this very log (or the log
+    was dropped), else a new one (kept for next time). Raises UserError when the log cannot be
+    analysed."""
+    kept = _kept(log_path)
+    try:
+        if log_dropped(log_path) or {key: kept.get(key) for key in ("log_bytes", "log_mtime_ns")} == log_stamp(log_path):
             return kept["analysis"]
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, KeyError, TypeError, AttributeError):
         pass
     return store_analysis(log_path)
 

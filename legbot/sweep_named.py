@@ -18,9 +18,11 @@ from legbot.sweep import MAX_NAME_BYTES, RunSpec, _slug
 @dataclasses.dataclass(frozen=True)
 class NamedScenarios:
     """Where the scenario mappings come from: ``source``, a file whose folder relative paths in
-    the mappings (e.g. a robot card .yaml) are resolved against."""
+    the mappings (e.g. a robot card .yaml) are resolved against. ``after_run``: None or a
+    module-level function of a finished run's log path, called in its worker."""
 
     source: pathlib.Path
+    after_run: object = None
 
     def scenario_of(self, run):
         """The Scenario of a run: its own mapping with its seed."""

@@ -4,8 +4,9 @@ processes or Ray tasks, complete logs skipped on a re-run, failures in the summa
 column, Ctrl-C like a sweep. A cell whose method cannot run on its robot gets its one-line
 reason (legbot.benchmark.cells.cell_scenario) and no run.
 
-Writes into the output directory: one log per run (``method=..-robot=..-course=..-seed<N>.mcap``),
-the sweep's summary.csv / summary.json, and cells.json: the suite's methods, robots, courses
+Writes into the output directory: one log per run (``method=..-robot=..-course=..-seed<N>.mcap``;
+with the suite's ``keep_logs: representative`` at most two per cell, see legbot.benchmark.logs)
+and its analysis and metrics, the sweep's summary.csv / summary.json, and cells.json: the suite's methods, robots, courses
 and seeds, and per cell its reason or its runs' metrics and their aggregate
 (legbot.analysis.benchmark_metrics), which `legbot report benchmark` turns into the matrix.
 """
@@ -13,6 +14,7 @@ and seeds, and per cell its reason or its runs' metrics and their aggregate
 import json
 import pathlib
 
+from legbot.benchmark.logs import keep_metrics, load_metrics, prune
 from legbot.errors import UserError
 from legbot.sweep import SweepInterrupted, run_planned
 from legbot.sweep_named import NamedScenarios, check_named, plan_named
@@ -23,6 +25,13 @@ UNFINISHED = ("interrupted", "incomplete", "running")  # statuses of a run a re-
 
 def _point(cell):
     return (("method", cell.method), ("robot", cell.robot), ("course", cell.course))
+
+
+def _by_cell(runs):
+    by_cell = {}
+    for run in runs:
+        by_cell.setdefault(run.point, []).append(run)
+    return by_cell
 
 
 def plan_benchmark(suite, out_dir):
@@ -44,12 +53,11 @@ def cell_table(suite, runs, reasons, rows):
     """The cells.json content: per cell its reason, or its runs' metrics and their aggregate.
     ``rows``: the summary rows (error column and status); a failed run is listed with its
     error only, a stopped or not yet started one is counted as pending."""
-    from legbot.analysis.benchmark_metrics import cell_metrics, representative, run_metrics
+    from legbot.analysis.benchmark_metrics import cell_metrics, representative
+    from legbot.sweep_analysis import has_result
 
     summary = {row["log"]: row for row in rows}
-    by_cell = {}
-    for run in runs:
-        by_cell.setdefault(run.point, []).append(run)
+    by_cell = _by_cell(runs)
     cells = []
     for cell in suite.cells():
         entry = {"method": cell.method, "robot": cell.robot, "course": cell.course, "reason": reasons.get(cell)}
@@ -61,11 +69,11 @@ def cell_table(suite, runs, reasons, rows):
                     pending += 1  # not run yet, or stopped: a re-run does it
                     continue
                 error = row["error"]
-                if error or not run.log_path.is_file():
+                if error or not has_result(run.log_path):
                     failed.append({"seed": run.seed, "log": run.log_path.name, "error": error})
                     continue
                 try:
-                    measured.append({"seed": run.seed, "log": run.log_path.name, **run_metrics(run.log_path)})
+                    measured.append({"seed": run.seed, "log": run.log_path.name, **load_metrics(run.log_path)})
                 except UserError as exc:
                     failed.append({"seed": run.seed, "log": run.log_path.name, "error": "; ".join(exc.problems)})
             best = representative(measured)
@@ -86,10 +94,16 @@ def run_benchmark(suite, out_dir, jobs=1, progress=None, backend="processes", ad
     SIGINT/SIGTERM stopped it."""
     out_dir = pathlib.Path(out_dir)
     runs, reasons = plan_benchmark(suite, out_dir)
-    source = NamedScenarios(suite.path.resolve())
+    source = NamedScenarios(suite.path.resolve(), after_run=keep_metrics)
     check_named(source, runs)
+    by_cell = _by_cell(runs)
+    on_finished = None
+    if suite.keep_logs == "representative":
+        for cell_runs in by_cell.values():  # runs of an earlier, interrupted benchmark
+            prune(cell_runs)
+        on_finished = lambda run, error: prune(by_cell[run.point])  # noqa: E731
     try:
-        rows = run_planned(source, runs, out_dir, jobs, progress, backend, address)
+        rows = run_planned(source, runs, out_dir, jobs, progress, backend, address, on_finished)
     except SweepInterrupted as stopped:
         _write(out_dir, cell_table(suite, runs, reasons, stopped.rows))
         raise

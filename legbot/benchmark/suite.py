@@ -56,6 +56,10 @@ class SuiteSpec:
     duration: Duration = field(doc="time limit of each cell", factory=Duration)
     recording: dict = field(doc="scenario `recording` fields given to every cell (e.g. transforms_rate_hz)",
                             factory=dict)
+    keep_logs: str = field("all", doc="all: keep every run's log; representative: per cell only the logs of the "
+                                      "lowest seed that succeeded and the lowest that did not (the report links "
+                                      "one of them), the others leave their analysis and metrics "
+                                      "(legbot.benchmark.logs)", choices=("all", "representative"))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -93,6 +97,7 @@ class Suite:
     free_scale: float = 1.0
     min_free: float = 1.0
     max_rate_hz: dict = dataclasses.field(default_factory=dict)
+    keep_logs: str = "all"
 
     def cells(self):
         """Every (method, robot, course) Cell, methods outermost, then robots, then courses."""
@@ -176,4 +181,4 @@ def load_suite(path):
                  seeds=spec.seeds, scale=spec.scale, units_m=_units(units_m, where("units_m")),
                  courses_dir=courses_dir, goal_scale=spec.goal_scale, duration=spec.duration,
                  recording=dict(spec.recording), description=spec.description, free_scale=spec.free_scale,
-                 min_free=spec.min_free, max_rate_hz=dict(spec.max_rate_hz))
+                 min_free=spec.min_free, max_rate_hz=dict(spec.max_rate_hz), keep_logs=spec.keep_logs)
