@@ -1,12 +1,13 @@
 # The full benchmark (issue 11): every method of the catalogue on every robot and every course,
-# each course sized to the robot (scale relative), five seeds drawn for the benchmark only (no
-# test uses 1000-1004). `legbot benchmark scenarios/benchmark/suite.yaml` runs it.
+# each course sized to the robot (scale relative), three seeds drawn for the benchmark only (no
+# test uses 1000-1004; adding 1003 and 1004 later runs only the new runs: the suite resumes).
+# `legbot benchmark scenarios/benchmark/suite.yaml` runs it (408 runs, ~3 CPU hours).
 name: bench
-description: every method x robot x course at relative scale, 5 seeds
+description: every method x robot x course at relative scale, 3 seeds
 methods: [walk, tactile, titan8, centauro, hyq, cpg]
 robots: [hexapod, titan8, hyq, aquro, centauro]
 courses: [flat, scattered, low-bar, low-box, column, bars, pallet, step]
-seeds: [1000, 1001, 1002, 1003, 1004]
+seeds: [1000, 1001, 1002]
 scale: relative
 duration: {factor: 3.0, min_s: 20, max_s: 600}  # 3x the goal distance at the nominal speed
 recording: {transforms_rate_hz: 30, timing: true}
