@@ -57,8 +57,8 @@ def _sensor_problems(scenario, card, links):
     from legbot.sensors.base import SENSORS
 
     problems = []
-    for i, spec in enumerate(scenario.sensors):
-        where = f"{scenario.source}: sensors.{i}"
+    for spec in scenario.sensors:
+        where = f"{scenario.source}: sensors.{spec.position}"
         if spec.link not in links:
             problems.append(f"{where}.link: robot has no link {spec.link!r}; expected one of {', '.join(links)}")
         if spec.name in links:

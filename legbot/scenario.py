@@ -91,10 +91,14 @@ class SensorSpec:
                                             "Default: the real device's rate (see each type below), lowered "
                                             "to the nearest rate that divides the physics rate", unit="Hz", gt=0,
                                   shown_default="the device's")
+    enabled: bool = field(True, doc="false: the sensor is neither simulated nor logged, but keeps its place in the "
+                                    "list, so every other sensor's noise stays the same (each sensor's noise is "
+                                    "seeded by the scenario seed and its position in the list)")
     params: object = dataclasses.field(default=None, metadata={"doc": "the type's fields (set by the loader)"})
+    position: int = dataclasses.field(default=0, metadata={"doc": "its index in the sensors list (set by the loader)"})
 
 
-SENSOR_COMMON_KEYS = tuple(f.name for f in dataclasses.fields(SensorSpec) if f.name != "params")
+SENSOR_COMMON_KEYS = tuple(f.name for f in dataclasses.fields(SensorSpec) if f.name not in ("params", "position"))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -248,7 +252,8 @@ def _build_sensors(raw, problems, timestep_s):
         sensor_cls = SENSORS.get(sensor_type)
         params = config.build(sensor_cls.Params, rest, path, problems)
         rate = spec.rate_hz if spec.rate_hz is not None else default_rate(sensor_cls.device_rate_hz, timestep_s)
-        specs.append(dataclasses.replace(spec, params=params, rate_hz=rate))
+        if spec.enabled:
+            specs.append(dataclasses.replace(spec, params=params, rate_hz=rate, position=i))
     return tuple(specs)
 
 
@@ -323,8 +328,8 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None, genera
         dt = scenario.physics.timestep_s if scenario.physics else None
         if controller is not None:
             _rate_check(problems, ("controller", "rate_hz"), controller.rate_hz, dt)
-        for i, spec in enumerate(sensors):
-            _rate_check(problems, ("sensors", i, "rate_hz"), spec.rate_hz, dt)
+        for spec in sensors:
+            _rate_check(problems, ("sensors", spec.position, "rate_hz"), spec.rate_hz, dt)
     if problems.lines:
         raise UserError(problems.lines)
     if scenario.obstacle_field is not None and generate:

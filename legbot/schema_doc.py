@@ -52,6 +52,8 @@ def _rows(cls):
     registries = _registries()
     rows = []
     for name, tp, unit, default, doc in config.describe_fields(cls):
+        if name in ("position", "sensors.position"):
+            continue  # set by the loader
         if name in ("params", "sensors.params"):
             if name == "params":
                 continue

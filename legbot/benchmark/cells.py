@@ -25,6 +25,10 @@ from legbot.scenario import build_scenario
 #: for a long while is stuck (a method that stands still to scan or crawls turns this off).
 TERMINATION = {"fall": True, "goal_reached": True, "stuck": True, "stuck_window_s": 20.0}
 
+#: Sensor kinds the benchmark metrics read from every log (the cost of transport's torques and
+#: joint velocities); the trajectory, contacts and status are recorded without sensors.
+METRIC_SENSORS = ("joint_state",)
+
 
 @functools.lru_cache(maxsize=None)
 def _course(path):
@@ -63,6 +67,8 @@ def cell_data(suite, cell, seed):
     goal = laid["goal"]
     goal["position"] = [round(goal["position"][0] * suite.goal_scale, 5), 0.0]
     params = within_limits(method.controller, method.params(card, sensors, laid))
+    if suite.unread_sensors == "off":
+        sensors = switch_off_unread(sensors, CONTROLLERS.get(method.controller).read_sensors)
     speed = method.speed(card, params)
     d = suite.duration
     duration = min(d.max_s, max(d.min_s, d.factor * math.hypot(*goal["position"]) / speed))
@@ -76,6 +82,16 @@ def cell_data(suite, cell, seed):
             "goal": goal, "obstacles": laid["obstacles"],
             "controller": {"name": method.controller, "rate_hz": method.rate_hz, "params": params},
             "sensors": sensors, "termination": termination, "recording": dict(suite.recording)}
+
+
+def switch_off_unread(sensors, read_kinds):
+    """The sensor entries with ``enabled: false`` on those whose kind neither ``read_kinds`` (a
+    controller's read_sensors; None: every kind) nor the metrics read. The others' noise stays
+    the same: it is seeded by the position in the list (legbot.scenario.SensorSpec)."""
+    if read_kinds is None:
+        return sensors
+    used = set(read_kinds) | set(METRIC_SENSORS)
+    return [s if s.get("type") in used else dict(s, enabled=False) for s in sensors]
 
 
 def cell_scenario(suite, cell, seed):

@@ -69,8 +69,9 @@ class ControlContext:
 class Controller(abc.ABC):
     """Base class of registered controllers.
 
-    Subclasses set ``Params`` (a frozen config dataclass, see legbot.config) and
-    ``required_sensors`` (sensor kinds the controller reads), and implement ``step``. The
+    Subclasses set ``Params`` (a frozen config dataclass, see legbot.config),
+    ``required_sensors`` (sensor kinds the controller cannot run without) and ``read_sensors``
+    (every kind ``step`` may read, the required ones included; None: any), and implement ``step``. The
     constructor raises UserError for a robot or parameters the method cannot work with; it
     must not call PyBullet, so that ``check`` (what `legbot validate` and `legbot run` test
     before building the world) can construct it. Override ``check`` for what only the
@@ -79,6 +80,7 @@ class Controller(abc.ABC):
 
     Params = None
     required_sensors = ()
+    read_sensors = None
 
     @classmethod
     def check(cls, scenario, robot):

@@ -89,6 +89,7 @@ class Centauro(Controller):
 
     Params = CentauroParams
     required_sensors = ("lidar", "body_pose")
+    read_sensors = ("lidar", "body_pose")
 
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)

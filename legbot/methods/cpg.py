@@ -112,6 +112,7 @@ class Cpg(Controller):
 
     Params = CpgParams
     required_sensors = ("foot_contact",)
+    read_sensors = ("foot_contact", "body_pose", "tof")
 
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)

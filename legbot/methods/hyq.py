@@ -95,6 +95,7 @@ class Hyq(Controller):
 
     Params = HyqParams
     required_sensors = ("body_pose",)
+    read_sensors = ("body_pose", "camera", "joint_state")
 
     @classmethod
     def check(cls, scenario, robot):

@@ -89,6 +89,7 @@ class TactileController(Controller):
 
     Params = TactileParams
     required_sensors = ("tactile",)
+    read_sensors = ("tactile",)
 
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)

@@ -113,6 +113,7 @@ class Titan8(Controller):
 
     Params = Titan8Params
     required_sensors = ("camera", "ultrasonic")
+    read_sensors = ("camera", "ultrasonic")
 
     @classmethod
     def check(cls, scenario, robot):

@@ -72,6 +72,7 @@ class Walk(Controller):
 
     Params = WalkParams
     required_sensors = ("body_pose",)
+    read_sensors = ("body_pose",)
 
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)

@@ -48,9 +48,9 @@ def every_n_steps(rate_hz, timestep_s):
 
 def _make_sensors(scenario, world):
     sensors = []
-    for i, spec in enumerate(scenario.sensors):
+    for spec in scenario.sensors:
         mount = Mount(spec.link, tuple(spec.xyz), tuple(math.radians(a) for a in spec.rpy_deg))
-        rng = np.random.default_rng([scenario.seed, i])
+        rng = np.random.default_rng([scenario.seed, spec.position])  # a disabled sensor before it changes nothing
         sensor = SENSORS.get(spec.type)(spec.name, spec.params, mount, world, rng)
         sensors.append((sensor, every_n_steps(spec.rate_hz, scenario.physics.timestep_s)))
     return sensors
