@@ -1,4 +1,4 @@
-"""`unread_sensors: off` switches off the kit sensors a method never reads: each method's run is
+"""`unread_sensors: skip` switches off the kit sensors a method never reads: each method's run is
 the same message for message (trajectory, commands, decisions, contacts and the sensors it keeps,
 noise included) as with the robot's whole kit, and a switched-off sensor is neither simulated nor
 logged."""
@@ -30,11 +30,11 @@ def _run(suite, cell, unread, out):
 
 
 @pytest.mark.parametrize("method,robot,course", CASES)
-def test_unread_sensors_off_changes_nothing_the_method_sees(tmp_path, method, robot, course):
+def test_skipping_unread_sensors_changes_nothing_the_method_sees(tmp_path, method, robot, course):
     suite = load_suite(SCENARIOS / "benchmark" / "suite.yaml")
     cell = Cell(method, robot, course)
-    all_names, full = _run(suite, cell, "on", tmp_path)
-    kept, lean = _run(suite, cell, "off", tmp_path)
+    all_names, full = _run(suite, cell, "simulate", tmp_path)
+    kept, lean = _run(suite, cell, "skip", tmp_path)
     assert 0 < len(kept) < len(all_names)
     for name in set(all_names) - set(kept):
         assert not any(topic.startswith(f"/sensors/{name}") for topic in lean["topics"]), name

@@ -67,7 +67,7 @@ def cell_data(suite, cell, seed):
     goal = laid["goal"]
     goal["position"] = [round(goal["position"][0] * suite.goal_scale, 5), 0.0]
     params = within_limits(method.controller, method.params(card, sensors, laid))
-    if suite.unread_sensors == "off":
+    if suite.unread_sensors == "skip":
         sensors = switch_off_unread(sensors, CONTROLLERS.get(method.controller).read_sensors)
     speed = method.speed(card, params)
     d = suite.duration

@@ -56,10 +56,10 @@ class SuiteSpec:
     duration: Duration = field(doc="time limit of each cell", factory=Duration)
     recording: dict = field(doc="scenario `recording` fields given to every cell (e.g. transforms_rate_hz)",
                             factory=dict)
-    unread_sensors: str = field("on", doc="on: every cell carries its robot's whole sensor kit; off: the kit's "
-                                          "sensors of kinds the method never reads (and the metrics do not "
-                                          "need) are switched off (`enabled: false`): the same trajectories, "
-                                          "at a fraction of the CPU", choices=("on", "off"))
+    unread_sensors: str = field("simulate", doc="simulate: every cell carries its robot's whole sensor kit; skip: "
+                                                "the kit's sensors of kinds the method never reads (and the "
+                                                "metrics do not need) are switched off (`enabled: false`): the "
+                                                "same runs at a fraction of the CPU", choices=("simulate", "skip"))
     keep_logs: str = field("all", doc="all: keep every run's log; representative: per cell only the logs of the "
                                       "lowest seed that succeeded and the lowest that did not (the report links "
                                       "one of them), the others leave their analysis and metrics "
@@ -102,7 +102,7 @@ class Suite:
     min_free: float = 1.0
     max_rate_hz: dict = dataclasses.field(default_factory=dict)
     keep_logs: str = "all"
-    unread_sensors: str = "on"
+    unread_sensors: str = "simulate"
 
     def cells(self):
         """Every (method, robot, course) Cell, methods outermost, then robots, then courses."""

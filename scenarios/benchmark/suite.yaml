@@ -11,5 +11,5 @@ seeds: [1000, 1001, 1002]
 scale: relative
 duration: {factor: 3.0, min_s: 20, max_s: 600}  # 3x the goal distance at the nominal speed
 recording: {transforms_rate_hz: 30, timing: true}
-unread_sensors: off  # the same runs, message for message, without the sensors a method never reads
+unread_sensors: skip  # the same runs, message for message, without the sensors a method never reads
 keep_logs: representative  # 680 logs would not fit a disk (an AQuRo run writes ~0.8 GB)
