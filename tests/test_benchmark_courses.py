@@ -76,6 +76,20 @@ def test_scattered_field_is_drawn_from_the_seed_within_the_stated_class():
     assert all(1.0 * stance - 1e-5 <= o["position"][0] <= 4.0 * stance + 1e-5 for o in a)
 
 
+def test_start_jitter_moves_each_seeds_start_along_the_path_within_the_bound(tmp_path):
+    seeds = list(range(1000, 1020))
+    suite = load_suite(_write(tmp_path, "s.yaml", _suite_text(seeds=str(seeds), start_jitter=0.5)))
+    still = load_suite(_write(tmp_path, "z.yaml", _suite_text(seeds=str(seeds))))
+    stance = robot_lengths(load_robot("hyq"))["stance_length"]
+    starts = [cell_scenario(suite, Cell("walk", "hyq", "low-bar"), seed)["robot"]["start"] for seed in seeds]
+    assert starts == [cell_scenario(suite, Cell("walk", "hyq", "low-bar"), seed)["robot"]["start"] for seed in seeds]
+    xs = [start["x"] for start in starts]
+    assert all(abs(x) <= 0.5 * stance + 1e-4 for x in xs) and len(set(xs)) == len(seeds)
+    assert min(xs) < -0.25 * stance and max(xs) > 0.25 * stance
+    assert all(start["y"] == 0 and start["yaw_deg"] == 0 for start in starts)
+    assert {cell_scenario(still, Cell("walk", "hyq", "low-bar"), seed)["robot"]["start"]["x"] for seed in seeds} == {0}
+
+
 def test_every_cell_of_the_full_suite_is_a_runnable_scenario_or_one_line_reason():
     suite = load_suite(SUITE)
     assert len(suite.courses) >= 8 and len(suite.methods) >= 6 and len(suite.robots) >= 5

@@ -12,6 +12,8 @@ import functools
 import math
 import re
 
+import numpy as np
+
 from legbot.benchmark.courses import check_units, course_lengths, load_course, shorten
 from legbot.benchmark.kits import load_kit
 from legbot.benchmark.methods import METHODS, within_limits
@@ -66,22 +68,31 @@ def cell_data(suite, cell, seed):
         laid = shorten(laid, suite.free_scale, suite.min_free * lengths[course.spec.units.length])
     goal = laid["goal"]
     goal["position"] = [round(goal["position"][0] * suite.goal_scale, 5), 0.0]
+    start_x = round(start_offset(suite.start_jitter, seed) * lengths[course.spec.units.length], 4)
     params = within_limits(method.controller, method.params(card, sensors, laid))
     if suite.unread_sensors == "skip":
         sensors = switch_off_unread(sensors, CONTROLLERS.get(method.controller).read_sensors)
     speed = method.speed(card, params)
     d = suite.duration
-    duration = min(d.max_s, max(d.min_s, d.factor * math.hypot(*goal["position"]) / speed))
+    duration = min(d.max_s, max(d.min_s, d.factor * math.dist(goal["position"], (start_x, 0.0)) / speed))
     termination = dict(TERMINATION, **method.termination)
     return {"name": scenario_name(suite, cell, seed),
             "description": f"benchmark {suite.name}: method {cell.method} on robot {cell.robot}, course "
                            f"{cell.course} ({suite.scale} scale)",
             "seed": seed, "duration_s": round(duration, 1),
-            "robot": {"name": card.name, "start": {"x": 0.0, "y": 0.0, "yaw_deg": 0.0}},
+            "robot": {"name": card.name, "start": {"x": start_x, "y": 0.0, "yaw_deg": 0.0}},
             "terrain": {"type": "flat", "friction": 1.0},
             "goal": goal, "obstacles": laid["obstacles"],
             "controller": {"name": method.controller, "rate_hz": method.rate_hz, "params": params},
             "sensors": sensors, "termination": termination, "recording": dict(suite.recording)}
+
+
+def start_offset(jitter, seed):
+    """The start's offset along the path for ``seed``: uniform in [-jitter, jitter], in the
+    course's length unit (0 when ``jitter`` is 0)."""
+    if jitter == 0:
+        return 0.0
+    return float(np.random.default_rng([seed, 4217]).uniform(-jitter, jitter))
 
 
 def switch_off_unread(sensors, read_kinds):

@@ -56,6 +56,10 @@ class SuiteSpec:
     duration: Duration = field(doc="time limit of each cell", factory=Duration)
     recording: dict = field(doc="scenario `recording` fields given to every cell (e.g. transforms_rate_hz)",
                             factory=dict)
+    start_jitter: float = field(0.0, doc="each seed starts the robot this far at most (uniform, either way) before "
+                                         "or after the course's start along its path, in the course's length unit "
+                                         "(stance lengths on the shipped courses): the gait meets the obstacles "
+                                         "in another phase, so seeds differ on fixed courses too", min=0)
     unread_sensors: str = field("simulate", doc="simulate: every cell carries its robot's whole sensor kit; skip: "
                                                 "the kit's sensors of kinds the method never reads (and the "
                                                 "metrics do not need) are switched off (`enabled: false`): the "
@@ -103,6 +107,7 @@ class Suite:
     max_rate_hz: dict = dataclasses.field(default_factory=dict)
     keep_logs: str = "all"
     unread_sensors: str = "simulate"
+    start_jitter: float = 0.0
 
     def cells(self):
         """Every (method, robot, course) Cell, methods outermost, then robots, then courses."""
@@ -187,4 +192,4 @@ def load_suite(path):
                  courses_dir=courses_dir, goal_scale=spec.goal_scale, duration=spec.duration,
                  recording=dict(spec.recording), description=spec.description, free_scale=spec.free_scale,
                  min_free=spec.min_free, max_rate_hz=dict(spec.max_rate_hz), keep_logs=spec.keep_logs,
-                 unread_sensors=spec.unread_sensors)
+                 unread_sensors=spec.unread_sensors, start_jitter=spec.start_jitter)
