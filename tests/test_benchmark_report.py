@@ -47,3 +47,13 @@ def test_matrix_ranking_and_baseline_verdicts(tmp_path):
             "0.10 m from the goal; walk reached the goal (1 of 2)") in tactile
     for png in ("success_rate.png", "cost_of_transport.png"):
         assert (tmp_path / "report" / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_cell_not_run_yet_is_pending_not_unrunnable():
+    table = _table()
+    pending = {"method": "tactile", "robot": "hexapod", "course": "bars", "reason": None, "runs": [], "failed": [],
+               "pending": 2, "metrics": None, "representative_log": None}
+    table["cells"] = [pending if (c["method"], c["robot"], c["course"]) == ("tactile", "hexapod", "bars") else c
+                      for c in table["cells"]]
+    tactile = baseline_lines(table)[1]
+    assert "bars on hexapod: not run yet" in tactile and "cannot run (not run yet)" not in tactile

@@ -141,10 +141,12 @@ def baseline_lines(table):
             for robot in table["robots"]:
                 mine, base = cells[(method, robot, course)], cells[(baseline, robot, course)]
                 where = f"{course} on {robot}"
-                if mine["reason"] or not mine.get("metrics"):
-                    misses.append(f"{where}: cannot run ({mine['reason'] or _text(mine)})")
+                if mine["reason"]:
+                    misses.append(f"{where}: cannot run ({mine['reason']})")
+                elif not mine.get("metrics"):
+                    misses.append(f"{where}: {_text(mine)}")
                 elif base["reason"] or not base.get("metrics"):
-                    misses.append(f"{where}: {baseline} cannot run there ({base['reason'] or 'no completed run'})")
+                    misses.append(f"{where}: {baseline} {'cannot run there (' + base['reason'] + ')' if base['reason'] else _text(base)}")
                 elif mine["metrics"]["success_rate"] > base["metrics"]["success_rate"]:
                     wins.append(f"{where} ({mine['metrics']['success_rate']:.2f} vs {base['metrics']['success_rate']:.2f})")
                 else:
