@@ -25,6 +25,25 @@ def log_stamp(log_path):
     return {"log_bytes": stat.st_size, "log_mtime_ns": stat.st_mtime_ns}
 
 
+def write_kept(target, data):
+    """Write ``data`` as JSON to ``target`` through a temporary file: a run killed while writing
+    leaves no half file behind."""
+    partial = target.with_name(target.name + ".partial")
+    partial.write_text(json.dumps(data))
+    os.replace(partial, target)
+
+
+def made_from(kept, log_path):
+    """True when the kept result ``kept`` (a mapping with the log's stamp) was made from this very
+    log, or the log was dropped (``drop_log``)."""
+    if log_dropped(log_path):
+        return True
+    try:
+        return {key: kept.get(key) for key in ("log_bytes", "log_mtime_ns")} == log_stamp(log_path)
+    except (OSError, AttributeError):
+        return False
+
+
 def store_analysis(log_path):
     """Analyse ``log_path`` and keep the result beside it; returns the result as plain JSON
     values. Raises UserError when the log cannot be analysed (nothing is kept then)."""
@@ -32,10 +51,7 @@ def store_analysis(log_path):
 
     stamp = log_stamp(log_path)
     result = json.loads(json.dumps(analyze(log_path).to_json(), default=str))
-    target = analysis_path(log_path)
-    partial = target.with_name(target.name + ".partial")
-    partial.write_text(json.dumps({**stamp, "analysis": result}))
-    os.replace(partial, target)  # a run killed while writing leaves no half file behind
+    write_kept(analysis_path(log_path), {**stamp, "analysis": result})
     return result
 
 
@@ -64,11 +80,7 @@ def drop_log(log_path):
     """Remove the log ``log_path`` after making sure its analysis is kept, marked
     ``log_dropped`` (the analysis stands for the run from then on)."""
     load_analysis(log_path)
-    kept = _kept(log_path)
-    target = analysis_path(log_path)
-    partial = target.with_name(target.name + ".partial")
-    partial.write_text(json.dumps({**kept, "log_dropped": True}))
-    os.replace(partial, target)
+    write_kept(analysis_path(log_path), {**_kept(log_path), "log_dropped": True})
     log_path.unlink()
 
 
@@ -77,11 +89,8 @@ def load_analysis(log_path):
     was dropped), else a new one (kept for next time). Raises UserError when the log cannot be
     analysed."""
     kept = _kept(log_path)
-    try:
-        if log_dropped(log_path) or {key: kept.get(key) for key in ("log_bytes", "log_mtime_ns")} == log_stamp(log_path):
-            return kept["analysis"]
-    except (OSError, KeyError, TypeError, AttributeError):
-        pass
+    if kept is not None and made_from(kept, log_path) and "analysis" in kept:
+        return kept["analysis"]
     return store_analysis(log_path)
 
 

@@ -11,10 +11,9 @@ the other seeds give; every other finished run keeps its analysis and metrics bu
 """
 
 import json
-import os
 
 from legbot.errors import UserError
-from legbot.sweep_analysis import drop_log, log_dropped, log_stamp
+from legbot.sweep_analysis import drop_log, log_dropped, log_stamp, made_from, write_kept
 
 
 def metrics_path(log_path):
@@ -29,10 +28,7 @@ def store_metrics(log_path):
 
     stamp = log_stamp(log_path)
     metrics = json.loads(json.dumps(run_metrics(log_path), default=float))
-    target = metrics_path(log_path)
-    partial = target.with_name(target.name + ".partial")
-    partial.write_text(json.dumps({**stamp, "metrics": metrics}))
-    os.replace(partial, target)  # a run killed while writing leaves no half file behind
+    write_kept(metrics_path(log_path), {**stamp, "metrics": metrics})
     return metrics
 
 
@@ -41,9 +37,9 @@ def load_metrics(log_path):
     the log was dropped, else measured now (and kept). Raises UserError when neither works."""
     try:
         kept = json.loads(metrics_path(log_path).read_text())
-        if log_dropped(log_path) or {k: kept.get(k) for k in ("log_bytes", "log_mtime_ns")} == log_stamp(log_path):
+        if isinstance(kept, dict) and made_from(kept, log_path) and "metrics" in kept:
             return kept["metrics"]
-    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+    except (OSError, ValueError):
         pass
     if log_dropped(log_path):
         raise UserError(f"{log_path}: the log was dropped (keep_logs) and its metrics are missing")
