@@ -90,3 +90,33 @@ def test_ctrl_c_ends_a_run_with_a_complete_log_and_exit_130(tmp_path):
     assert out.strip() == str(log) and "Traceback" not in err
     result = analyze(log)
     assert (result.status, result.complete) == ("interrupted", True)
+
+
+LATE_SIGNAL = """
+import os, signal, sys
+from legbot.recording.writer import Recorder
+from legbot.scenario import load_scenario
+from legbot.sim.loop import run_scenario
+
+close = Recorder.close
+
+
+def close_after_a_late_signal(self):
+    os.kill(os.getpid(), signal.SIGTERM)  # lands while the log is being closed
+    close(self)
+
+
+Recorder.close = close_after_a_late_signal
+signal.signal(signal.SIGTERM, signal.default_int_handler)  # as in a sweep's worker
+run_scenario(load_scenario(sys.argv[1], ["duration_s=0.5", "sensors=[{name: pose, type: body_pose}]"]), sys.argv[2])
+"""
+
+
+def test_a_signal_while_the_log_is_closed_does_not_cut_it(tmp_path):
+    # A sweep's SIGTERM that follows a terminal's Ctrl-C can land late, after the step loop ended:
+    # the run's signal handlers stay until its log is closed.
+    log = tmp_path / "late.mcap"
+    done = subprocess.run([sys.executable, "-c", LATE_SIGNAL, str(SCENARIOS / "demo.yaml"), str(log)],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert analyze(log).complete

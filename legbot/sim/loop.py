@@ -183,10 +183,12 @@ def run_scenario(scenario, log_path=None, progress=None, extra_metadata=None, mi
         recorder = Recorder(log_path, metadata, attachments, chunk_size=scenario.recording.chunk_size_bytes,
                             jpeg_quality=scenario.recording.jpeg_quality, mirror=mirror)
         started = time.perf_counter()
-        try:
-            status, reason, t = _step_loop(scenario, world, sensors, controller, recorder, progress, started)
-        finally:
-            recorder.close()
+        with _StopRequests() as stop:  # held until the log is closed: a late second signal cannot cut it
+            try:
+                status, reason, t = _step_loop(scenario, world, sensors, controller, recorder, progress, started,
+                                               stop)
+            finally:
+                recorder.close()
     finally:
         p.disconnect(world.client)
     return RunResult(log_path, status, reason, t, time.perf_counter() - started)
@@ -215,7 +217,7 @@ class _StopRequests:
             signal.signal(signum, handler)
 
 
-def _step_loop(scenario, world, sensors, controller, recorder, progress, started):
+def _step_loop(scenario, world, sensors, controller, recorder, progress, started, stop):
     dt = scenario.physics.timestep_s
     control_every = every_n_steps(scenario.controller.rate_hz, dt)
     pose_every = every_n_steps(scenario.recording.pose_rate_hz, dt)
@@ -239,69 +241,68 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
     recorder.json(channels.RUN_STATUS.topic, 0.0, {"status": "running", "reason": ""})
     recorder.log(0.0, "info", f"run {scenario.name} seed {scenario.seed} started")
     status, reason, t = "timeout", f"time limit {scenario.duration_s:g} s reached", 0.0
-    with _StopRequests() as stop:
-        try:
-            for step in range(n_steps + 1):
-                t = step * dt
-                world.step = step  # the contact points are shared within one step
-                if stop.requested:
-                    status, reason = "interrupted", "interrupted by a signal (Ctrl-C or SIGTERM)"
+    try:
+        for step in range(n_steps + 1):
+            t = step * dt
+            world.step = step  # the contact points are shared within one step
+            if stop.requested:
+                status, reason = "interrupted", "interrupted by a signal (Ctrl-C or SIGTERM)"
+                break
+            if sudden.pending:
+                sudden.update(t)
+            for sensor, every in sensors:
+                if step % every == 0:
+                    reading = sensor.read(t)
+                    latest[sensor.name] = reading
+                    recorder.reading(reading)
+            control = step % control_every == 0
+            if control or step % pose_every == 0:  # the base pose only where it is used
+                position, orientation, (roll, pitch, _) = base_state(world)
+            if step % pose_every == 0:
+                recorder.pose(t, tuple(position), tuple(orientation))
+            if step % tf_every == 0:
+                recorder.transforms(t, frames.moving())
+            if control:
+                if timing:  # wall time: only when asked, so default logs stay deterministic
+                    began = time.perf_counter()
+                    command = controller.step(t, latest)
+                    recorder.json(channels.TIMING.topic, t, {"t": t, "step_s": time.perf_counter() - began})
+                else:
+                    command = controller.step(t, latest)
+                actuators.apply(command.joint_positions)
+                wheels.apply(command.wheel_velocities)
+                recorder.json(channels.COMMANDS.topic, t, {"joints": command.joint_positions,
+                                                          **({"wheels": command.wheel_velocities}
+                                                             if command.wheel_velocities else {})})
+                for decision in command.decisions:
+                    recorder.json(channels.DECISIONS.topic, t, {"t": t, **decision})
+                if command.state:
+                    recorder.json(channels.STATE.topic, t, command.state)
+                for derived in command.perception:
+                    recorder.reading(derived)
+                for estimate in command.estimates:
+                    recorder.json(channels.ESTIMATES.topic, t, estimate)
+                for event in contacts.events(t):
+                    recorder.json(channels.CONTACTS.topic, t, event)
+                ending = _ending(term, scenario.goal, command, position, roll, pitch, standing, stuck, t)
+                if ending:
+                    status, reason = ending
                     break
-                if sudden.pending:
-                    sudden.update(t)
-                for sensor, every in sensors:
-                    if step % every == 0:
-                        reading = sensor.read(t)
-                        latest[sensor.name] = reading
-                        recorder.reading(reading)
-                control = step % control_every == 0
-                if control or step % pose_every == 0:  # the base pose only where it is used
-                    position, orientation, (roll, pitch, _) = base_state(world)
-                if step % pose_every == 0:
-                    recorder.pose(t, tuple(position), tuple(orientation))
-                if step % tf_every == 0:
-                    recorder.transforms(t, frames.moving())
-                if control:
-                    if timing:  # wall time: only when asked, so default logs stay deterministic
-                        began = time.perf_counter()
-                        command = controller.step(t, latest)
-                        recorder.json(channels.TIMING.topic, t, {"t": t, "step_s": time.perf_counter() - began})
-                    else:
-                        command = controller.step(t, latest)
-                    actuators.apply(command.joint_positions)
-                    wheels.apply(command.wheel_velocities)
-                    recorder.json(channels.COMMANDS.topic, t, {"joints": command.joint_positions,
-                                                              **({"wheels": command.wheel_velocities}
-                                                                 if command.wheel_velocities else {})})
-                    for decision in command.decisions:
-                        recorder.json(channels.DECISIONS.topic, t, {"t": t, **decision})
-                    if command.state:
-                        recorder.json(channels.STATE.topic, t, command.state)
-                    for derived in command.perception:
-                        recorder.reading(derived)
-                    for estimate in command.estimates:
-                        recorder.json(channels.ESTIMATES.topic, t, estimate)
-                    for event in contacts.events(t):
-                        recorder.json(channels.CONTACTS.topic, t, event)
-                    ending = _ending(term, scenario.goal, command, position, roll, pitch, standing, stuck, t)
-                    if ending:
-                        status, reason = ending
-                        break
-                if progress and step % progress_every == 0:
-                    progress(t, scenario.duration_s, time.perf_counter() - started, position)
-                if step < n_steps:
-                    p.stepSimulation(physicsClientId=world.client)
-        except Exception as exc:
-            status, reason = "error", f"{exc.__class__.__name__}: {exc}"
-            raise
-        finally:
-            world.step = None  # a fresh query: the loop may have stopped anywhere in a step
-            position, orientation, (roll, pitch, yaw) = base_state(world)
-            recorder.pose(t, tuple(position), tuple(orientation))
-            recorder.log(t, "warning" if status in ("fall", "stuck", "interrupted") else "info",
-                         f"run ended: {status} ({reason})")
-            recorder.json(channels.RUN_STATUS.topic, t, {"status": status, "reason": reason, "t": t,
-                                                   "final_position": list(position), "final_yaw": yaw})
+            if progress and step % progress_every == 0:
+                progress(t, scenario.duration_s, time.perf_counter() - started, position)
+            if step < n_steps:
+                p.stepSimulation(physicsClientId=world.client)
+    except Exception as exc:
+        status, reason = "error", f"{exc.__class__.__name__}: {exc}"
+        raise
+    finally:
+        world.step = None  # a fresh query: the loop may have stopped anywhere in a step
+        position, orientation, (roll, pitch, yaw) = base_state(world)
+        recorder.pose(t, tuple(position), tuple(orientation))
+        recorder.log(t, "warning" if status in ("fall", "stuck", "interrupted") else "info",
+                     f"run ended: {status} ({reason})")
+        recorder.json(channels.RUN_STATUS.topic, t, {"status": status, "reason": reason, "t": t,
+                                               "final_position": list(position), "final_yaw": yaw})
     return status, reason, t
 
 
