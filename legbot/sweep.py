@@ -100,6 +100,8 @@ class Sweep:
         """The extra log metadata of one of its runs: the swept values and the sweep file."""
         return {"sweep_overrides": json.dumps(dict(run.point)), "sweep_file": str(self.source)}
 
+    after_run = None  # nothing to do after a run beyond its analysis (see legbot.sweep_named)
+
 
 def _slug(value):
     text = json.dumps(value) if not isinstance(value, str) else value
@@ -323,16 +325,15 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
 def execute(sweep, run, log_path):
     """Run one entry of a Sweep or NamedScenarios in this process (a worker) into ``log_path``
     (the run's log path made absolute, so that every backend records the same), analyse it and
-    call the source's ``after_run(log_path)`` if it has one; returns the error text or None."""
+    call the source's ``after_run(log_path)`` if it sets one; returns the error text or None."""
     from legbot.sim.loop import run_scenario
     from legbot.sweep_analysis import analyse_after_run
 
     try:
         run_scenario(sweep.scenario_of(run), log_path, extra_metadata=sweep.metadata_of(run))
         analyse_after_run(log_path)  # here, in parallel, not in the sweep process afterwards
-        after_run = getattr(sweep, "after_run", None)
-        if after_run:
-            after_run(log_path)
+        if sweep.after_run:
+            sweep.after_run(log_path)
         return None
     except UserError as exc:
         return "; ".join(exc.problems)
