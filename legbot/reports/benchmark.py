@@ -145,8 +145,10 @@ def baseline_lines(table):
                     misses.append(f"{where}: cannot run ({mine['reason']})")
                 elif not mine.get("metrics"):
                     misses.append(f"{where}: {_text(mine)}")
-                elif base["reason"] or not base.get("metrics"):
-                    misses.append(f"{where}: {baseline} {'cannot run there (' + base['reason'] + ')' if base['reason'] else _text(base)}")
+                elif base["reason"]:
+                    misses.append(f"{where}: {baseline} cannot run there ({base['reason']})")
+                elif not base.get("metrics"):
+                    misses.append(f"{where}: {baseline} {_text(base)}")
                 elif mine["metrics"]["success_rate"] > base["metrics"]["success_rate"]:
                     wins.append(f"{where} ({mine['metrics']['success_rate']:.2f} vs {base['metrics']['success_rate']:.2f})")
                 else:
