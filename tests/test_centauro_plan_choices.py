@@ -17,7 +17,7 @@ from legbot.locomotion.wheeled_motion import Stance, polylines, support_margin, 
     swing_points
 from legbot.methods import centauro_plan as cp
 from legbot.methods.centauro_geometry import Polyline
-from legbot.methods.centauro_replay import _lift_margins, _lines, _moves
+from legbot.methods.centauro_replay import _lift_margins, _lines, _moves, failures
 from legbot.perception.segmentation import Box
 from legbot.robots import load_robot
 
@@ -35,32 +35,36 @@ def geometry():
     return geometry
 
 
-# depth, width, height (m), disabled, detour possible -> primitives, pelvis height (m), shortening (m),
+# depth, width, height (m), disabled, detour possible -> primitives, pelvis height (m), shortening (m) while the
+# front pair steps and while the rear pair does,
 # first swing (leg, set-down target, apex z, waypoints), first Reshape (leg, target)
 CASES = [
-    ((0.20, 1.0, 0.15), (), True, OVER, 0.740, 0.00,
+    ((0.20, 1.0, 0.15), (), True, OVER, 0.740, (0.00, 0.00),
      ("FL", (0.57, 0.35, -0.74), -0.52, ((0.124, 0.35, -0.52), (0.57, 0.35, -0.52), (0.57, 0.35, -0.74))),
      ("FR", (0.1389, -0.09))),  # scenario A
-    ((0.40, 1.0, 0.15), (), True, ON_DOWN, 0.740, 0.25,
+    ((0.40, 1.0, 0.15), (), True, ON_DOWN, 0.740, (0.00, 0.25),
      ("FL", (0.382, 0.35, -0.59), -0.52, ((0.164, 0.35, -0.52), (0.382, 0.35, -0.52), (0.382, 0.35, -0.59))),
      ("FR", (0.1486, -0.08))),  # scenario B
-    ((1.50, 0.8, 0.15), (), True, ALL_ON, 0.760, 0.00,
+    ((1.50, 0.8, 0.15), (), True, ALL_ON, 0.760, (0.00, 0.00),
      ("FL", (0.382, 0.325, -0.61), -0.54, ((0.164, 0.325, -0.54), (0.382, 0.325, -0.54), (0.382, 0.325, -0.61))),
      ("FR", (0.149, -0.0813))),  # scenario C
-    ((0.20, 1.0, 0.15), ("StepOver",), True, ON_DOWN, 0.740, 0.25, None, None),  # A without StepOver
-    ((0.15, 0.45, 0.19), (), False, OVER, 0.780, 0.00,
+    ((0.20, 1.0, 0.15), ("StepOver",), True, ON_DOWN, 0.740, (0.00, 0.25), None, None),  # A without StepOver
+    ((0.15, 0.45, 0.19), (), False, OVER, 0.780, (0.00, 0.00),
      ("FL", (0.53, 0.35, -0.78), -0.52, ((0.134, 0.35, -0.52), (0.53, 0.35, -0.52), (0.53, 0.35, -0.78))),
      None),  # scenario D when no detour exists
-    ((0.11, 1.0, 0.15), (), True, OVER, 0.760, 0.10, None, ("FR", (0.1396, -0.09))),  # the course's partial B
-    ((0.12, 1.3, 0.10), (), True, OVER, 0.760, 0.00,
+    ((0.11, 1.0, 0.15), (), True, OVER, 0.760, (0.10, 0.00), None, ("FR", (0.1396, -0.09))),  # the course's partial B
+    ((0.12, 1.3, 0.10), (), True, OVER, 0.760, (0.00, 0.00),
      ("FL", (0.555, 0.35, -0.76), -0.59, ((0.189, 0.35, -0.59), (0.555, 0.35, -0.59), (0.555, 0.35, -0.76))),
      None),
-    ((1.60, 1.0, 0.12), (), True, ALL_ON, 0.719, 0.00,
+    ((1.60, 1.0, 0.12), (), True, ALL_ON, 0.719, (0.00, 0.00),
      ("FL", (0.402, 0.35, -0.599), -0.529, ((0.184, 0.35, -0.529), (0.402, 0.35, -0.529), (0.402, 0.35, -0.599))),
      ("FR", (0.1469, -0.09))),
-    ((0.50, 1.2, 0.14), (), True, ON_DOWN, 0.719, 0.20, None, None),
-    ((0.10, 1.0, 0.13), (), True, OVER, 0.780, 0.00, None, None),
-    ((0.25, 1.0, 0.17), (), True, "A", None, None, None, None),  # no stepping plan: drive around
+    ((0.50, 1.2, 0.14), (), True, ON_DOWN, 0.719, (0.00, 0.20), None, None),
+    ((0.10, 1.0, 0.13), (), True, OVER, 0.719, (0.20, 0.45), None, None),
+    ((0.05, 2.0, 0.12), (), False, OVER, 0.719, (0.00, 0.30), None, None),  # thin bars: the rear pair's lifts need
+    ((0.08, 2.0, 0.10), (), False, OVER, 0.719, (0.10, 0.40), None, None),  # the front wheels rolled back far
+    ((0.25, 1.0, 0.19), (), True, ON_DOWN, 0.780, (0.00, 0.30), None, None),
+    ((0.25, 1.0, 0.21), (), True, "A", None, None, None, None),  # no stepping plan: drive around
 ]
 
 
@@ -71,7 +75,10 @@ def test_planner_choices_on_boxes_of_many_sizes(geometry, size, disabled, around
     plan = cp.plan_crossing(box, geometry, PARAMS, disabled, lambda: around)
     assert plan.primitives == [NAMES[p] for p in primitives.split()]
     if height is not None:
-        assert plan.reason.endswith(f"pelvis {height:.3f} m up, support polygon shortened by {shortening:.2f} m")
+        front, rear = shortening
+        shortened = (f"{front:.2f} m" if front == rear else
+                     f"{front:.2f} m while the front pair steps, {rear:.2f} m while the rear pair does")
+        assert plan.reason.endswith(f"pelvis {height:.3f} m up, support polygon shortened by {shortened}")
     if swing is not None:
         step = next(a for a in plan.actions if a.kind == "step")
         leg, target, apex, path = swing
@@ -96,8 +103,8 @@ def _flat(value):
 
 
 @pytest.mark.parametrize("size, n_actions, digest", [
-    ((0.20, 1.0, 0.15), 22, "8706768d518c0366"),  # A, B and C as main planned them before the planner's speed-ups
-    ((0.40, 1.0, 0.15), 39, "e1c0d4d829ebe111"),
+    ((0.20, 1.0, 0.15), 22, "8706768d518c0366"),  # A and C as main planned them before the planner's speed-ups
+    ((0.40, 1.0, 0.15), 39, "a5652bf6233763be"),  # B since each pair's lifts find their own tuck
     ((1.50, 0.8, 0.15), 35, "82b08a9ebab15495"),
 ])
 def test_whole_plans_of_the_shipped_boxes_stay_the_same(geometry, size, n_actions, digest):
@@ -116,18 +123,36 @@ def test_a_box_no_swing_clears_fails_with_the_reasons(geometry):
 def test_rejection_reasons_name_the_first_failing_action(geometry):
     geometry.forget()
     box = Box(0.4, 1.0, 0.15, (2.0, 0.0), 0.0, 0.15, 200)
-    plan = cp.step_on(box, geometry, PARAMS, 0.74, 0.0)  # B without shortening the support polygon
+    plan = cp.step_on(box, geometry, PARAMS, 0.74, 0.0, 0.0)  # B without shortening the support polygon
     assert cp.unexecutable(plan, geometry, PARAMS) == ("lifting HR leaves the centre of mass -0.006 m (during "
                                                        "the swing -0.006 m) inside the support triangle")
-    assert not cp.executable(plan, geometry, PARAMS)
-    far = cp.Plan([], [cp.Action("stance", feet={"FL": (1.2, 0.35)})], "")
+    assert cp.first_failure(plan, geometry, PARAMS) is not None
+    far = cp.Plan([], [cp.Action("stance", feet={"FL": (1.2, 0.35)})], "", 0.4)
     assert cp.unexecutable(far, geometry, PARAMS) == "leg FL cannot follow [0.35, 0.35, -0.719] -> [1.2, 0.35, -0.719]"
+
+
+def test_no_drive_rolls_a_wheel_into_the_box_or_off_its_top(geometry):
+    # a pallet shallower than the wheelbase: the front pair's drive to the far edge brought the
+    # rear wheels (rolled forward for the front lifts) into the near face
+    pallet = Box(0.672, 2.1, 0.125, (2.0, 0.0), 0.0, 0.125, 200)
+    plan = cp.plan_crossing(pallet, geometry, PARAMS, (), lambda: False)
+    assert [p for p in plan.primitives if p.startswith("Step")] == ["StepOn"] * 2 + ["StepDown"] * 2 + \
+        ["StepOn"] * 2 + ["StepDown"] * 2
+    assert cp.unexecutable(plan, geometry, PARAMS) is None
+    into = cp.Plan([], [cp.Action("drive", legs=("FL", "FR"), u=-0.6)], "", 0.4)  # the front wheels stop short
+    assert cp.unexecutable(into, geometry, PARAMS) is None
+    into.actions.append(cp.Action("drive", legs=("FL", "FR"), u=0.5))
+    assert cp.unexecutable(into, geometry, PARAMS).startswith("the drive to u 0.500 m rolls wheel FL into the box")
+    top = next(a for a in plan.actions if a.kind == "step" and a.primitive == "StepOn")
+    off = cp.Plan([], [cp.Action("drive", legs=("FL", "FR"), u=-0.6), top, cp.Action("drive", legs=("FL", "FR"),
+                                                                                     u=0.6)], "", 0.672)
+    assert any("rolls wheel FL off the top" in f.reason for f in failures(off, geometry, PARAMS))
 
 
 def test_lift_margins_at_once_equal_the_stance_margins_one_by_one(geometry):
     geometry.forget()
     box = Box(0.4, 1.0, 0.15, (2.0, 0.0), 0.0, 0.15, 200)
-    _, lifts = _moves(cp.step_on(box, geometry, PARAMS, 0.74, 0.1), geometry)  # B: eight lifts
+    _, lifts, _ = _moves(cp.step_on(box, geometry, PARAMS, 0.74, 0.1, 0.1), geometry)  # B: eight lifts
     margins, swings = _lift_margins(geometry.stance, lifts)
     stance = geometry.stance
     for (_, action, feet), margin, swing in zip(lifts, margins, swings, strict=True):

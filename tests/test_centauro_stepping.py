@@ -44,3 +44,17 @@ def test_only_wheels_touch_the_box_and_the_com_stays_inside_the_support(a_log):
     states = [p for topic, t, p in open_log(log).messages(["/controller/state"])]
     lifted = [s for s in states if len(s["grounded"]) == 3]
     assert lifted and min(s["support_margin_m"] for s in states) > 0  # quasi-static, every control step
+
+
+def test_a_thin_bar_is_stepped_over_with_the_rear_pair_on_its_own_tuck(tmp_path):
+    # 5 cm deep: the rear pair's lifts need the front wheels rolled back farther than the front
+    # pair's lifts allow the rear wheels forward (one tuck for both found no plan)
+    scenario = load_scenario(CENTAURO / "A.yaml", overrides=["obstacles=[{type: box, position: [2.0, 0.0], "
+                                                              "size: [0.05, 2.0, 0.12]}]"])
+    result = run_scenario(scenario, tmp_path / "bar.mcap")
+    assert result.status == "goal"
+    report = analyze(tmp_path / "bar.mcap").to_json()
+    assert report["falls"] == 0 and report["collisions"]["counts"]["body"] == 0
+    plans = [p for topic, t, p in open_log(tmp_path / "bar.mcap").messages(["/controller/decisions"])
+             if p["kind"] == "plan"]
+    assert [p for p in plans[0]["primitives"] if p.startswith("Step")] == ["StepOver"] * 4

@@ -204,16 +204,27 @@ def _smooth(s):
     return s * s * (3 - 2 * s)
 
 
-def drive_to(stance, pose, target_xy, target_yaw, dt, speed=0.25, turn_rate=0.4, tolerance_m=0.01):
+def drive_to(stance, pose, target_xy, target_yaw, dt, speed=0.25, turn_rate=0.4, tolerance_m=0.01, stall_s=10.0,
+             stall_m=0.02):
     """Drive on the grounded wheels until the body is within ``tolerance_m`` of ``target_xy``
     (m, world) facing ``target_yaw`` (rad): a proportional twist, limited in speed (m/s) and
-    turn rate (rad/s), steering the wheels before they roll. ``pose()`` -> (x, y, yaw)."""
-    settle = 0
+    turn rate (rad/s), steering the wheels before they roll. ``pose()`` -> (x, y, yaw). Raises
+    PlanError when the body has come no ``stall_m`` nearer the target for ``stall_s`` (a wheel
+    against an obstacle)."""
+    settle, nearest, since = 0, math.inf, 0.0
     while True:
         x, y, yaw = pose()
         ex, ey = target_xy[0] - x, target_xy[1] - y
         eyaw = math.remainder(target_yaw - yaw, math.tau)
-        if math.hypot(ex, ey) < tolerance_m and abs(eyaw) < 0.02:
+        distance = math.hypot(ex, ey)
+        if distance < nearest - stall_m:
+            nearest, since = distance, 0.0
+        since += dt
+        if since > stall_s and distance >= tolerance_m:
+            _stop(stance)
+            raise PlanError(f"the drive to ({target_xy[0]:.2f}, {target_xy[1]:.2f}) stalled {distance:.2f} m short "
+                            f"(no {stall_m} m nearer in {stall_s} s: a wheel against an obstacle?)")
+        if distance < tolerance_m and abs(eyaw) < 0.02:
             settle += 1
             _stop(stance)
             if settle * dt > 0.3:

@@ -20,7 +20,7 @@ from legbot.config import field
 from legbot.errors import UserError
 # Geometry (what the planner needs of the robot card) is part of the planner's API: the controller builds one
 from legbot.methods.centauro_geometry import Geometry, reshape_target, side_y, swing_path  # noqa: F401
-from legbot.methods.centauro_replay import executable, unexecutable
+from legbot.methods.centauro_replay import first_failure, unexecutable
 
 PRIMITIVES = ("Drive", "StepOver", "StepOn", "StepDown", "Reshape", "DriveAround")
 
@@ -65,10 +65,10 @@ class PlannerParams:
     body_heights_m: tuple[float, ...] = field((0.719, 0.74, 0.76, 0.78), doc="pelvis heights tried for "
                                               "stepping, lowest first (a taller stance frees the knee "
                                               "for high lifts, a lower one reaches farther)", unit="m")
-    tucks_m: tuple[float, ...] = field((0.0, 0.1, 0.2, 0.25), doc="distances tried, least first, for the rear "
-                                       "wheels to roll forward while the front pair steps and the front wheels back "
-                                       "while the rear pair steps (the stepping pair stands far out to reach over the "
-                                       "obstacle, the centre of mass away from it)", unit="m")
+    tucks_m: tuple[float, ...] = field((0.0, 0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45), doc="distances tried, least first, for "
+                                       "the rear wheels to roll forward while the front pair steps and, apart, for the "
+                                       "front wheels to roll back while the rear pair steps (the stepping pair stands "
+                                       "far out to reach over the obstacle, the centre of mass away from it)", unit="m")
     min_swing_margin_m: float = field(0.005, doc="the centre of mass stays this far inside the support "
                                       "triangle while the lifted leg swings (its mass moves the centre of mass)",
                                       unit="m", min=0)
@@ -98,11 +98,13 @@ class Action:
 
 @dataclasses.dataclass
 class Plan:
-    """The primitives of one obstacle crossing, their actions, and why."""
+    """The primitives of one obstacle crossing, their actions, and why; ``depth_m``: the
+    obstacle's depth (the drives' targets are in its frame)."""
 
     primitives: list
     actions: list
     reason: str
+    depth_m: float
 
 
 def _side(name, geometry):
@@ -157,6 +159,11 @@ def _home(plan, geometry, params, d, rear_x, y):
     _stance(plan, geometry, home_front, home_rear, abs(geometry.home[front[0]][1]), geometry.height)
 
 
+def _rear_stance(plan, geometry, x, y):
+    """Roll the rear wheels to body x ``x``, y +-``y``."""
+    plan.actions.append(Action("stance", None, feet={n: (x, _side(n, geometry) * y) for n in geometry.rear}))
+
+
 def _front_tucked(plan, geometry, front_x, lowest_x, tuck, y, steps):
     """Run ``steps()`` (the rear pair's steps) with the front wheels rolled back from body x
     ``front_x`` by ``tuck`` (m), to no less than ``lowest_x``, and rolled forward again after
@@ -171,10 +178,11 @@ def _front_tucked(plan, geometry, front_x, lowest_x, tuck, y, steps):
     return True
 
 
-def step_over(box, geometry, params, H, tuck):
-    """The StepOver plan with the pelvis ``H`` (m) above the ground and the rear wheels rolled
-    ``tuck`` (m) forward of home while the front pair steps, or None when one swing per leg
-    cannot clear the box."""
+def step_over(box, geometry, params, H, front_tuck, rear_tuck):
+    """The StepOver plan with the pelvis ``H`` (m) above the ground, the rear wheels rolled
+    ``front_tuck`` (m) forward of home while the front pair steps and the front wheels
+    ``rear_tuck`` back while the rear pair steps, or None when one swing per leg cannot clear
+    the box."""
     d, h, r, g = box.depth_m, box.height_m, geometry.radius, params.approach_gap_m
     y = params.step_half_track_m
     length = d + g + params.landing_gap_m + 2 * r  # stepping distance: face to face plus the wheel
@@ -185,8 +193,8 @@ def step_over(box, geometry, params, H, tuck):
     if front_x < params.min_front_x_m or rear_x + length > -params.min_front_x_m:
         return None
     slack = min(g, params.landing_gap_m) - 0.01  # a wheel may shift this much towards a face at the apex
-    plan = Plan([], [], f"one swing clears {h:.3f} m x {d:.3f} m (stepping distance {length:.3f} m)")
-    _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0] + tuck, y, H)
+    plan = Plan([], [], f"one swing clears {h:.3f} m x {d:.3f} m (stepping distance {length:.3f} m)", d)
+    _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0] + front_tuck, y, H)
     _drive(plan, geometry.front, -d / 2 - g - r)
     side_z = -H + h + params.side_clearance_m
     if not _pair_steps(plan, geometry.front, "StepOver", front_x, -H, front_x + length, -H, apex, side_z, y, geometry,
@@ -195,18 +203,18 @@ def step_over(box, geometry, params, H, tuck):
     _stance(plan, geometry, front_x + length, rear_x, y, H)
     _drive(plan, geometry.rear, -d / 2 - g - r)
     beyond = rear_x + r + g + d + r + params.landing_gap_m  # the front wheels roll back no nearer the far face
-    if not _front_tucked(plan, geometry, front_x + length, beyond, tuck, y, lambda: _pair_steps(
+    if not _front_tucked(plan, geometry, front_x + length, beyond, rear_tuck, y, lambda: _pair_steps(
             plan, geometry.rear, "StepOver", rear_x, -H, rear_x + length, -H, apex, side_z, y, geometry, slack)):
         return None
     _home(plan, geometry, params, d, rear_x + length, y)
     return plan
 
 
-def step_on(box, geometry, params, H, tuck):
+def step_on(box, geometry, params, H, front_tuck, rear_tuck):
     """The StepOn ... StepDown plan with the pelvis ``H`` (m) above the ground (front pair, then
     rear pair; all four on top when the box is longer than the wheelbase allows for), the rear
-    wheels rolled ``tuck`` (m) forward of home while the front pair steps on, or None when the
-    legs cannot do it."""
+    wheels rolled ``front_tuck`` (m) forward of home while the front pair steps on and the front
+    wheels ``rear_tuck`` back while the rear pair steps, or None when the legs cannot do it."""
     d, h, r, g, e = (box.depth_m, box.height_m, geometry.radius, params.approach_gap_m, params.edge_margin_m)
     y = min(params.step_half_track_m, box.width_m / 2 - params.wheel_width_m / 2 - params.side_margin_m)
     if h > params.max_step_height_m or d < 2 * e or y < 0.2:
@@ -222,8 +230,8 @@ def step_on(box, geometry, params, H, tuck):
     slack, top = g - 0.01, -H + h
     side_z = top + params.side_clearance_m
     wheelbase = front_x - rear_x
-    plan = Plan([], [], f"{h:.3f} m high: step on (clearance {params.step_on_clearance_m} m above the top)")
-    _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0] + tuck, y, H)
+    plan = Plan([], [], f"{h:.3f} m high: step on (clearance {params.step_on_clearance_m} m above the top)", d)
+    _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0] + front_tuck, y, H)
     near, far = -d / 2 - g - r, d / 2 - e
     front, rear = geometry.front, geometry.rear
     steps = [lambda: _drive(plan, front, near),
@@ -235,25 +243,50 @@ def step_on(box, geometry, params, H, tuck):
     # while the rear pair steps, the front wheels stand on top (long box) or beyond the far face
     front_at, lowest = ((front_x + up, rear_x + r + g + e) if long else
                         (front_x + up + down, rear_x + r + g + d + r + params.landing_gap_m))
-    rear_up = [lambda: plan.actions.append(Action("stance", None, feet={n: (rear_x, _side(n, geometry) * y)
-                                                                          for n in rear})),
+    rear_up = [lambda: _rear_stance(plan, geometry, rear_x, y),
                lambda: _drive(plan, rear, near),
-               lambda: _front_tucked(plan, geometry, front_at, lowest, tuck, y, lambda: _pair_steps(
+               lambda: _front_tucked(plan, geometry, front_at, lowest, rear_tuck, y, lambda: _pair_steps(
                    plan, rear, "StepOn", rear_x, -H, rear_x + up, top, apex, side_z, y, geometry, slack))]
     if long:
         plan.reason += "; long: all four wheels on top"
         steps += rear_up + front_down
     else:
+        # the front pair's drive to the far edge leaves the rear wheels at the near face at most
+        clear_x = front_x + up - (far - near)
+        if clear_x < geometry.home[rear[0]][0] + front_tuck - 1e-6:
+            steps.append(lambda: _rear_stance(plan, geometry, clear_x, y))
         steps += front_down + rear_up
     steps += [lambda: _drive(plan, rear, far),
               lambda: _front_tucked(plan, geometry, front_x + up + down, rear_x + up + e + r + params.landing_gap_m,
-                                    tuck, y, lambda: _pair_steps(plan, rear, "StepDown", rear_x + up, top,
+                                    rear_tuck, y, lambda: _pair_steps(plan, rear, "StepDown", rear_x + up, top,
                                                                  rear_x + up + down, -H, apex, side_z, y, geometry,
                                                                  slack))]
     if any(step() is False for step in steps):
         return None
     _home(plan, geometry, params, d, rear_x + up + down, y)
     return plan
+
+
+def _least_tucked(planner, box, geometry, params, height, start_q, rejected):
+    """The executable plan of ``planner`` (step_over or step_on) with the pelvis ``height`` (m)
+    up and the least tucks of ``params.tucks_m``, and the last rejected plan (``rejected`` when
+    none was built). A front wheel's lift without support margin asks for more front tuck, a
+    rear wheel's for more rear tuck (the two pairs step apart), any other failure for both."""
+    tucks, front, rear = params.tucks_m, 0, 0
+    while front < len(tucks) and rear < len(tucks):
+        build = functools.partial(planner, box, geometry, params, height, tucks[front], tucks[rear])
+        plan = geometry.prefetch(build)  # the plan's leg searches run together
+        failure = None if plan is None else first_failure(plan, geometry, params, start_q)
+        if plan is not None and failure is None:
+            shortened = (f"{tucks[front]:.2f} m" if front == rear else
+                         f"{tucks[front]:.2f} m while the front pair steps, {tucks[rear]:.2f} m while the rear pair does")
+            plan.reason += f"; pelvis {height:.3f} m up, support polygon shortened by {shortened}"
+            return plan, rejected
+        rejected = rejected if plan is None else plan
+        leg = None if failure is None else failure.unsupported
+        front += leg is None or leg in geometry.front
+        rear += leg is None or leg in geometry.rear
+    return None, rejected
 
 
 def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None):
@@ -264,13 +297,14 @@ def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None
     disabled = set(disabled)
     geometry.forget()  # every plan starts cold: its planning time is the whole search
     if box.height_m < params.drive_max_height_m and "Drive" not in disabled:
-        return Plan(["Drive"], [], f"{box.height_m:.3f} m is below {params.drive_max_height_m} m: drive over")
+        return Plan(["Drive"], [], f"{box.height_m:.3f} m is below {params.drive_max_height_m} m: drive over",
+                    box.depth_m)
     prefer_around = box.width_m <= params.around_max_width_m or box.height_m > params.max_step_height_m
     tried = []
     if prefer_around and "DriveAround" not in disabled:
         if around_possible():
             return Plan(["DriveAround"], [Action("around", "DriveAround")],
-                        f"{box.width_m:.3f} m wide / {box.height_m:.3f} m high: drive around")
+                        f"{box.width_m:.3f} m wide / {box.height_m:.3f} m high: drive around", box.depth_m)
         tried.append("DriveAround: no path on the occupancy grid")
     for name, planner, needs in (("StepOver", step_over, {"StepOver", "Reshape"}),
                                  ("StepOn/StepDown", step_on, {"StepOn", "StepDown", "Reshape"})):
@@ -278,23 +312,19 @@ def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None
             continue
         rejected = None
         # the searches most likely to fail (the first swings) of every pelvis height, in one set of IK rounds
-        geometry.speculate([functools.partial(planner, box, geometry, params, height, params.tucks_m[0])
+        first = params.tucks_m[0]
+        geometry.speculate([functools.partial(planner, box, geometry, params, height, first, first)
                             for height in params.body_heights_m])
         # the pelvis height and the support polygon are regulated too: the lowest, least reshaped that works
-        for height, tuck in ((height, tuck) for height in params.body_heights_m for tuck in params.tucks_m):
-            def build():
-                return planner(box, geometry, params, height, tuck)
-
-            plan = geometry.prefetch(build)  # the plan's leg searches run together
+        for height in params.body_heights_m:
+            plan, rejected = _least_tucked(planner, box, geometry, params, height, start_q, rejected)
             if plan is not None:
-                if executable(plan, geometry, params, start_q):
-                    plan.reason += f"; pelvis {height:.3f} m up, support polygon shortened by {tuck:.2f} m"
-                    return plan
-                rejected = plan
+                return plan
         why = "no swing of the legs clears it" if rejected is None else unexecutable(rejected, geometry, params, start_q)
         tried.append(f"{name}: {why} at pelvis heights {list(params.body_heights_m)} m")
     if not prefer_around and "DriveAround" not in disabled and around_possible():
-        return Plan(["DriveAround"], [Action("around", "DriveAround")], "no stepping plan: drive around")
+        return Plan(["DriveAround"], [Action("around", "DriveAround")], "no stepping plan: drive around",
+                    box.depth_m)
     raise UserError(f"controller centauro: no plan crosses the obstacle {box.depth_m:.2f} x {box.width_m:.2f} x "
                     f"{box.height_m:.2f} m at ({box.center_xy[0]:.2f}, {box.center_xy[1]:.2f}) with disabled "
                     f"primitives [{', '.join(sorted(disabled))}]: {'; '.join(tried) or 'all disabled'}")

@@ -10,11 +10,22 @@ as they need no IK. A failure's place (action, then its step) orders the failure
 reason given is the one of the first action that fails, as when replaying in order."""
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
 from legbot.legs.wheeled import track_paths
 from legbot.locomotion.wheeled_motion import polylines, swing_margin
+
+
+class Failure(NamedTuple):
+    """Why a plan cannot be executed: ``place`` (action index, step in it) orders failures as
+    replaying in order would; ``unsupported`` names the lifted leg when the failure is a lift or
+    swing without support margin, else None."""
+
+    place: tuple
+    reason: str
+    unsupported: str | None = None
 
 
 def _lines(pairs, spacing_m=0.01):
@@ -43,14 +54,20 @@ def _line_end(a, b, spacing_m=0.01):
 def _moves(plan, geometry):
     """The plan's leg motions in order: ((action index, place in the action), leg, its corners
     (a roll or height change: from, to; a swing: every waypoint), whether the wheel rolls,
-    whether it is a swing), and the wheel positions before each step action (the points are
+    whether it is a swing), the wheel positions at each step action, as (action index, action,
+    leg -> position), and at each drive action, as (action index, action, leg -> position, the
+    ground's z) (the points are
     built only for the leg checks, after the support checks, by ``_points``). Wheel positions
     are float 3-tuples here: a plan has tens of actions of one to four legs."""
     feet = {n: (float(xy[0]), float(xy[1]), -geometry.height) for n, xy in geometry.home.items()}
-    moves, lifts = [], []
+    moves, lifts, drives, ground = [], [], [], -geometry.height
     for a, action in enumerate(plan.actions):
         kind = action.kind
+        if kind == "drive":
+            drives.append((a, action, dict(feet), ground))
+            continue
         if kind == "height":
+            ground = -action.u
             lines = [(n, f, (f[0], f[1], -action.u), False) for n, f in feet.items()]
         elif kind == "stance":
             lines = [(n, feet[n], (float(xy[0]), float(xy[1]), feet[n][2]), True) for n, xy in action.feet.items()]
@@ -73,11 +90,31 @@ def _moves(plan, geometry):
                 continue
             moves.append(((a, k + 1), name, (first, b), roll, False))
             feet[name] = last
-    return moves, lifts
+    return moves, lifts, drives
+
+
+def _drive_failures(drives, depth_m, radius_m):
+    """The Failure of every drive (``_moves``) that rolls a grounded wheel into the box of depth
+    ``depth_m`` (its rim past a face, wheel radius ``radius_m``) or a wheel standing on top off
+    it. Drive targets are in the box frame (u along its depth, 0 at its centre); the first drive
+    starts far before the box."""
+    body_u = -math.inf
+    for a, action, feet, ground in drives:
+        to_u = action.u - sum(feet[n][0] for n in action.legs) / len(action.legs)
+        for name, (x, _, z) in feet.items():
+            start, end = sorted((body_u + x, to_u + x))
+            on_top = z > ground + 1e-6
+            if on_top and (start < -depth_m / 2 - 1e-6 or end > depth_m / 2 + 1e-6):
+                yield Failure((a, 0), f"the drive to u {action.u:.3f} m rolls wheel {name} off the top "
+                              f"(to u {end:.3f} m; the box ends at +-{depth_m / 2:.3f} m)")
+            elif not on_top and start < depth_m / 2 + radius_m - 1e-6 and end > -depth_m / 2 - radius_m + 1e-6:
+                yield Failure((a, 0), f"the drive to u {action.u:.3f} m rolls wheel {name} into the box "
+                              f"(its centre to u {end:.3f} m; the faces at +-{depth_m / 2:.3f} m)")
+        body_u = to_u
 
 
 def _support_failures(lifts, geometry, params):
-    """(place, reason) of every lift that leaves the centre of mass less than the planner's
+    """The Failure of every lift that leaves the centre of mass less than the planner's
     margins inside the other wheels' support triangle, at the lift or during the swing: the
     failures at the lifts first, then those only along the swings."""
     margins, swings = _lift_margins(geometry.stance, lifts)
@@ -85,8 +122,9 @@ def _support_failures(lifts, geometry, params):
     for k in order:
         if margins[k] < params.min_support_margin_m or swings[k] < params.min_swing_margin_m:
             # quasi-static: the CoM stays inside the support polygon (sec. 2.2)
-            yield (lifts[k][0], 0), (f"lifting {lifts[k][1].leg} leaves the centre of mass {margins[k]:.3f} m "
-                                     f"(during the swing {swings[k]:.3f} m) inside the support triangle")
+            leg = lifts[k][1].leg
+            yield Failure((lifts[k][0], 0), f"lifting {leg} leaves the centre of mass {margins[k]:.3f} m "
+                          f"(during the swing {swings[k]:.3f} m) inside the support triangle", leg)
 
 
 def _lift_margins(stance, lifts, spacing_m=0.05):
@@ -133,7 +171,7 @@ def _lift_margins(stance, lifts, spacing_m=0.05):
 
 
 def _leg_failures(moves, geometry, start_q):
-    """(place, reason) of the first move of each leg that it cannot follow on one joint
+    """The Failure of the first move of each leg that it cannot follow on one joint
     configuration from its joint angles ``start_q``, and of every roll before it whose steering
     would pass its limits."""
     legs = {n: [m for m in moves if m[1] == n] for n in geometry.home}
@@ -147,12 +185,12 @@ def _leg_failures(moves, geometry, start_q):
         yaws, offset = tracks.q[tracks.starts[k]:tracks.starts[k] + tracks.reached[k], 0], 0
         for (place, _, _, roll, _), points in zip(leg_moves, paths[name]):
             if offset + len(points) > len(yaws):
-                yield place, f"leg {name} cannot follow {_span(points)}"
+                yield Failure(place, f"leg {name} cannot follow {_span(points)}")
                 break
             delta = points[-1] - points[0]
             if roll and geometry.card.leg(name).roll_heading(list(yaws[offset:offset + len(points)]),
                                                               math.atan2(delta[1], delta[0])) is None:
-                yield place, f"leg {name}: no steering rolls {_span(points)}"
+                yield Failure(place, f"leg {name}: no steering rolls {_span(points)}")
             offset += len(points)
 
 
@@ -175,27 +213,29 @@ def _span(points):
 
 def failures(plan, geometry, params, start_q=None):
     """Every reason why ``plan`` cannot be executed from the home stance with joint angles
-    ``start_q`` (leg -> angles; default the IK's first choice at home), as (place, reason) with
-    place = (action index, step in it), the cheap checks first: every roll, height change and
+    ``start_q`` (leg -> angles; default the IK's first choice at home), as Failures, the cheap
+    checks first: every roll, height change and
     swing is followed on one joint configuration (no flip between IK branches), every rolling
     wheel keeps its steering inside the limits, and the centre of mass is at least
     ``params.min_support_margin_m`` inside the other wheels' support triangle when a wheel
     lifts and ``params.min_swing_margin_m`` all along its swing (wheeled_motion checks the same
     before it lifts). After a leg's first failure its later moves are not checked."""
-    moves, lifts = _moves(plan, geometry)
+    moves, lifts, drives = _moves(plan, geometry)
     yield from _support_failures(lifts, geometry, params)
+    yield from _drive_failures(drives, plan.depth_m, geometry.radius)
     start = {n: (start_q or {}).get(n) for n in geometry.home}
     start = {n: geometry.home_q[n] if q is None else q for n, q in start.items()}
     yield from _leg_failures(moves, geometry, start)
 
 
-def executable(plan, geometry, params, start_q=None):
-    """Whether ``plan`` can be executed (``failures`` finds none; it stops at the first)."""
-    return next(failures(plan, geometry, params, start_q), None) is None
+def first_failure(plan, geometry, params, start_q=None):
+    """The first Failure that ``failures`` finds (it stops there), or None when ``plan`` can be
+    executed."""
+    return next(failures(plan, geometry, params, start_q), None)
 
 
 def unexecutable(plan, geometry, params, start_q=None):
     """Why ``plan`` cannot be executed (the reason of the first action in the plan that fails,
     ``failures``), or None."""
-    found = min(failures(plan, geometry, params, start_q), default=None)
+    found = min(failures(plan, geometry, params, start_q), key=lambda f: f[:2], default=None)
     return None if found is None else found[1]
