@@ -65,10 +65,11 @@ class PlannerParams:
     body_heights_m: tuple[float, ...] = field((0.719, 0.74, 0.76, 0.78), doc="pelvis heights tried for "
                                               "stepping, lowest first (a taller stance frees the knee "
                                               "for high lifts, a lower one reaches farther)", unit="m")
-    tucks_m: tuple[float, ...] = field((0.0, 0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45), doc="distances tried, least first, for "
-                                       "the rear wheels to roll forward while the front pair steps and, apart, for the "
-                                       "front wheels to roll back while the rear pair steps (the stepping pair stands "
-                                       "far out to reach over the obstacle, the centre of mass away from it)", unit="m")
+    tucks_m: tuple[float, ...] = field((0.0, 0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45),
+                                       doc="distances tried, least first, for the rear wheels to roll forward while "
+                                       "the front pair steps and, apart, for the front wheels to roll back while the "
+                                       "rear pair steps (the stepping pair stands far out to reach over the obstacle, "
+                                       "the centre of mass away from it)", unit="m")
     min_swing_margin_m: float = field(0.005, doc="the centre of mass stays this far inside the support "
                                       "triangle while the lifted leg swings (its mass moves the centre of mass)",
                                       unit="m", min=0)
@@ -278,8 +279,9 @@ def _least_tucked(planner, box, geometry, params, height, start_q, rejected):
         plan = geometry.prefetch(build)  # the plan's leg searches run together
         failure = None if plan is None else first_failure(plan, geometry, params, start_q)
         if plan is not None and failure is None:
-            shortened = (f"{tucks[front]:.2f} m" if front == rear else
-                         f"{tucks[front]:.2f} m while the front pair steps, {tucks[rear]:.2f} m while the rear pair does")
+            shortened = f"{tucks[front]:.2f} m"
+            if front != rear:
+                shortened += f" while the front pair steps, {tucks[rear]:.2f} m while the rear pair does"
             plan.reason += f"; pelvis {height:.3f} m up, support polygon shortened by {shortened}"
             return plan, rejected
         rejected = rejected if plan is None else plan
