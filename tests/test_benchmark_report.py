@@ -4,7 +4,7 @@ method does and does not beat the blind `walk` (synthetic cells.json with known 
 
 import json
 
-from legbot.reports.benchmark import baseline_lines, ranking, write_report
+from legbot.reports.benchmark import baseline_lines, heat_label, ranking, write_report
 
 
 def _cell(method, robot, course, rate=None, reason=None, cot=1.0):
@@ -57,3 +57,10 @@ def test_a_cell_not_run_yet_is_pending_not_unrunnable():
                       for c in table["cells"]]
     tactile = baseline_lines(table)[1]
     assert "bars on hexapod: not run yet" in tactile and "cannot run (not run yet)" not in tactile
+
+
+def test_heat_map_cells_say_cannot_run_apart_from_runs_left():
+    assert heat_label(float("nan"), 0, ".2f") == "n/a"
+    assert heat_label(float("nan"), 3, ".2f") == "3 left"
+    assert heat_label(0.0, 2, ".2f") == "0.00 (2 left)"
+    assert heat_label(0.5, 0, ".2f") == "0.50"

@@ -161,14 +161,26 @@ def baseline_lines(table):
     return lines
 
 
+def heat_label(value, left, fmt):
+    """A heat-map cell's text: the value (NaN: "n/a", the method cannot run there) and how many
+    of its runs are ``left`` to do."""
+    text = "n/a" if np.isnan(value) else f"{value:{fmt}}"
+    if left:
+        text = f"{left} left" if np.isnan(value) else f"{text} ({left} left)"
+    return text
+
+
 def heat_map(table, key, title, path, fmt):
-    """A PNG of one metric: rows (method, robot), columns courses; a cell that cannot run is grey."""
+    """A PNG of one metric: rows (method, robot), columns courses; a cell that cannot run is grey
+    ("n/a"), one whose runs are not all done says how many are left."""
     rows = [(m, r) for m in table["methods"] for r in table["robots"]]
     cells = _cell_map(table)
     values = np.full((len(rows), len(table["courses"])), np.nan)
+    left = np.zeros(values.shape, int)
     for i, (method, robot) in enumerate(rows):
         for j, course in enumerate(table["courses"]):
-            metrics = cells[(method, robot, course)].get("metrics")
+            cell = cells[(method, robot, course)]
+            metrics, left[i, j] = cell.get("metrics"), cell.get("pending") or 0
             if metrics and metrics[key] is not None:
                 values[i, j] = metrics[key]
     fig, ax = plt.subplots(figsize=(1.2 * len(table["courses"]) + 3, 0.35 * len(rows) + 1.5))
@@ -176,7 +188,7 @@ def heat_map(table, key, title, path, fmt):
     image = ax.imshow(np.ma.masked_invalid(values), cmap=cmap, aspect="auto",
                       **({"vmin": 0.0, "vmax": 1.0} if key == "success_rate" else {}))
     for (i, j), value in np.ndenumerate(values):
-        ax.text(j, i, "n/a" if np.isnan(value) else f"{value:{fmt}}", ha="center", va="center", fontsize=7,
+        ax.text(j, i, heat_label(value, left[i, j], fmt), ha="center", va="center", fontsize=7,
                 bbox={"facecolor": "white", "alpha": 0.6, "linewidth": 0, "pad": 1})
     ax.set_xticks(range(len(table["courses"])), table["courses"], rotation=30, ha="right")
     ax.set_yticks(range(len(rows)), [f"{m} / {r}" for m, r in rows])

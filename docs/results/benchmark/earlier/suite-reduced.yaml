@@ -10,7 +10,7 @@ robots: [hexapod, titan8, hyq, aquro, centauro]
 courses: [flat, scattered, low-bar, low-box, column, bars, pallet, step]
 seeds: [1000]
 scale: relative
-courses_dir: ../../../scenarios/benchmark/courses
+courses_dir: ../../../../scenarios/benchmark/courses
 free_scale: 0.2
 min_free: 0.75
 max_rate_hz: {camera: 2, tof: 2}
