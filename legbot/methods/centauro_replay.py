@@ -5,8 +5,8 @@ every candidate plan before it accepts one.
 
 The replay is done per leg, not action by action: where the wheels go follows from the plan
 alone, so each leg's moves are chained into one path and all four legs are followed in one
-vectorised IK call (legbot.legs.wheeled.track_paths); the support margins are checked first,
-as they need no IK. A failure's place (action, then its step) orders the failures, so that the
+vectorised IK call (legbot.legs.wheeled.track_paths); the support margins and the drives
+against the box are checked first, as they need no IK. A failure's place (action, then its step) orders the failures, so that the
 reason given is the one of the first action that fails, as when replaying in order."""
 
 import math
@@ -214,12 +214,12 @@ def _span(points):
 def failures(plan, geometry, params, start_q=None):
     """Every reason why ``plan`` cannot be executed from the home stance with joint angles
     ``start_q`` (leg -> angles; default the IK's first choice at home), as Failures, the cheap
-    checks first: every roll, height change and
-    swing is followed on one joint configuration (no flip between IK branches), every rolling
-    wheel keeps its steering inside the limits, and the centre of mass is at least
-    ``params.min_support_margin_m`` inside the other wheels' support triangle when a wheel
-    lifts and ``params.min_swing_margin_m`` all along its swing (wheeled_motion checks the same
-    before it lifts). After a leg's first failure its later moves are not checked."""
+    checks first: the centre of mass is at least ``params.min_support_margin_m`` inside the
+    other wheels' support triangle when a wheel lifts and ``params.min_swing_margin_m`` all
+    along its swing (wheeled_motion checks the same before it lifts), no drive rolls a wheel into
+    the box or off its top, every roll, height change and swing is followed on one joint
+    configuration (no flip between IK branches) and every rolling wheel keeps its steering
+    inside the limits. After a leg's first failure its later moves are not checked."""
     moves, lifts, drives = _moves(plan, geometry)
     yield from _support_failures(lifts, geometry, params)
     yield from _drive_failures(drives, plan.depth_m, geometry.radius)
@@ -237,5 +237,5 @@ def first_failure(plan, geometry, params, start_q=None):
 def unexecutable(plan, geometry, params, start_q=None):
     """Why ``plan`` cannot be executed (the reason of the first action in the plan that fails,
     ``failures``), or None."""
-    found = min(failures(plan, geometry, params, start_q), key=lambda f: f[:2], default=None)
+    found = min(failures(plan, geometry, params, start_q), key=lambda f: (f.place, f.reason), default=None)
     return None if found is None else found[1]
