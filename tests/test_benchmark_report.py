@@ -4,7 +4,7 @@ method does and does not beat the blind `walk` (synthetic cells.json with known 
 
 import json
 
-from legbot.reports.benchmark import baseline_lines, heat_label, ranking, write_report
+from legbot.reports.benchmark import baseline_lines, cell_success_rate, heat_label, ranking, write_report
 
 
 def _cell(method, robot, course, rate=None, reason=None, cot=1.0):
@@ -64,3 +64,17 @@ def test_heat_map_cells_say_cannot_run_apart_from_runs_left():
     assert heat_label(float("nan"), 3, ".2f") == "3 left"
     assert heat_label(0.0, 2, ".2f") == "0.00 (2 left)"
     assert heat_label(0.5, 0, ".2f") == "0.50"
+
+
+def test_a_failed_run_counts_as_no_success_in_the_ranking():
+    table = _table()
+    failed = {"method": "hyq", "robot": "hyq", "course": "bars", "reason": None, "runs": [], "pending": 0,
+              "failed": [{"seed": 1000, "log": "a.mcap", "error": "controller hyq: no foothold"},
+                         {"seed": 1001, "log": "b.mcap", "error": "controller hyq: no foothold"}],
+              "metrics": None, "representative_log": None}
+    table["cells"] = [failed if (c["method"], c["robot"], c["course"]) == ("hyq", "hyq", "bars") else c
+                      for c in table["cells"]]
+    hyq = next(r for r in ranking(table) if r[0] == "hyq")
+    assert hyq[1:4] == (0.5, 2, 4)  # flat 1.00 and bars 0.00 (both runs failed), of 4 cells
+    half = dict(_cell("hyq", "hyq", "bars", 1.0), failed=failed["failed"][:1])  # 2 at the goal, 1 failed
+    assert cell_success_rate(half) == 2 / 3 and cell_success_rate(failed) == 0.0

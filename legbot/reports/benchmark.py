@@ -92,16 +92,26 @@ def detail_table(table):
     return lines
 
 
+def cell_success_rate(cell):
+    """A cell's success rate with its failed runs (the method's error, or a crash) counted as no
+    success; None when none of its runs is done."""
+    metrics, failed = cell.get("metrics"), len(cell.get("failed") or [])
+    measured = metrics["n"] if metrics else 0
+    if measured + failed == 0:
+        return None
+    return (metrics["success_rate"] * measured if metrics else 0.0) / (measured + failed)
+
+
 def ranking(table):
-    """[(method, mean success rate over its runnable cells, runnable cells, all cells, mean CoT)],
-    best first (success rate, then lower cost of transport)."""
+    """[(method, mean success rate over the cells it ran, cells run, all cells, mean CoT)], best
+    first (success rate, then lower cost of transport); a failed run counts as no success."""
     ranked = []
     for method in table["methods"]:
         cells = [c for c in table["cells"] if c["method"] == method]
-        measured = [c["metrics"] for c in cells if c.get("metrics")]
-        rates = [m["success_rate"] for m in measured]
-        cots = [m["cost_of_transport"] for m in measured if m["cost_of_transport"] is not None]
-        ranked.append((method, float(np.mean(rates)) if rates else None, len(measured), len(cells),
+        rates = [rate for rate in map(cell_success_rate, cells) if rate is not None]
+        cots = [c["metrics"]["cost_of_transport"] for c in cells
+                if c.get("metrics") and c["metrics"]["cost_of_transport"] is not None]
+        ranked.append((method, float(np.mean(rates)) if rates else None, len(rates), len(cells),
                        float(np.mean(cots)) if cots else None))
     return sorted(ranked, key=lambda r: (-(r[1] if r[1] is not None else -1), r[4] if r[4] is not None else math.inf))
 
@@ -172,7 +182,8 @@ def heat_label(value, left, fmt):
 
 def heat_map(table, key, title, path, fmt):
     """A PNG of one metric: rows (method, robot), columns courses; a cell that cannot run is grey
-    ("n/a"), one whose runs are not all done says how many are left."""
+    ("n/a"), one whose runs are not all done says how many are left; the success rate counts a
+    failed run as no success."""
     rows = [(m, r) for m in table["methods"] for r in table["robots"]]
     cells = _cell_map(table)
     values = np.full((len(rows), len(table["courses"])), np.nan)
@@ -181,8 +192,9 @@ def heat_map(table, key, title, path, fmt):
         for j, course in enumerate(table["courses"]):
             cell = cells[(method, robot, course)]
             metrics, left[i, j] = cell.get("metrics"), cell.get("pending") or 0
-            if metrics and metrics[key] is not None:
-                values[i, j] = metrics[key]
+            value = cell_success_rate(cell) if key == "success_rate" else (metrics or {}).get(key)
+            if value is not None:
+                values[i, j] = value
     fig, ax = plt.subplots(figsize=(1.2 * len(table["courses"]) + 3, 0.35 * len(rows) + 1.5))
     cmap = plt.get_cmap("viridis" if key == "success_rate" else "magma_r").with_extremes(bad="lightgrey")
     image = ax.imshow(np.ma.masked_invalid(values), cmap=cmap, aspect="auto",
@@ -228,8 +240,8 @@ def write_report(bench_dir, out):
              f"Same robot, same course: a paper method's success rate against `{table['baseline']}`'s, on the "
              "courses of its paper's obstacle kinds.", "", *baseline_lines(table), "",
              "## Methods", "", *[f"- `{m}`: {table['descriptions'].get(m, '')}" for m in table["methods"]], "",
-             "## Overall ranking", "", "Mean over the cells each method can run, which differ between methods "
-             "(see `cells run`); ties go to the lower cost of transport.", "",
+             "## Overall ranking", "", "Mean over the cells each method ran, which differ between methods "
+             "(see `cells run`), a failed run counting as no success; ties go to the lower cost of transport.", "",
              "| rank | method | mean success rate | cells run | mean CoT |",
              "|---|---|---|---|---|"]
     for i, (method, rate, run_cells, all_cells, cot) in enumerate(ranking(table), 1):
