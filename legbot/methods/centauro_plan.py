@@ -147,22 +147,22 @@ def _stance(plan, geometry, front_x, rear_x, y, height):
     plan.actions.append(Action("stance", None, feet=feet))
 
 
+def _pair_stance(plan, geometry, pair, x, y):
+    """Roll the wheels of ``pair`` to body x ``x``, y +-``y``."""
+    plan.actions.append(Action("stance", None, feet={n: (x, _side(n, geometry) * y) for n in pair}))
+
+
 def _home(plan, geometry, params, d, rear_x, y):
     """Back to the home stance past a box of depth ``d`` with the rear wheels at body x
     ``rear_x``, y +-``y``: the front wheels roll home, the body drives on until the rear wheels
     can roll back home clear of the far face, they do, and the pelvis returns to its height."""
     front, rear = geometry.front, geometry.rear
     home_front, home_rear = geometry.home[front[0]][0], geometry.home[rear[0]][0]
-    plan.actions.append(Action("stance", None, feet={n: (home_front, _side(n, geometry) * y) for n in front}))
+    _pair_stance(plan, geometry, front, home_front, y)
     clear_u = d / 2 + params.approach_gap_m + geometry.radius  # box frame: the rear wheels roll back no nearer
     if rear_x > home_rear:
         _drive(plan, rear, clear_u - home_rear + rear_x)
     _stance(plan, geometry, home_front, home_rear, abs(geometry.home[front[0]][1]), geometry.height)
-
-
-def _rear_stance(plan, geometry, x, y):
-    """Roll the rear wheels to body x ``x``, y +-``y``."""
-    plan.actions.append(Action("stance", None, feet={n: (x, _side(n, geometry) * y) for n in geometry.rear}))
 
 
 def _front_tucked(plan, geometry, front_x, lowest_x, tuck, y, steps):
@@ -171,11 +171,11 @@ def _front_tucked(plan, geometry, front_x, lowest_x, tuck, y, steps):
     (the centre of mass then lies farther inside the support triangles of the rear lifts)."""
     tucked = max(front_x - tuck, lowest_x)
     if tucked < front_x - 1e-6:
-        plan.actions.append(Action("stance", None, feet={n: (tucked, _side(n, geometry) * y) for n in geometry.front}))
+        _pair_stance(plan, geometry, geometry.front, tucked, y)
     if steps() is False:
         return False
     if tucked < front_x - 1e-6:
-        plan.actions.append(Action("stance", None, feet={n: (front_x, _side(n, geometry) * y) for n in geometry.front}))
+        _pair_stance(plan, geometry, geometry.front, front_x, y)
     return True
 
 
@@ -244,7 +244,7 @@ def step_on(box, geometry, params, H, front_tuck, rear_tuck):
     # while the rear pair steps, the front wheels stand on top (long box) or beyond the far face
     front_at, lowest = ((front_x + up, rear_x + r + g + e) if long else
                         (front_x + up + down, rear_x + r + g + d + r + params.landing_gap_m))
-    rear_up = [lambda: _rear_stance(plan, geometry, rear_x, y),
+    rear_up = [lambda: _pair_stance(plan, geometry, rear, rear_x, y),
                lambda: _drive(plan, rear, near),
                lambda: _front_tucked(plan, geometry, front_at, lowest, rear_tuck, y, lambda: _pair_steps(
                    plan, rear, "StepOn", rear_x, -H, rear_x + up, top, apex, side_z, y, geometry, slack))]
@@ -255,7 +255,7 @@ def step_on(box, geometry, params, H, front_tuck, rear_tuck):
         # the front pair's drive to the far edge leaves the rear wheels at the near face at most
         clear_x = front_x + up - (far - near)
         if clear_x < geometry.home[rear[0]][0] + front_tuck - 1e-6:
-            steps.append(lambda: _rear_stance(plan, geometry, clear_x, y))
+            steps.append(lambda: _pair_stance(plan, geometry, rear, clear_x, y))
         steps += front_down + rear_up
     steps += [lambda: _drive(plan, rear, far),
               lambda: _front_tucked(plan, geometry, front_x + up + down, rear_x + up + e + r + params.landing_gap_m,

@@ -24,9 +24,12 @@ class SegmentationParams:
                                     unit="m", gt=0)
     top_distance_m: float = field(0.02, doc="RANSAC inlier distance of an obstacle's top surface (tighter, "
                                   "so that front-face points near the edge stay out of its mean z)", unit="m", gt=0)
-    cluster_eps_m: float = field(0.08, doc="clustering distance (DBSCAN eps, and the Euclidean clusters' step)", unit="m", gt=0)
+    cluster_eps_m: float = field(0.08, doc="clustering distance (DBSCAN eps, and the Euclidean clusters' step)",
+                                 unit="m", gt=0)
     cluster_min_points: int = field(12, doc="smallest cluster kept", min=1)
-    face_min_height_m: float = field(0.25, doc="a sparse cluster (a thin wall or column seen face-on, dropped by the density clustering) is an obstacle when it rises this high above the ground; the range noise's tails stay below (at most 0.12 m seen)", unit="m", gt=0)
+    face_min_height_m: float = field(0.25, doc="a sparse cluster (a thin wall or column seen face-on, dropped by "
+                                     "the density clustering) is an obstacle when it rises this high above the ground; "
+                                     "the range noise's tails stay below (at most 0.12 m seen)", unit="m", gt=0)
     cell_m: float = field(0.03, doc="x-y cell of the highest-point map", unit="m", gt=0)
     ransac_seed: int = field(0, doc="seed of the RANSAC plane fits' random generator, new for each segmentation", min=0)
     min_obstacle_height_m: float = field(0.06, doc="points lower than this above the ground are ground (above "

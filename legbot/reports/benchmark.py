@@ -191,8 +191,8 @@ def heat_map(table, key, title, path, fmt):
     for i, (method, robot) in enumerate(rows):
         for j, course in enumerate(table["courses"]):
             cell = cells[(method, robot, course)]
-            metrics, left[i, j] = cell.get("metrics"), cell.get("pending") or 0
-            value = cell_success_rate(cell) if key == "success_rate" else (metrics or {}).get(key)
+            left[i, j] = cell.get("pending") or 0
+            value = cell_success_rate(cell) if key == "success_rate" else (cell.get("metrics") or {}).get(key)
             if value is not None:
                 values[i, j] = value
     fig, ax = plt.subplots(figsize=(1.2 * len(table["courses"]) + 3, 0.35 * len(rows) + 1.5))
