@@ -25,6 +25,8 @@ PARAMS = cp.PlannerParams()
 OVER = "V R O R O V R O R O V"  # Drive, Reshape, StepOver, ...
 ON_DOWN = "V R N R N V R D R D V R N R N V R D R D V"  # front pair on, front down, rear on, rear down
 ALL_ON = "V R N R N V R N R N V R D R D V R D R D V"  # all four wheels on top, then down
+ON_DOWN_BACK = "V R N R N V V R D R D V R N R N V R D R D V"  # the front pair rolls back on the top: a second drive
+ALL_ON_BACK = "V R N R N V R N R N V V R D R D V R D R D V"
 NAMES = {"V": "Drive", "R": "Reshape", "O": "StepOver", "N": "StepOn", "D": "StepDown", "A": "DriveAround"}
 
 
@@ -64,7 +66,11 @@ CASES = [
     ((0.05, 2.0, 0.12), (), False, OVER, 0.719, (0.00, 0.30), None, None),  # thin bars: the rear pair's lifts need
     ((0.08, 2.0, 0.10), (), False, OVER, 0.719, (0.10, 0.40), None, None),  # the front wheels rolled back far
     ((0.25, 1.0, 0.19), (), True, ON_DOWN, 0.780, (0.00, 0.30), None, None),
-    ((0.25, 1.0, 0.21), (), True, "A", None, None, None, None),  # no stepping plan: drive around
+    ((0.25, 1.0, 0.21), (), True, ON_DOWN_BACK, 0.800, (0.10, 0.35), None, None),  # high: pelvis up, roll back on top
+    ((1.10, 1.2, 0.21), (), True, ALL_ON_BACK, 0.800, (0.00, 0.25), None, None),
+    ((0.08, 1.2, 0.25), (), True, OVER, 0.820, (0.00, 0.00), None, None),  # a thin high bar: the pelvis up
+    ((0.75, 1.0, 0.15), (), True, ALL_ON, 0.780, (0.00, 0.30), None, None),  # middle depth: rear pair steps on nearer
+    ((0.45, 1.2, 0.25), (), True, "A", None, None, None, None),  # no stepping plan: drive around
 ]
 
 
@@ -114,9 +120,9 @@ def test_whole_plans_of_the_shipped_boxes_stay_the_same(geometry, size, n_action
 
 
 def test_a_box_no_swing_clears_fails_with_the_reasons(geometry):
-    box = Box(0.5, 0.7, 0.12, (2.0, 0.0), 0.0, 0.12, 200)
+    box = Box(0.45, 1.2, 0.25, (2.0, 0.0), 0.0, 0.25, 200)
     with pytest.raises(UserError, match=r"StepOver: no swing of the legs clears it at pelvis heights \[0.719, "
-                                        r"0.74, 0.76, 0.78\] m; StepOn/StepDown: no swing"):
+                                        r"0.74, 0.76, 0.78, 0.8, 0.82, 0.85\] m; StepOn/StepDown: no swing"):
         cp.plan_crossing(box, geometry, PARAMS, (), lambda: False)
 
 

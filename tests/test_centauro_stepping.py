@@ -58,3 +58,19 @@ def test_a_thin_bar_is_stepped_over_with_the_rear_pair_on_its_own_tuck(tmp_path)
     plans = [p for topic, t, p in open_log(tmp_path / "bar.mcap").messages(["/controller/decisions"])
              if p["kind"] == "plan"]
     assert [p for p in plans[0]["primitives"] if p.startswith("Step")] == ["StepOver"] * 4
+
+
+def test_a_box_higher_than_the_home_stance_lifts_is_stepped_on_with_the_pelvis_raised(tmp_path):
+    # 21 cm: at the home pelvis height no leg lifts a wheel 7 cm above it (the wheel rises ~0.28 m
+    # at most there); 0.80 m up it does, and the front wheels roll back on the top to step down
+    scenario = load_scenario(CENTAURO / "B.yaml", overrides=["obstacles=[{type: box, position: [2.0, 0.0], "
+                                                              "size: [0.45, 1.2, 0.21]}]", "goal.position=[3.9, 0.0]"])
+    log = tmp_path / "high.mcap"
+    assert run_scenario(scenario, log).status == "goal"
+    report = analyze(log).to_json()
+    assert report["falls"] == 0
+    touching = {p["link"] for topic, t, p in open_log(log).messages(["/contacts"]) if p["event"] == "begin"}
+    assert touching <= WHEELS
+    reasons = [p["reason"] for topic, t, p in open_log(log).messages(["/controller/decisions"])
+               if p["kind"] == "plan_reason"]
+    assert len(reasons) == 1 and "pelvis 0.800 m up" in reasons[0] and "roll 0.05 m back on the top" in reasons[0]

@@ -62,7 +62,7 @@ class PlannerParams:
                                       "exists", unit="m", gt=0)
     max_step_height_m: float = field(0.30, doc="tallest obstacle to step on (paper: ~32 cm elevation)",
                                      unit="m", gt=0)
-    body_heights_m: tuple[float, ...] = field((0.719, 0.74, 0.76, 0.78), doc="pelvis heights tried for "
+    body_heights_m: tuple[float, ...] = field((0.719, 0.74, 0.76, 0.78, 0.80, 0.82, 0.85), doc="pelvis heights tried for "
                                               "stepping, lowest first (a taller stance frees the knee "
                                               "for high lifts, a lower one reaches farther)", unit="m")
     tucks_m: tuple[float, ...] = field((0.0, 0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45),
@@ -70,6 +70,11 @@ class PlannerParams:
                                        "the front pair steps and, apart, for the front wheels to roll back while the "
                                        "rear pair steps (the stepping pair stands far out to reach over the obstacle, "
                                        "the centre of mass away from it)", unit="m")
+    top_rollbacks_m: tuple[float, ...] = field((0.0, 0.05, 0.1), doc="StepOn/StepDown: distances "
+                                               "tried, least first (each over all pelvis heights), for the front "
+                                               "wheels to roll back on the top before they step down, so that they "
+                                               "step on from farther out with the set-down still in reach",
+                                               unit="m", min=0)
     min_swing_margin_m: float = field(0.005, doc="the centre of mass stays this far inside the support "
                                       "triangle while the lifted leg swings (its mass moves the centre of mass)",
                                       unit="m", min=0)
@@ -211,20 +216,28 @@ def step_over(box, geometry, params, H, front_tuck, rear_tuck):
     return plan
 
 
-def step_on(box, geometry, params, H, front_tuck, rear_tuck):
+def step_on(box, geometry, params, H, front_tuck, rear_tuck, back_m=0.0, all_on_top=False):
     """The StepOn ... StepDown plan with the pelvis ``H`` (m) above the ground (front pair, then
     rear pair; all four on top when the box is longer than the wheelbase allows for), the rear
     wheels rolled ``front_tuck`` (m) forward of home while the front pair steps on and the front
-    wheels ``rear_tuck`` back while the rear pair steps, or None when the legs cannot do it."""
+    wheels ``rear_tuck`` back while the rear pair steps, or None when the legs cannot do it.
+    ``back_m``: the front wheels, driven to the far edge, roll this far back on the top and
+    are driven to the edge again before they step down, so they step on from farther out (a
+    raised pelvis shortens the reach, and a leg lifts a wheel high only away from its hip).
+    ``all_on_top``: on a box too short for all four wheels on top at the widest wheelbase, the
+    rear pair steps on from nearer the pelvis, so that the front wheels are still on top when
+    it does (their support then lies nearer the centre of mass); None when that needs nothing
+    new."""
     d, h, r, g, e = (box.depth_m, box.height_m, geometry.radius, params.approach_gap_m, params.edge_margin_m)
     y = min(params.step_half_track_m, box.width_m / 2 - params.wheel_width_m / 2 - params.side_margin_m)
-    if h > params.max_step_height_m or d < 2 * e or y < 0.2:
+    if h > params.max_step_height_m or d < 2 * e + back_m or y < 0.2:
         return None
     up, down = g + r + e, e + r + params.landing_gap_m  # stepping distances: onto the top past its edge, off it
     apex = -H + h + params.step_on_clearance_m  # paper: clearance = estimated height + 7 cm
     front_max = geometry.reach_x(geometry.front[0], y, -H)[1] - params.reach_margin_m
     rear_min = geometry.reach_x(geometry.rear[0], y, -H)[0] + params.reach_margin_m
-    front_x = min(front_max - up - down, geometry.home[geometry.front[0]][0])
+    front_x = min(front_max - up - down + back_m, geometry.home[geometry.front[0]][0])
+    down_x = front_x + up - back_m  # where the front wheels step down from
     rear_x = rear_min
     if front_x < params.min_front_x_m:
         return None
@@ -232,33 +245,43 @@ def step_on(box, geometry, params, H, front_tuck, rear_tuck):
     side_z = top + params.side_clearance_m
     wheelbase = front_x - rear_x
     plan = Plan([], [], f"{h:.3f} m high: step on (clearance {params.step_on_clearance_m} m above the top)", d)
+    if back_m:
+        plan.reason += f"; the front wheels roll {back_m:.2f} m back on the top to step down"
     _stance(plan, geometry, front_x, geometry.home[geometry.rear[0]][0] + front_tuck, y, H)
     near, far = -d / 2 - g - r, d / 2 - e
     front, rear = geometry.front, geometry.rear
     steps = [lambda: _drive(plan, front, near),
              lambda: _pair_steps(plan, front, "StepOn", front_x, -H, front_x + up, top, apex, side_z, y, geometry, slack)]
-    front_down = [lambda: _drive(plan, front, far),
-                  lambda: _pair_steps(plan, front, "StepDown", front_x + up, top, front_x + up + down, -H, apex, side_z, y,
-                                      geometry, slack)]
+    front_down = [lambda: _drive(plan, front, far)]
+    if back_m:  # roll back on the top, and to the far edge again with the body
+        front_down += [lambda: _pair_stance(plan, geometry, front, down_x, y), lambda: _drive(plan, front, far)]
+    front_down.append(lambda: _pair_steps(plan, front, "StepDown", down_x, top, down_x + down, -H, apex, side_z, y,
+                                          geometry, slack))
     long = far - (near + up) > wheelbase  # the rear pair reaches the near face before the front one the far edge
+    if all_on_top:
+        if long:
+            return None
+        rear_x, long = front_x + up - (far - near), True  # the front wheels at the far edge when the rear step on
     # while the rear pair steps, the front wheels stand on top (long box) or beyond the far face
     front_at, lowest = ((front_x + up, rear_x + r + g + e) if long else
-                        (front_x + up + down, rear_x + r + g + d + r + params.landing_gap_m))
+                        (down_x + down, rear_x + r + g + d + r + params.landing_gap_m))
     rear_up = [lambda: _pair_stance(plan, geometry, rear, rear_x, y),
                lambda: _drive(plan, rear, near),
                lambda: _front_tucked(plan, geometry, front_at, lowest, rear_tuck, y, lambda: _pair_steps(
                    plan, rear, "StepOn", rear_x, -H, rear_x + up, top, apex, side_z, y, geometry, slack))]
     if long:
         plan.reason += "; long: all four wheels on top"
+        if all_on_top:
+            plan.reason += f" (the rear pair steps on from x {rear_x:.2f} m, so the front wheels are still on top)"
         steps += rear_up + front_down
     else:
         # the front pair's drive to the far edge leaves the rear wheels at the near face at most
-        clear_x = front_x + up - (far - near)
+        clear_x = down_x - (far - near)
         if clear_x < geometry.home[rear[0]][0] + front_tuck - 1e-6:
             steps.append(lambda: _pair_stance(plan, geometry, rear, clear_x, y))
         steps += front_down + rear_up
     steps += [lambda: _drive(plan, rear, far),
-              lambda: _front_tucked(plan, geometry, front_x + up + down, rear_x + up + e + r + params.landing_gap_m,
+              lambda: _front_tucked(plan, geometry, down_x + down, rear_x + up + e + r + params.landing_gap_m,
                                     rear_tuck, y, lambda: _pair_steps(plan, rear, "StepDown", rear_x + up, top,
                                                                  rear_x + up + down, -H, apex, side_z, y, geometry,
                                                                  slack))]
@@ -308,20 +331,25 @@ def plan_crossing(box, geometry, params, disabled, around_possible, start_q=None
             return Plan(["DriveAround"], [Action("around", "DriveAround")],
                         f"{box.width_m:.3f} m wide / {box.height_m:.3f} m high: drive around", box.depth_m)
         tried.append("DriveAround: no path on the occupancy grid")
-    for name, planner, needs in (("StepOver", step_over, {"StepOver", "Reshape"}),
-                                 ("StepOn/StepDown", step_on, {"StepOn", "StepDown", "Reshape"})):
+    # StepOn variants, the plainest first: the rear pair stepping on from its farthest reach, then from
+    # nearer (all four on top), each without and with a roll back on the top
+    step_ons = [functools.partial(step_on, back_m=back, all_on_top=on) for on in (False, True)
+                for back in params.top_rollbacks_m]
+    for name, planners, needs in (("StepOver", [step_over], {"StepOver", "Reshape"}),
+                                  ("StepOn/StepDown", step_ons, {"StepOn", "StepDown", "Reshape"})):
         if needs & disabled:
             continue
         rejected = None
         # the searches most likely to fail (the first swings) of every pelvis height, in one set of IK rounds
         first = params.tucks_m[0]
-        geometry.speculate([functools.partial(planner, box, geometry, params, height, first, first)
+        geometry.speculate([functools.partial(planners[0], box, geometry, params, height, first, first)
                             for height in params.body_heights_m])
         # the pelvis height and the support polygon are regulated too: the lowest, least reshaped that works
-        for height in params.body_heights_m:
-            plan, rejected = _least_tucked(planner, box, geometry, params, height, start_q, rejected)
-            if plan is not None:
-                return plan
+        for planner in planners:
+            for height in params.body_heights_m:
+                plan, rejected = _least_tucked(planner, box, geometry, params, height, start_q, rejected)
+                if plan is not None:
+                    return plan
         why = "no swing of the legs clears it" if rejected is None else unexecutable(rejected, geometry, params, start_q)
         tried.append(f"{name}: {why} at pelvis heights {list(params.body_heights_m)} m")
     if not prefer_around and "DriveAround" not in disabled and around_possible():
