@@ -10,7 +10,7 @@ from legbot.errors import UserError
 from legbot.locomotion.wheeled_motion import Stance, support_margin
 from legbot.methods.centauro_plan import Geometry, PlannerParams, check_disabled, plan_crossing
 from legbot.perception.segmentation import Box
-from legbot.planning.occupancy import astar, build_grid
+from legbot.planning.occupancy import astar, build_grid, first_free_along
 from legbot.robots import load_robot
 
 PARAMS = PlannerParams()
@@ -91,6 +91,16 @@ def test_reshape_enlarges_the_support_triangle_of_a_front_lift(geometry):
     before = stance.margin(three)
     stance.feet["FR"][1] = 0.0  # the partner wheel under the pelvis
     assert stance.margin(three) > before + 0.1
+
+
+def test_a_detour_target_inside_another_footprint_moves_on_to_the_first_free_point():
+    # two posts on the line to the goal: the point just past the first lies in the second's footprint
+    posts = np.array([(x, y) for x in (1.0, 1.6) for y in np.arange(-0.1, 0.1, 0.02)])
+    grid = build_grid(posts, (-1.0, -2.0), (5.0, 2.0), 0.05, (0.3, 0.3))
+    target = first_free_along(grid, (0.0, 0.0), (4.0, 0.0), 1.4)
+    assert 1.9 < target[0] < 2.0 and target[1] == 0.0  # the second post's footprint ends at 1.6 + 0.3
+    assert astar(grid, (0.0, 0.0), target) is not None
+    assert first_free_along(grid, (0.0, 0.0), (1.7, 0.0), 1.4) == (1.7, 0.0)  # nothing free before the end
 
 
 def test_astar_goes_around_an_inflated_obstacle():

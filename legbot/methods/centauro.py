@@ -38,7 +38,7 @@ from legbot.methods.centauro_plan import Geometry, PlannerParams, check_disabled
 from legbot.perception.cloud_map import CloudMap
 from legbot.perception.edge_evidence import edge_coverage, refine_box
 from legbot.perception.segmentation_params import SegmentationParams
-from legbot.planning.occupancy import astar, build_grid, thin_path
+from legbot.planning.occupancy import astar, build_grid, first_free_along, thin_path
 from legbot.readings import GridMap, Reading, first_of_kind
 from legbot.sensors.frames import rotation_matrix
 
@@ -369,7 +369,8 @@ class Centauro(Controller):
                     seg = self._segment()
                     seen.append(seg.obstacle_cells)
                     views += [b for b in seg.boxes if b.contains(box.center_xy) or box.contains(b.center_xy)]
-                    new = astar(self._occupancy_grid(np.concatenate(seen)), self.pose_xyyaw[:2], self._beyond(*views))
+                    grid = self._occupancy_grid(np.concatenate(seen))
+                    new = astar(grid, self.pose_xyyaw[:2], self._beyond(grid, *views))
                     if new is not None and len(new) > 1:
                         path = thin_path(new, 0.25)[1:]
                         break
@@ -391,15 +392,16 @@ class Centauro(Controller):
         The mission then scans again: obstacles farther on are planned when they are seen."""
         x, y, _ = self.pose_xyyaw
         self.grid = self._occupancy_grid()
-        path = astar(self.grid, (x, y), self._beyond(self.crossing))
+        path = astar(self.grid, (x, y), self._beyond(self.grid, self.crossing))
         if path is None:
             return False
         self.detour = thin_path(path, 0.25)
         return True
 
-    def _beyond(self, *boxes):
+    def _beyond(self, grid, *boxes):
         """The point on the line to the goal past ``boxes`` (views of one obstacle) by the
-        robot's half length plus the inflation margin, or the goal when that is nearer."""
+        robot's half length plus the inflation margin, or the goal when that is nearer; on
+        ``grid``, the first free point from there on (past the other obstacles' footprints)."""
         x, y, _ = self.pose_xyyaw
         here, goal = np.array([x, y]), np.asarray(self.context.goal_xy, float)
         length = float(np.linalg.norm(goal - here))
@@ -407,7 +409,7 @@ class Centauro(Controller):
         far = max(float(((box.corners() - here) @ direction).max()) for box in boxes)
         half = max(abs(f[0]) for f in self.geometry.home.values()) + self.geometry.radius
         along = far + half + self.params.inflation_margin_m + 2 * self.params.grid_cell_m
-        return tuple(goal) if along >= length else tuple(here + along * direction)
+        return tuple(goal) if along >= length else first_free_along(grid, here, goal, along)
 
     def _occupancy_grid(self, cells=None):
         """The occupancy grid of obstacle ``cells`` (N, 3; default the segmented ones) around

@@ -101,3 +101,17 @@ def thin_path(path, spacing_m):
             kept.append(point)
     kept.append(path[-1])
     return kept
+
+
+def first_free_along(grid, start_xy, end_xy, from_m):
+    """The first point of the segment ``start_xy`` -> ``end_xy`` at least ``from_m`` (m) from its
+    start whose cell of ``grid`` is free (not inflated), in steps of one cell; ``end_xy`` when no
+    point before it is (a detour target inside another obstacle's footprint moves on past it)."""
+    start, end = np.asarray(start_xy, float), np.asarray(end_xy, float)
+    length = float(np.linalg.norm(end - start))
+    for along in np.arange(from_m, length, grid.cell_m):
+        point = start + (end - start) * (along / length)
+        ij = grid.index(point)
+        if ij is not None and not grid.inflated[ij]:
+            return tuple(point)
+    return tuple(end)
