@@ -62,9 +62,11 @@ class PlannerParams:
                                       "exists", unit="m", gt=0)
     max_step_height_m: float = field(0.30, doc="tallest obstacle to step on (paper: ~32 cm elevation)",
                                      unit="m", gt=0)
-    body_heights_m: tuple[float, ...] = field((0.719, 0.74, 0.76, 0.78, 0.80, 0.82, 0.85), doc="pelvis heights tried for "
-                                              "stepping, lowest first (a taller stance frees the knee "
-                                              "for high lifts, a lower one reaches farther)", unit="m")
+    body_heights_m: tuple[float, ...] = field((0.719, 0.74, 0.76, 0.78, 0.80, 0.82, 0.85),
+                                              doc="pelvis heights tried for stepping, lowest first (a taller "
+                                              "stance frees the knee for high lifts, a lower one reaches "
+                                              "farther; the leg lifts a wheel to ~0.50 m below the pelvis at "
+                                              "most)", unit="m")
     tucks_m: tuple[float, ...] = field((0.0, 0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45),
                                        doc="distances tried, least first, for the rear wheels to roll forward while "
                                        "the front pair steps and, apart, for the front wheels to roll back while the "
