@@ -78,3 +78,19 @@ def test_a_failed_run_counts_as_no_success_in_the_ranking():
     assert hyq[1:4] == (0.5, 2, 4)  # flat 1.00 and bars 0.00 (both runs failed), of 4 cells
     half = dict(_cell("hyq", "hyq", "bars", 1.0), failed=failed["failed"][:1])  # 2 at the goal, 1 failed
     assert cell_success_rate(half) == 2 / 3 and cell_success_rate(failed) == 0.0
+
+
+def test_a_cell_with_a_failed_run_shows_it_as_no_success_everywhere(tmp_path):
+    table = _table()
+    for cell in table["cells"]:
+        if (cell["method"], cell["robot"], cell["course"]) == ("tactile", "hyq", "bars"):  # 1 of 2 at the goal
+            cell["failed"] = [{"seed": 1002, "log": "c.mcap", "error": "controller tactile: no plate"}]
+    (tmp_path / "bench").mkdir()
+    (tmp_path / "bench" / "cells.json").write_text(json.dumps(table))
+    text = write_report(tmp_path / "bench", tmp_path / "report").read_text()
+    bars = text.split("### bars")[1].split("###")[0]
+    assert "| tactile | [0.33 (10 s, CoT 1.00, 1 failed)]" in bars  # 1 of 3, not 1 of the 2 measured
+    assert "| tactile | hyq | bars | 3 | 0.33 |" in text
+    tactile = baseline_lines(table)[1]
+    assert ("bars on hyq: 0.33 vs 0.50 (tactile reached the goal (1 of 3), got stuck (no progress) (1 of 3), "
+            "failed (1 of 3)") in tactile

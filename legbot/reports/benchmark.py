@@ -28,7 +28,8 @@ def _cell_map(table):
 
 
 def _text(cell):
-    """What a cell of a course table shows: the reason, the failure, or success rate (time, CoT)."""
+    """What a cell of a course table shows: the reason, the failure, or success rate (a failed run
+    counting as no success), time, CoT."""
     if cell["reason"]:
         return cell["reason"].replace("|", "/").replace("\n", " ")
     metrics = cell.get("metrics")
@@ -44,7 +45,7 @@ def _text(cell):
         extra.append(f"{len(cell['failed'])} failed")
     if cell.get("pending"):
         extra.append(f"{cell['pending']} not run yet")
-    return f"{metrics['success_rate']:.2f}" + (f" ({', '.join(extra)})" if extra else "")
+    return f"{cell_success_rate(cell):.2f}" + (f" ({', '.join(extra)})" if extra else "")
 
 
 def _link(text, cell, log_dir, out):
@@ -73,7 +74,8 @@ def course_tables(table, log_dir, out):
 
 
 def detail_table(table):
-    """Markdown lines: every runnable cell's metrics in one table."""
+    """Markdown lines: every runnable cell's metrics in one table (runs: measured and failed;
+    success: a failed run counting as no success; the other columns over the measured runs)."""
     lines = ["| method | robot | course | runs | success | ended | time to goal (s) | final error (m) | frontal foot | "
              "leg | body | falls | CoT | controller ms/step |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for cell in table["cells"]:
@@ -83,7 +85,8 @@ def detail_table(table):
         c = m["collisions"] or {}
         step = None if m["step_time_s"] is None else 1000 * m["step_time_s"]
         ended = ", ".join(sorted({str(r.get("status")) for r in cell.get("runs") or []}))
-        lines.append(f"| {cell['method']} | {cell['robot']} | {cell['course']} | {m['n']} | {m['success_rate']:.2f} | "
+        runs = m["n"] + len(cell.get("failed") or [])
+        lines.append(f"| {cell['method']} | {cell['robot']} | {cell['course']} | {runs} | {cell_success_rate(cell):.2f} | "
                      f"{ended} | "
                      f"{_number(m['time_to_goal_s'], '.1f')} | {_number(m['final_error_m'], '.3f')} | "
                      f"{_number(c.get('frontal_foot'), '.1f')} | {_number(c.get('leg'), '.1f')} | "
@@ -122,12 +125,15 @@ ENDINGS = {"goal": "reached the goal", "timeout": "ran out of time", "stuck": "g
 
 
 def ending(cell):
-    """How a measured cell's runs ended, in words: their statuses and the mean final error."""
-    runs = cell.get("runs") or []
+    """How a measured cell's runs ended, in words: their statuses (a failed run as "failed") and
+    the mean final error of the measured ones."""
     statuses = {}
-    for run in runs:
+    for run in cell.get("runs") or []:
         statuses[run.get("status")] = statuses.get(run.get("status"), 0) + 1
-    words = [ENDINGS.get(s, str(s)) + (f" ({n} of {len(runs)})" if len(runs) > 1 else "") for s, n in statuses.items()]
+    if cell.get("failed"):
+        statuses["error"] = statuses.get("error", 0) + len(cell["failed"])
+    total = sum(statuses.values())
+    words = [ENDINGS.get(s, str(s)) + (f" ({n} of {total})" if total > 1 else "") for s, n in statuses.items()]
     error = (cell.get("metrics") or {}).get("final_error_m")
     return ", ".join(words) + ("" if error is None else f", {error:.2f} m from the goal")
 
@@ -159,11 +165,11 @@ def baseline_lines(table):
                     misses.append(f"{where}: {baseline} cannot run there ({base['reason']})")
                 elif not base.get("metrics"):
                     misses.append(f"{where}: {baseline} {_text(base)}")
-                elif mine["metrics"]["success_rate"] > base["metrics"]["success_rate"]:
-                    wins.append(f"{where} ({mine['metrics']['success_rate']:.2f} vs {base['metrics']['success_rate']:.2f})")
+                elif cell_success_rate(mine) > cell_success_rate(base):
+                    wins.append(f"{where} ({cell_success_rate(mine):.2f} vs {cell_success_rate(base):.2f})")
                 else:
-                    misses.append(f"{where}: {mine['metrics']['success_rate']:.2f} vs "
-                                  f"{base['metrics']['success_rate']:.2f} ({method} {ending(mine)}; "
+                    misses.append(f"{where}: {cell_success_rate(mine):.2f} vs "
+                                  f"{cell_success_rate(base):.2f} ({method} {ending(mine)}; "
                                   f"{baseline} {ending(base)})")
         verdict = "**yes**, on " + "; ".join(wins) if wins else "**no**"
         lines.append(f"- **{method}** beats `{baseline}` on a course of its paper's obstacles ({', '.join(courses)}): "
