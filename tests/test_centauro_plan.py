@@ -94,13 +94,26 @@ def test_reshape_enlarges_the_support_triangle_of_a_front_lift(geometry):
 
 
 def test_a_detour_target_inside_another_footprint_moves_on_to_the_first_free_point():
-    # two posts on the line to the goal: the point just past the first lies in the second's footprint
+    # two posts on the line to the goal, footprints overlapping: the point just past the first
+    # lies in the second's footprint and there is no gap between them
     posts = np.array([(x, y) for x in (1.0, 1.6) for y in np.arange(-0.1, 0.1, 0.02)])
     grid = build_grid(posts, (-1.0, -2.0), (5.0, 2.0), 0.05, (0.3, 0.3))
-    target = first_free_along(grid, (0.0, 0.0), (4.0, 0.0), 1.4)
+    target = first_free_along(grid, (0.0, 0.0), (4.0, 0.0), 1.4, 1.0)
     assert 1.9 < target[0] < 2.0 and target[1] == 0.0  # the second post's footprint ends at 1.6 + 0.3
     assert astar(grid, (0.0, 0.0), target) is not None
     assert first_free_along(grid, (0.0, 0.0), (1.7, 0.0), 1.4) == (1.7, 0.0)  # nothing free before the end
+
+
+def test_a_detour_target_inside_the_next_footprint_moves_back_into_the_gap_before_it():
+    # a post, then a wide bar 1.0 m on: their footprints leave a gap from 1.3 to 1.7 m, and the
+    # point past the post (1.75 m) lies in the bar's; the detour ends in the gap, before the bar
+    post = [(1.0, y) for y in np.arange(-0.1, 0.1, 0.02)]
+    bar = [(2.0, y) for y in np.arange(-1.0, 1.0, 0.02)]
+    grid = build_grid(np.array(post + bar), (-1.0, -2.0), (5.0, 2.0), 0.05, (0.3, 0.3))
+    target = first_free_along(grid, (0.0, 0.0), (4.0, 0.0), 1.75, 1.0)
+    assert 1.6 < target[0] < 1.7 and target[1] == 0.0  # the free point nearest 1.75 m, going back
+    assert first_free_along(grid, (0.0, 0.0), (4.0, 0.0), 1.5, 1.0) == (1.5, 0.0)  # a free point stays
+    assert first_free_along(grid, (0.0, 0.0), (4.0, 0.0), 1.75)[0] > 2.3  # without a way back: past the bar
 
 
 def test_astar_goes_around_an_inflated_obstacle():

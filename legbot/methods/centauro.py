@@ -401,7 +401,9 @@ class Centauro(Controller):
     def _beyond(self, grid, *boxes):
         """The point on the line to the goal past ``boxes`` (views of one obstacle) by the
         robot's half length plus the inflation margin, or the goal when that is nearer; on
-        ``grid``, the first free point from there on (past the other obstacles' footprints)."""
+        ``grid``, when that point lies in another obstacle's footprint, the free point nearest it
+        back towards the obstacle's far side (the gap before the next one), else the first free
+        point on (past the others)."""
         x, y, _ = self.pose_xyyaw
         here, goal = np.array([x, y]), np.asarray(self.context.goal_xy, float)
         length = float(np.linalg.norm(goal - here))
@@ -409,7 +411,7 @@ class Centauro(Controller):
         far = max(float(((box.corners() - here) @ direction).max()) for box in boxes)
         half = max(abs(f[0]) for f in self.geometry.home.values()) + self.geometry.radius
         along = far + half + self.params.inflation_margin_m + 2 * self.params.grid_cell_m
-        return tuple(goal) if along >= length else first_free_along(grid, here, goal, along)
+        return tuple(goal) if along >= length else first_free_along(grid, here, goal, along, far)
 
     def _occupancy_grid(self, cells=None):
         """The occupancy grid of obstacle ``cells`` (N, 3; default the segmented ones) around

@@ -103,13 +103,17 @@ def thin_path(path, spacing_m):
     return kept
 
 
-def first_free_along(grid, start_xy, end_xy, from_m):
-    """The first point of the segment ``start_xy`` -> ``end_xy`` at least ``from_m`` (m) from its
-    start whose cell of ``grid`` is free (not inflated), in steps of one cell; ``end_xy`` when no
-    point before it is (a detour target inside another obstacle's footprint moves on past it)."""
+def first_free_along(grid, start_xy, end_xy, from_m, back_to_m=None):
+    """The point of the segment ``start_xy`` -> ``end_xy`` ``from_m`` (m) from its start when its
+    cell of ``grid`` is free (not inflated); else the free point nearest it going back, no
+    nearer the start than ``back_to_m`` (a gap between two obstacles' footprints); else the first
+    free point after it; ``end_xy`` when there is none. Points are one cell apart. A detour
+    target inside another obstacle's footprint so moves back into the gap before that obstacle,
+    or on past it when the footprints leave no gap."""
     start, end = np.asarray(start_xy, float), np.asarray(end_xy, float)
     length = float(np.linalg.norm(end - start))
-    for along in np.arange(from_m, length, grid.cell_m):
+    back = [] if back_to_m is None else np.arange(from_m - grid.cell_m, back_to_m, -grid.cell_m)
+    for along in [from_m, *back, *np.arange(from_m + grid.cell_m, length, grid.cell_m)]:
         point = start + (end - start) * (along / length)
         ij = grid.index(point)
         if ij is not None and not grid.inflated[ij]:
