@@ -400,10 +400,8 @@ class Centauro(Controller):
 
     def _beyond(self, grid, *boxes):
         """The point on the line to the goal past ``boxes`` (views of one obstacle) by the
-        robot's half length plus the inflation margin, or the goal when that is nearer; on
-        ``grid``, when that point lies in another obstacle's footprint, the free point nearest it
-        back towards the obstacle's far side (the gap before the next one), else the first free
-        point on (past the others)."""
+        robot's half length plus the inflation margin, or the goal when that is nearer; moved to
+        a free cell of ``grid`` by first_free_along when another footprint covers it."""
         x, y, _ = self.pose_xyyaw
         here, goal = np.array([x, y]), np.asarray(self.context.goal_xy, float)
         length = float(np.linalg.norm(goal - here))

@@ -165,11 +165,10 @@ def baseline_lines(table):
                     misses.append(f"{where}: {baseline} cannot run there ({base['reason']})")
                 elif not base.get("metrics"):
                     misses.append(f"{where}: {baseline} {_text(base)}")
-                elif cell_success_rate(mine) > cell_success_rate(base):
-                    wins.append(f"{where} ({cell_success_rate(mine):.2f} vs {cell_success_rate(base):.2f})")
+                elif (ours := cell_success_rate(mine)) > (theirs := cell_success_rate(base)):
+                    wins.append(f"{where} ({ours:.2f} vs {theirs:.2f})")
                 else:
-                    misses.append(f"{where}: {cell_success_rate(mine):.2f} vs "
-                                  f"{cell_success_rate(base):.2f} ({method} {ending(mine)}; "
+                    misses.append(f"{where}: {ours:.2f} vs {theirs:.2f} ({method} {ending(mine)}; "
                                   f"{baseline} {ending(base)})")
         verdict = "**yes**, on " + "; ".join(wins) if wins else "**no**"
         lines.append(f"- **{method}** beats `{baseline}` on a course of its paper's obstacles ({', '.join(courses)}): "
