@@ -116,7 +116,8 @@ def test_report_puts_table_1_from_the_log_beside_the_paper(d_log, tmp_path):
     ours_max = float(height.split("|")[3])
     assert ours_max < 0.02  # the D estimate's height error, m, from /perception/obstacle_estimates
     assert "DriveAround" in report and "1 estimates scored" in report
-    assert "| centauro-D | 1 | 1 | 0 |" in report and "1 of 1 runs reached the goal." in report
+    assert "| centauro-D | 1 | 1 | 0 | 1 | 1 |" in report  # D driven around: the paper's plan
+    assert "1 of 1 runs reached the goal, 1 of them with the paper's plans." in report
 
 
 def test_wheel_traces_follow_the_ground_while_driving_around(d_log):

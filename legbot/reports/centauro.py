@@ -1,6 +1,7 @@
 """The centauro paper's report from a directory of centauro run logs: Table 1 (obstacle size
 errors) from our runs beside the paper's, per scenario the plan sequence, outcome, time and
-planning time, and one PNG per run of the wheel heights against the terrain (like Fig. 14)."""
+planning time, whether every paper obstacle got the paper's crossing, and one PNG per run of
+the wheel heights against the terrain (like Fig. 14)."""
 
 import math
 import pathlib
@@ -14,6 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from legbot.analysis import estimation  # noqa: E402
 from legbot.analysis.analyze import analyze  # noqa: E402
 from legbot.analysis.frames import frame_positions  # noqa: E402
+from legbot.analysis.plans import crossings  # noqa: E402
 from legbot.errors import UserError  # noqa: E402
 from legbot.recording import channels  # noqa: E402
 from legbot.recording.reader import open_log  # noqa: E402
@@ -23,6 +25,14 @@ PAPER_TABLE1 = {"depth": {"min": 0.007, "max": 0.053, "avg": 0.026, "std": 0.030
                 "height": {"min": 0.001, "max": 0.010, "avg": 0.005, "std": 0.005}}
 PAPER_PLANNING_MS = 1.0
 WHEEL_LINKS = ("FL_contact", "FR_contact", "HL_contact", "HR_contact")
+# The paper's obstacles (sec. 3: depth x width x height, m) and how each is crossed, the first
+# crossing whose primitives are not disabled: A stepped over (stepped on and down without
+# StepOver), B stepped on, C stepped on with all four wheels, D driven around
+PAPER_OBSTACLES = {"A": ((0.20, 1.0, 0.15), ("StepOver", "StepOn")), "B": ((0.40, 1.0, 0.15), ("StepOn",)),
+                   "C": ((1.50, 0.8, 0.15), ("StepOn all four",)), "D": ((0.15, 0.45, 0.19), ("DriveAround",))}
+# a scene box is a paper obstacle when its size is this close (depth, width, height; m): the
+# width's bound lets a wider bar count as A or B
+PAPER_SIZE_TOLERANCE_M = (0.03, 0.25, 0.02)
 
 
 def _stats(values):
@@ -82,6 +92,41 @@ def plot_wheels(log_path, obstacles, out_png):
     plt.close(fig)
 
 
+def paper_label(obstacle):
+    """The paper's name (A-D) of a /scene box of that size, or None."""
+    for label, (size, _) in PAPER_OBSTACLES.items():
+        if all(abs(a - b) <= tol for a, b, tol in zip(obstacle["size"], size, PAPER_SIZE_TOLERANCE_M)):
+            return label
+    return None
+
+
+def plan_problems(found, obstacles, disabled=()):
+    """Why the plans ``found`` (legbot.analysis.plans.plans) of a run differ from the paper's
+    with the primitives ``disabled``: one phrase per paper obstacle of ``obstacles`` (/scene
+    dicts) without a plan or with a plan that crosses it otherwise than PAPER_OBSTACLES says,
+    and per plan for no obstacle of the scene; [] when every plan is the paper's."""
+    per_box, unmatched = crossings(found, obstacles)
+    problems = []
+    for box, done in per_box:
+        label = paper_label(box)
+        if label is None:
+            continue
+        expected = next((c for c in PAPER_OBSTACLES[label][1] if c.split()[0] not in disabled), None)
+        where = f"{label} at ({box['position'][0]:.2f}, {box['position'][1]:.2f})"
+        if not done:
+            problems.append(f"{where} not planned")
+        elif any(c != expected for c in done):
+            problems.append(f"{where}: {', '.join(done)}, expected {expected}")
+    problems += [f"a plan at ({u['center_xy'][0]:.2f}, {u['center_xy'][1]:.2f}) for no obstacle" for u in unmatched]
+    return problems
+
+
+def disabled_primitives(log_path):
+    """The controller's disabled_primitives in the scenario a log was run from."""
+    params = (open_log(log_path).scenario().get("controller") or {}).get("params") or {}
+    return tuple(params.get("disabled_primitives") or ())
+
+
 def write_report(log_dir, out_dir):
     """Analyse every .mcap of ``log_dir`` and write ``out_dir``/report.md and the PNGs."""
     log_dir, out_dir = pathlib.Path(log_dir), pathlib.Path(out_dir)
@@ -97,12 +142,14 @@ def write_report(log_dir, out_dir):
             errors["depth"].append(abs(found["size_x_m"][0]))
             errors["height"].append(abs(found["size_z_m"][0]))
             errors["center"].append(found["center_m"][0])
-        plans = data.get("plans", [])
+        plans = data.get("plans") or []
         png = out_dir / f"{path.stem}-wheels.png"
         plot_wheels(path, report.obstacles, png)
+        problems = plan_problems(plans, report.obstacles, disabled_primitives(path))
         rows.append((report.scenario, path.name, report.status, report.duration_s,
                      " | ".join(" ".join(p["primitives"]) for p in plans) or "-",
-                     max((p["planning_ms"] for p in plans), default=float("nan")), png.name))
+                     max((p["planning_ms"] for p in plans), default=float("nan")),
+                     "; ".join(problems) or "yes", png.name))
     lines = ["# CENTAURO reproduction (primitive planning from LiDAR)", "",
              f"{len(paths)} runs from `{log_dir}`.", "", "## Table 1: obstacle size errors (m)", "",
              "| quantity | ours min | max | avg | std | paper (sim) min | max | avg | std |",
@@ -114,17 +161,25 @@ def write_report(log_dir, out_dir):
         theirs = [f"{paper[k]:.3f}" for k in ("min", "max", "avg", "std")] if paper else ["within 0.01"] + [""] * 3
         lines.append(f"| {name} | " + " | ".join(cells + theirs) + " |")
     lines += ["", f"{len(errors['depth'])} estimates scored against the nearest true box of /scene.", "",
-              "## Runs", "", "| scenario | log | status | sim time (s) | plan sequence | planning (ms, max) | wheels |",
-              "|---|---|---|---|---|---|---|"]
-    for scenario, name, status, duration, seq, planning, png in rows:
-        lines.append(f"| {scenario} | {name} | {status} | {duration:.1f} | {seq} | {planning:.2f} | ![]({png}) |")
-    lines += ["", "## Success per scenario", "", "| scenario | runs | reached the goal | fell |", "|---|---|---|---|"]
+              "## Runs", "", "Paper's plans: every obstacle of the paper's sizes (A-D, sec. 3) planned, each plan the "
+              "paper's crossing of it (A step over, or step on and down without StepOver; B step on; C step on "
+              "with all four wheels; D drive around), and no plan for an obstacle that is not there.", "",
+              "| scenario | log | status | sim time (s) | plan sequence | planning (ms, max) | paper's plans | wheels |",
+              "|---|---|---|---|---|---|---|---|"]
+    for scenario, name, status, duration, seq, planning, verdict, png in rows:
+        lines.append(f"| {scenario} | {name} | {status} | {duration:.1f} | {seq} | {planning:.2f} | {verdict} | "
+                     f"![]({png}) |")
+    lines += ["", "## Success per scenario", "",
+              "| scenario | runs | reached the goal | fell | paper's plans | goal with the paper's plans |",
+              "|---|---|---|---|---|---|"]
     for scenario in sorted({row[0] for row in rows}):
-        statuses = [row[2] for row in rows if row[0] == scenario]
-        lines.append(f"| {scenario} | {len(statuses)} | {sum(s.startswith('goal') for s in statuses)} | "
-                     f"{sum(s.startswith('fall') for s in statuses)} |")
+        mine = [row for row in rows if row[0] == scenario]
+        lines.append(f"| {scenario} | {len(mine)} | {sum(r[2].startswith('goal') for r in mine)} | "
+                     f"{sum(r[2].startswith('fall') for r in mine)} | {sum(r[6] == 'yes' for r in mine)} | "
+                     f"{sum(r[2].startswith('goal') and r[6] == 'yes' for r in mine)} |")
     reached = sum(row[2].startswith("goal") for row in rows)
-    lines += ["", f"{reached} of {len(rows)} runs reached the goal."]
+    as_paper = sum(row[2].startswith("goal") and row[6] == "yes" for row in rows)
+    lines += ["", f"{reached} of {len(rows)} runs reached the goal, {as_paper} of them with the paper's plans."]
     lines += ["", f"Paper: every plan correct, planning ~{PAPER_PLANNING_MS:g} ms."]
     report_path = out_dir / "report.md"
     report_path.write_text("\n".join(lines) + "\n")
