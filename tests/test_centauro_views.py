@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from legbot.methods.centauro import path_back
+from legbot.planning.detour import path_back
 from legbot.perception.cloud_map import CloudMap
 from legbot.perception.edge_evidence import edge_coverage, ray_crossings, refine_box
 from legbot.perception.segmentation import SegmentationParams, segment
@@ -103,10 +103,10 @@ def test_ray_crossings_of_a_plane():
 def test_a_look_back_retraces_the_body_path_up_to_its_length():
     trail = ([(float(x), 0.0) for x in np.arange(0.0, 1.01, 0.05)] +
              [(1.0, float(y)) for y in np.arange(0.05, 0.51, 0.05)])  # along x, then a turn to +y
-    back = path_back(trail, (1.0, 0.5), 0.6)
+    back = path_back(trail, (1.0, 0.5), 0.6, 0.2)
     assert back[0] == pytest.approx((1.0, 0.3)) and back[-1] == pytest.approx((0.9, 0.0))
     assert all(0.1 <= math.dist(a, b) <= 0.25 for a, b in zip([(1.0, 0.5)] + back, back))
-    assert path_back(trail[:3], (0.1, 0.0), 0.6)[-1] == (0.0, 0.0)  # a short trail: back to its start
+    assert path_back(trail[:3], (0.1, 0.0), 0.6, 0.2)[-1] == (0.0, 0.0)  # a short trail: back to its start
 
 
 def test_the_map_keeps_a_few_scans_per_view_and_the_views_on_the_way():

@@ -8,7 +8,7 @@ quasi-statically (legbot.locomotion.wheeled_motion) and scan again; with no obst
 drive to the goal (stopping to plan when an obstacle comes within ``plan_distance_m``). The
 map is a window of the last scans (legbot.perception.cloud_map: the paper resets it after each
 crossing; a window forgets by itself and keeps the views taken on the way, crossings included).
-An obstacle is planned only once the LiDAR saw where it ends, near and far
+The drive-around's grid and target are legbot.planning.detour's. An obstacle is planned only once the LiDAR saw where it ends, near and far
 (legbot.perception.edge_evidence; a partial view makes a box thin): until then the robot
 looks again, moving back along its own path (near edge unseen, e.g. below the beams when it
 stands close) or on towards the obstacle (far edge or top unseen); an obstacle taller than the
@@ -38,7 +38,8 @@ from legbot.methods.centauro_plan import Geometry, PlannerParams, check_disabled
 from legbot.perception.cloud_map import CloudMap
 from legbot.perception.edge_evidence import edge_coverage, refine_box
 from legbot.perception.segmentation_params import SegmentationParams
-from legbot.planning.occupancy import astar, build_grid, first_free_along, thin_path
+from legbot.planning import detour as around
+from legbot.planning.occupancy import astar, thin_path
 from legbot.readings import GridMap, Reading, first_of_kind
 from legbot.sensors.frames import rotation_matrix
 
@@ -261,7 +262,7 @@ class Centauro(Controller):
         self.phase = "look"
         x, y, _ = self.pose_xyyaw
         if sign < 0:
-            waypoints = path_back(self.trail, (x, y), self.params.look_back_m)
+            waypoints = around.path_back(self.trail, (x, y), self.params.look_back_m, LOOK_WAYPOINT_M)
         else:
             waypoints = [(x + self.params.plan_distance_m * math.cos(self.heading),
                           y + self.params.plan_distance_m * math.sin(self.heading))]
@@ -372,7 +373,7 @@ class Centauro(Controller):
                     grid = self._occupancy_grid(np.concatenate(seen))
                     new = astar(grid, self.pose_xyyaw[:2], self._beyond(grid, *views))
                     if new is not None and len(new) > 1:
-                        path = thin_path(new, 0.25)[1:]
+                        path = thin_path(new, around.WAYPOINT_M)[1:]
                         break
                 yield
             else:
@@ -395,52 +396,24 @@ class Centauro(Controller):
         path = astar(self.grid, (x, y), self._beyond(self.grid, self.crossing))
         if path is None:
             return False
-        self.detour = thin_path(path, 0.25)
+        self.detour = thin_path(path, around.WAYPOINT_M)
         return True
 
     def _beyond(self, grid, *boxes):
-        """The point on the line to the goal past ``boxes`` (views of one obstacle) by the
-        robot's half length plus the inflation margin, or the goal when that is nearer; moved to
-        a free cell of ``grid`` by first_free_along when another footprint covers it."""
-        x, y, _ = self.pose_xyyaw
-        here, goal = np.array([x, y]), np.asarray(self.context.goal_xy, float)
-        length = float(np.linalg.norm(goal - here))
-        direction = (goal - here) / max(length, 1e-9)
-        far = max(float(((box.corners() - here) @ direction).max()) for box in boxes)
-        half = max(abs(f[0]) for f in self.geometry.home.values()) + self.geometry.radius
-        along = far + half + self.params.inflation_margin_m + 2 * self.params.grid_cell_m
-        return tuple(goal) if along >= length else first_free_along(grid, here, goal, along, far)
+        """The detour's target past ``boxes`` (views of one obstacle): legbot.planning.detour.target_beyond."""
+        return around.target_beyond(grid, self.pose_xyyaw[:2], self.context.goal_xy, boxes, self._half_sizes()[0],
+                                    self.params.inflation_margin_m)
 
     def _occupancy_grid(self, cells=None):
         """The occupancy grid of obstacle ``cells`` (N, 3; default the segmented ones) around
         robot and goal, inflated by the wheel footprint plus the margin."""
         cells = self.segmentation.obstacle_cells if cells is None else cells
-        x, y, _ = self.pose_xyyaw
-        goal = np.asarray(self.context.goal_xy, float)
-        here = np.array([x, y])
-        cells = cells[:, :2] if len(cells) else np.zeros((0, 2))
-        radius = self.geometry.radius
-        half_x = max(abs(f[0]) for f in self.geometry.home.values()) + radius + self.params.inflation_margin_m
-        half_y = max(abs(f[1]) for f in self.geometry.home.values()) + 0.055 + self.params.inflation_margin_m
-        lo = np.minimum(here, goal) - 2.0
-        hi = np.maximum(here, goal) + 2.0
-        return build_grid(cells, lo, hi, self.params.grid_cell_m, (half_x, half_y))
+        return around.detour_grid(cells, self.pose_xyyaw[:2], self.context.goal_xy, self.params.grid_cell_m,
+                                  self._half_sizes(), self.params.inflation_margin_m)
 
-
-def path_back(trail, here, length_m, spacing_m=LOOK_WAYPOINT_M):
-    """Waypoints back along ``trail`` (x-y points, newest last) from ``here``, about
-    ``spacing_m`` apart, ending ``length_m`` along it or at the trail's oldest point."""
-    waypoints, travelled, last = [], 0.0, tuple(here)
-    for point in reversed(trail):
-        travelled += math.dist(last, point)
-        last = point
-        if travelled >= length_m or math.dist(waypoints[-1] if waypoints else here, point) >= spacing_m:
-            waypoints.append(point)
-        if travelled >= length_m:
-            return waypoints
-    if trail and (not waypoints or waypoints[-1] != trail[0]):
-        waypoints.append(trail[0])
-    return waypoints
+    def _half_sizes(self):
+        """Half length and width (m) of the home stance's wheel footprint."""
+        return around.half_sizes(self.geometry.home, self.geometry.radius, self.params.planner.wheel_width_m / 2)
 
 
 def _inflated_map(grid, z):
