@@ -7,8 +7,9 @@ crossing with the finite-state planner (legbot.methods.centauro_plan), execute t
 quasi-statically (legbot.locomotion.wheeled_motion) and scan again; with no obstacle ahead,
 drive to the goal (stopping to plan when an obstacle comes within ``plan_distance_m``). The
 map is a window of the last scans (legbot.perception.cloud_map: the paper resets it after each
-crossing; a window forgets by itself and keeps the views taken on the way, crossings included).
-The drive-around's grid and target are legbot.planning.detour's. An obstacle is planned only once the LiDAR saw where it ends, near and far
+crossing; a window forgets by itself and keeps the views taken on the way, crossings included);
+the drive-around's grid and target are legbot.planning.detour's.
+An obstacle is planned only once the LiDAR saw where it ends, near and far
 (legbot.perception.edge_evidence; a partial view makes a box thin): until then the robot
 looks again, moving back along its own path (near edge unseen, e.g. below the beams when it
 stands close) or on towards the obstacle (far edge or top unseen); an obstacle taller than the
