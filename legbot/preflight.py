@@ -23,6 +23,11 @@ RAYS_PER_WALL_S = 0.9e6
 PIXELS_PER_WALL_S = 1.6e6
 #: The estimate is printed when the sensors alone need more wall time than this per sim second.
 SLOW_WALL_S_PER_SIM_S = 0.5
+#: Most rays one read of one sensor may cast: the largest ToF grid (1024 x 1024). Generous for
+#: real sensors (a VLP-16 casts 16 x 1,800 = 28,800 per scan, a 128-beam lidar at 0.1 deg
+#: 460,800) while a scan's direction and hit arrays stay below ~100 MB; a finer lidar
+#: resolution would otherwise make `run` try to allocate tens of GiB.
+MAX_RAYS_PER_READ = 1024 * 1024
 
 
 def _urdf(urdf_path):
@@ -66,6 +71,29 @@ def _sensor_problems(scenario, card, links):
                             f"in /tf_static, so pick another")
         found = SENSORS.get(spec.type).check(spec.name, spec.params, card.name, links)
         problems += [f"{scenario.source}: {line}" for line in found]
+    return problems + load_problems(scenario)
+
+
+def _rays_per_read(sensor_type, params):
+    """Rays one read casts (inf when the parameters make the count overflow)."""
+    try:
+        return sensor_type.load(params).get("rays", 0)
+    except OverflowError:  # e.g. a resolution so small that fov / resolution is inf
+        return math.inf
+
+
+def load_problems(scenario):
+    """One line per sensor of ``scenario`` whose one read would cast more than MAX_RAYS_PER_READ rays."""
+    import legbot.sensors  # noqa: F401
+    from legbot.sensors.base import SENSORS
+
+    problems = []
+    for spec in scenario.sensors:
+        rays = _rays_per_read(SENSORS.get(spec.type), spec.params)
+        if rays > MAX_RAYS_PER_READ:
+            problems.append(f"{scenario.source}: sensors.{spec.position}: rays per read: expected at most "
+                            f"{MAX_RAYS_PER_READ:,} (a VLP-16 casts 28,800), found {rays:,.0f}; "
+                            f"coarsen the {spec.type}'s resolution")
     return problems
 
 
@@ -83,10 +111,14 @@ def check_runnable(scenario):
 
 
 def sensor_cost(scenario):
-    """(rays per simulated s, pixels per simulated s, wall s per simulated s) of the sensors."""
+    """(rays per simulated s, pixels per simulated s, wall s per simulated s) of the sensors;
+    a UserError (load_problems) when a sensor casts more rays per read than a run can hold."""
     import legbot.sensors  # noqa: F401
     from legbot.sensors.base import SENSORS
 
+    problems = load_problems(scenario)
+    if problems:
+        raise UserError(problems)
     rays = pixels = 0.0
     for spec in scenario.sensors:
         load = SENSORS.get(spec.type).load(spec.params)
