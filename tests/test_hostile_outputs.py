@@ -48,3 +48,35 @@ def test_the_largest_real_lidars_pass():
 
     check_runnable(load_scenario(SCENARIOS / "demo.yaml", ["sensors.7.n_beams=128",
                                                            "sensors.7.horizontal_resolution_deg=0.1"]))
+
+
+#: (label, text of robots/hexapod.urdf, its replacement, what the line says): the first match is replaced.
+BROKEN_URDFS = [
+    ("mass not a number", '<mass value="0.6"/>', '<mass value="abc"/>', "link 'base' <mass value>: expected a finite"),
+    ("mass without value", '<mass value="0.6"/>', "<mass/>", "link 'base' <mass value>: expected a finite number"),
+    ("nan mass", '<mass value="0.6"/>', '<mass value="nan"/>',
+     "link 'base' <mass value>: expected a finite number, found 'nan'"),
+    ("no limit", '<limit lower="-1.3" upper="1.3" effort="2.0" velocity="6.0"/>', "",
+     "joint 'LF_coxa': expected a <limit> element"),
+    ("lower not a number", 'lower="-1.3"', 'lower="x"', "joint 'LF_coxa' <limit lower>: expected a finite number"),
+    ("no parent", '<parent link="base"/>', "", "joint 'LF_coxa': expected a <parent> element"),
+    ("parent without link", '<parent link="base"/>', "<parent/>", "joint 'LF_coxa' <parent link>: expected a link"),
+    ("sphere without radius", '<sphere radius="0.01"/>', "<sphere/>", "link 'LF_foot' <sphere radius>: expected"),
+    ("box size of two numbers", '<box size="0.16 0.1 0.03"/>', '<box size="0.16 0.1"/>',
+     "link 'base' <box size>: expected 3 finite numbers"),
+    ("origin not numbers", '<origin xyz="0 0 0"', '<origin xyz="a b c"', "link 'base' <origin xyz>: expected 3"),
+]
+
+
+@pytest.mark.parametrize("label,text,replacement,expected", BROKEN_URDFS, ids=[c[0] for c in BROKEN_URDFS])
+def test_a_broken_urdf_is_one_line_from_validate(tmp_path, label, text, replacement, expected):
+    robots = SCENARIOS.parent / "robots"
+    urdf = robots.joinpath("hexapod.urdf").read_text()
+    assert text in urdf
+    (tmp_path / "broken.urdf").write_text(urdf.replace(text, replacement, 1))
+    card = robots.joinpath("hexapod.yaml").read_text().replace("name: hexapod", "name: broken")
+    (tmp_path / "broken.yaml").write_text(card.replace("urdf: hexapod.urdf", "urdf: broken.urdf"))
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(MINIMAL.replace("{name: hexapod}", f"{{name: {tmp_path / 'broken.yaml'}}}"))
+    code, out, err = legbot("validate", scenario)
+    assert_one_line(code, err, f"{tmp_path / 'broken.urdf'}: {expected}")

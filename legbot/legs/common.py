@@ -1,6 +1,7 @@
 """What every leg kind shares: joint limits, the unreachable-target error and URDF reading."""
 
 import dataclasses
+import math
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -51,6 +52,10 @@ def close(a, b, tol=1e-6):
     return all(abs(x - y) <= tol for x, y in zip(a, b))
 
 
+#: The one-number dimensions of each URDF geometry shape (a box has its three-number size).
+SHAPE_DIMENSIONS = {"sphere": ("radius",), "cylinder": ("radius", "length"), "capsule": ("radius", "length")}
+
+
 class Urdf:
     """The parts of a URDF a robot card needs: joints, links, masses, foot radii, boxes."""
 
@@ -62,33 +67,91 @@ class Urdf:
         self.path = path
         self.joints = {j.get("name"): j for j in root.iter("joint")}
         self.links = {link.get("name"): link for link in root.iter("link")}
-        self.mass_kg = sum(float(m.get("value")) for m in root.iter("mass"))
+        self.mass_kg = sum(self.number(mass, "value", link) for link in root.iter("link")
+                           for mass in link.iter("mass"))
+        for owner in [*self.links.values(), *self.joints.values()]:
+            self._check_geometry(owner)
 
-    def origin(self, joint):
-        """(xyz, rpy) of a joint element's origin."""
-        element = joint.find("origin")
+    def _check_geometry(self, owner):
+        """UserError naming the file, the element and the attribute when an origin or a shape of
+        link or joint ``owner`` lacks a number PyBullet needs (it would refuse the whole file
+        with no detail, or read garbage as 0)."""
+        for origin in owner.iter("origin"):
+            self.origin(owner, origin)
+        for shape in owner.findall("*/geometry/*"):
+            if shape.tag == "mesh" and not shape.get("filename"):
+                raise UserError(f"{self._where(owner, shape, 'filename')}: expected a file name, found none")
+            if shape.tag == "box":
+                self.vector(shape, "size", owner)
+            for attribute in SHAPE_DIMENSIONS.get(shape.tag, ()):
+                self.number(shape, attribute, owner)
+
+    def _where(self, owner, element, attribute=None):
+        """How a problem line names ``element`` (an attribute of it) of link or joint ``owner``."""
+        tag = f"<{element.tag} {attribute}>" if attribute else f"<{element.tag}>"
+        return f"{self.path}: {owner.tag} {owner.get('name')!r} {tag}"
+
+    def number(self, element, attribute, owner):
+        """The finite number in ``element``'s ``attribute`` (``owner``: its link or joint);
+        UserError naming the file, the element and the attribute otherwise."""
+        text = element.get(attribute)
+        try:
+            value = float(text)
+        except (TypeError, ValueError):
+            value = math.nan
+        if not math.isfinite(value):
+            raise UserError(f"{self._where(owner, element, attribute)}: expected a finite number, found {text!r}")
+        return value
+
+    def vector(self, element, attribute, owner, default=None):
+        """The three finite numbers of an attribute such as ``xyz="0 0.1 0"`` of ``element``
+        (None: absent), or ``default`` when it is absent and ``default`` is given; UserError
+        naming the file, the element and the attribute otherwise."""
+        text = element.get(attribute) if element is not None else None
+        if text is None and default is not None:
+            return default
+        try:
+            values = floats(text, ())
+        except ValueError:
+            values = ()
+        if len(values) != 3 or not all(math.isfinite(v) for v in values):
+            raise UserError(f"{self._where(owner, element, attribute)}: expected 3 finite numbers, found {text!r}")
+        return values
+
+    def _required(self, joint, tag):
+        """The ``tag`` child element of ``joint``; UserError naming the file and the joint if absent."""
+        element = joint.find(tag)
         if element is None:
-            return (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
-        return floats(element.get("xyz"), (0.0,) * 3), floats(element.get("rpy"), (0.0,) * 3)
+            raise UserError(f"{self.path}: joint {joint.get('name')!r}: expected a <{tag}> element, found none")
+        return element
+
+    def origin(self, joint, element=None):
+        """(xyz, rpy) of a joint element's origin (or of the origin ``element`` of link or joint ``joint``)."""
+        element = joint.find("origin") if element is None else element
+        return self.vector(element, "xyz", joint, (0.0,) * 3), self.vector(element, "rpy", joint, (0.0,) * 3)
 
     def axis(self, joint):
         """A joint element's axis (URDF default: x)."""
-        element = joint.find("axis")
-        return floats(element.get("xyz") if element is not None else None, (1.0, 0.0, 0.0))
+        return self.vector(joint.find("axis"), "xyz", joint, (1.0, 0.0, 0.0))
+
+    def _link_of(self, joint, tag):
+        element = self._required(joint, tag)
+        if element.get("link") is None:
+            raise UserError(f"{self._where(joint, element, 'link')}: expected a link name, found none")
+        return element.get("link")
 
     def parent(self, joint):
         """Name of a joint element's parent link."""
-        return joint.find("parent").get("link")
+        return self._link_of(joint, "parent")
 
     def child(self, joint):
         """Name of a joint element's child link."""
-        return joint.find("child").get("link")
+        return self._link_of(joint, "child")
 
     def limit(self, joint):
         """The JointLimit of a revolute joint element."""
-        limit = joint.find("limit")
-        return JointLimit(float(limit.get("lower")), float(limit.get("upper")),
-                          float(limit.get("effort")), float(limit.get("velocity")))
+        limit = self._required(joint, "limit")
+        return JointLimit(*(self.number(limit, name, joint) for name in ("lower", "upper", "effort", "velocity")))
 
     def fixed_child_joint(self, parent, child):
         """The fixed joint element from link ``parent`` to link ``child``, or None."""
@@ -100,7 +163,7 @@ class Urdf:
     def sphere_radius(self, link):
         """Radius (m) of the link's collision sphere, or 0 when it has none."""
         sphere = self.links[link].find("collision/geometry/sphere")
-        return float(sphere.get("radius")) if sphere is not None else 0.0
+        return self.number(sphere, "radius", self.links[link]) if sphere is not None else 0.0
 
     def box_size(self, link):
         """Full extents (m) of the link's collision box when it sits on the link frame, else None."""
@@ -108,9 +171,8 @@ class Urdf:
         box = collision.find("geometry/box") if collision is not None else None
         if box is None:
             return None
-        origin = collision.find("origin")
-        xyz = floats(origin.get("xyz"), (0.0,) * 3) if origin is not None else (0.0,) * 3
-        return floats(box.get("size"), None) if close(xyz, (0, 0, 0)) else None
+        xyz = self.vector(collision.find("origin"), "xyz", self.links[link], (0.0,) * 3)
+        return self.vector(box, "size", self.links[link]) if close(xyz, (0, 0, 0)) else None
 
 
 def chain(spec, roles, where, urdf, base_link, problems):
