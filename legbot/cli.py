@@ -77,7 +77,7 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
 
     loaded = load_scenario(scenario, overrides, seed)
     if out is not None:
-        _check_writable_dir(out.parent, f"--out {out}")
+        _check_log_path(out)
     if not quiet:
         _echo_cost(loaded)
     mirror = None
@@ -97,6 +97,14 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
     click.echo(str(result.log_path))
     if result.status == "interrupted":
         sys.exit(130)  # the log is complete; the exit code says the run did not end on its own
+
+
+def _check_log_path(out):
+    """A UserError when --out ``out`` names a directory (click lets "" through as ".") or one
+    that cannot be created or written."""
+    if os.path.isdir(out):  # not Path.is_dir: it raises on a name longer than 255 bytes
+        raise UserError(f"--out {str(out)!r}: expected a log file, found a directory")
+    _check_writable_dir(out.parent, f"--out {out}")
 
 
 def _check_writable_dir(directory, origin):

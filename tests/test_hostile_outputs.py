@@ -80,3 +80,20 @@ def test_a_broken_urdf_is_one_line_from_validate(tmp_path, label, text, replacem
     scenario.write_text(MINIMAL.replace("{name: hexapod}", f"{{name: {tmp_path / 'broken.yaml'}}}"))
     code, out, err = legbot("validate", scenario)
     assert_one_line(code, err, f"{tmp_path / 'broken.urdf'}: {expected}")
+
+
+LOG_PATHS = [
+    ("a missing directory of /proc", "/proc/x.mcap", "/proc/x.mcap: cannot write the log: No such file or directory"),
+    ("a full device", "/dev/full", "/dev/full: cannot write the log: No space left on device"),
+    ("empty", "", "--out '.': expected a log file, found a directory"),
+    ("a name longer than 255 bytes", "d" * 300 + ".mcap", "cannot write the log: File name too long"),
+]
+
+
+@pytest.mark.parametrize("label,out,expected", LOG_PATHS, ids=[c[0] for c in LOG_PATHS])
+def test_a_log_that_cannot_be_written_is_one_line(tmp_path, label, out, expected):
+    path = tmp_path / "s.yaml"
+    path.write_text(MINIMAL)
+    code, stdout, err = legbot("run", path, "--quiet", "--out", tmp_path / out if out.startswith("d") else out)
+    assert_one_line(code, err, expected)
+    assert stdout == ""

@@ -7,6 +7,7 @@ are compressed and written by legbot.recording.chunks on a background thread (a 
 loses the open chunk and the few waiting for that thread).
 """
 
+import contextlib
 import json
 
 import numpy as np
@@ -15,6 +16,7 @@ from mcap_protobuf.schema import build_file_descriptor_set
 
 import legbot
 from legbot.recording import channels, messages
+from legbot.errors import UserError
 from legbot.recording.chunks import ChunkWriter
 
 REQUIRED_METADATA = ("scenario_name", "seed", "scenario_yaml", "legbot_version", "git_commit")
@@ -61,14 +63,17 @@ class Recorder:
             if not isinstance(value, str):
                 raise TypeError(f"recording metadata {key!r} must be a string, "
                                 f"got {type(value).__name__}")
-        self._file = open(path, "wb")
+        self._path = path
+        with self._writing():
+            self._file = open(path, "wb")
         self._writer = ChunkWriter(self._file, chunk_size=chunk_size)
-        self._writer.start(library=f"legbot {legbot.__version__}")
-        self._writer.add_metadata(channels.METADATA_NAME, dict(metadata))
-        for name, data, media_type in attachments:
-            self._writer.add_attachment(create_time=0, log_time=0, name=name,
-                                        media_type=media_type, data=data)
-        self._file.flush()
+        with self._writing():
+            self._writer.start(library=f"legbot {legbot.__version__}")
+            self._writer.add_metadata(channels.METADATA_NAME, dict(metadata))
+            for name, data, media_type in attachments:
+                self._writer.add_attachment(create_time=0, log_time=0, name=name,
+                                            media_type=media_type, data=data)
+            self._file.flush()
         self._schemas = {}
         self._channels = {}
         self._sensor_topics = {}
@@ -76,6 +81,19 @@ class Recorder:
         self._mirror = mirror
         self._tf = messages.FrameTransformsBuffer()
         self._closed = False
+
+    @contextlib.contextmanager
+    def _writing(self):
+        """Turn a failed open or write of the log (no space, a read-only or virtual file system)
+        into a UserError naming the file: the run cannot be recorded, which is the user's to fix."""
+        try:
+            yield
+        except OSError as exc:
+            raise self._write_error(exc) from None
+
+    def _write_error(self, exc):
+        """The UserError naming the log file for a failed open or write ``exc``."""
+        return UserError(f"{self._path}: cannot write the log: {exc.strerror or exc}")
 
     def _channel(self, topic, encoding, schema_name, schema_encoding, schema_data):
         key = (schema_name, schema_data)
@@ -90,7 +108,10 @@ class Recorder:
         return channel_id
 
     def _add(self, topic, channel_id, ns, data):
-        self._writer.add_message(channel_id, ns, data, ns)
+        try:  # a chunk is written when the open one is full (a plain try: this is the hot path)
+            self._writer.add_message(channel_id, ns, data, ns)
+        except OSError as exc:
+            raise self._write_error(exc) from None
         if self._mirror is not None:
             self._mirror.message(topic, ns, data)
 
@@ -189,10 +210,11 @@ class Recorder:
         if self._closed:
             return
         self._closed = True
-        try:
-            self._writer.finish()
-        finally:
-            self._file.close()
+        with self._writing():
+            try:
+                self._writer.finish()
+            finally:
+                self._file.close()
 
     def __enter__(self):
         return self
