@@ -153,11 +153,13 @@ def analyze(logs, as_json, plot):
     from legbot.analysis.aggregate import format_groups, group_runs
     from legbot.analysis.analyze import analyze as analyze_log
     from legbot.analysis.analyze import format_table
-    from legbot.analysis.plot import plot_run
+    from legbot.analysis.plot import check_plot_path, plot_run
 
     paths = _expand_logs(logs)
     if plot and len(paths) > 1:
         raise UserError("--plot: expected a single log, found several")
+    if plot:
+        check_plot_path(plot)
     if len(paths) == 1:
         result = analyze_log(paths[0])
         for warning in result.warnings:

@@ -7,6 +7,7 @@ import sys
 import pytest
 
 from conftest import SCENARIOS
+from test_analysis import write_run
 
 MINIMAL = ("name: t\nduration_s: 0.2\nrobot: {name: hexapod}\ngoal: {position: [1.0, 0.0]}\n"
            "controller: {name: walk, rate_hz: 120}\nsensors: [{name: pose, type: body_pose, rate_hz: 60}]\n")
@@ -97,3 +98,28 @@ def test_a_log_that_cannot_be_written_is_one_line(tmp_path, label, out, expected
     code, stdout, err = legbot("run", path, "--quiet", "--out", tmp_path / out if out.startswith("d") else out)
     assert_one_line(code, err, expected)
     assert stdout == ""
+
+
+PLOTS = [
+    ("a missing directory of /proc", lambda tmp: "/proc/x.png", "cannot write the file: No such file or directory"),
+    ("a file as the directory", lambda tmp: tmp / "run.mcap" / "x.png", "cannot write the file: Not a directory"),
+    ("no image extension", lambda tmp: tmp / "x.txt", "expected an image extension (avif, eps"),
+]
+
+
+@pytest.mark.parametrize("label,plot,expected", PLOTS, ids=[c[0] for c in PLOTS])
+def test_a_plot_that_cannot_be_written_is_refused_before_the_metrics(tmp_path, label, plot, expected):
+    write_run(tmp_path / "run.mcap")
+    code, out, err = legbot("analyze", tmp_path / "run.mcap", "--plot", plot(tmp_path))
+    assert_one_line(code, err, f"--plot {plot(tmp_path)}: {expected}")
+    assert out == ""
+
+
+def test_a_good_plot_path_is_left_as_it_was_by_the_check(tmp_path):
+    from legbot.analysis.plot import check_plot_path
+
+    check_plot_path(tmp_path / "new.png")
+    (tmp_path / "old.png").write_bytes(b"old")
+    check_plot_path(tmp_path / "old.png")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["old.png"]
+    assert (tmp_path / "old.png").read_bytes() == b"old"

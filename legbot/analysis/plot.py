@@ -1,18 +1,46 @@
 """PNG of a run: the xy path with start, goal, obstacle footprints in their scenario colours
 and the decisions marked where they were taken, and yaw over time."""
 
+import contextlib
 import math
+import os
 
 import matplotlib
 import matplotlib.patches as patches
 import matplotlib.pyplot as plt
+from matplotlib.backend_bases import FigureCanvasBase
 import numpy as np
 
 from legbot.analysis.analyze import analyze
 from legbot.analysis.decisions import collapse
 from legbot.analysis.gait_plot import draw_gait_diagram
+from legbot.errors import UserError
 
 matplotlib.use("Agg")
+
+
+def check_plot_path(png_path):
+    """A UserError naming --plot ``png_path`` when matplotlib has no writer for its extension or
+    the file cannot be created there; checked before a log is analysed, so a bad path is not
+    found only after the metrics are printed. The file is left as it was."""
+    formats = sorted(FigureCanvasBase.get_supported_filetypes())
+    suffix = png_path.suffix.lower().removeprefix(".")
+    if suffix and suffix not in formats:
+        raise UserError(f"--plot {png_path}: expected an image extension ({', '.join(formats)}), found .{suffix}")
+    existed = os.path.lexists(png_path)
+    with _writing(png_path):
+        open(png_path, "ab").close()  # appends nothing: an existing plot is not truncated
+    if not existed:
+        os.unlink(png_path)
+
+
+@contextlib.contextmanager
+def _writing(path):
+    """Turn an OSError while writing plot ``path`` into a UserError naming it."""
+    try:
+        yield
+    except OSError as exc:
+        raise UserError(f"--plot {path}: cannot write the file: {exc.strerror or exc}") from None
 
 
 def _footprint(obstacle):
@@ -79,8 +107,11 @@ def plot_analysis(analysis, png_path):
     ax_yaw.set_ylabel("yaw (deg, counter-clockwise)")
     ax_yaw.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(png_path, dpi=100)
-    plt.close(fig)
+    try:
+        with _writing(png_path):  # e.g. the disk filled up since check_plot_path
+            fig.savefig(png_path, dpi=100)
+    finally:
+        plt.close(fig)
 
 
 def plot_run(log_path, png_path):
