@@ -274,7 +274,12 @@ def report(paper, sweep_dir, out):
     else:
         from legbot.reports.hexapod import write_report
 
-    path = write_report(sweep_dir, out or pathlib.Path("reports") / paper)
+    out = out or pathlib.Path("reports") / paper
+    _check_writable_dir(out, f"--out {out}")
+    try:
+        path = write_report(sweep_dir, out)
+    except OSError as exc:  # a full disk, or a file of the report that is a directory
+        raise UserError(f"{exc.filename or out}: cannot write the report: {exc.strerror or exc}") from None
     click.echo(str(path))
 
 

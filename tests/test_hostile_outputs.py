@@ -1,6 +1,7 @@
 """Hostile input around runs and their outputs (sensor loads, robot URDFs, --out and --plot paths,
 report inputs, log metadata): one line naming the file and exit 2, never a traceback."""
 
+import json
 import subprocess
 import sys
 
@@ -123,3 +124,77 @@ def test_a_good_plot_path_is_left_as_it_was_by_the_check(tmp_path):
     check_plot_path(tmp_path / "old.png")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["old.png"]
     assert (tmp_path / "old.png").read_bytes() == b"old"
+
+
+AXES = {"controller.params.gait": "wave", "obstacle_field.density": "low", "height": "small", "distance": "1m",
+        "controller.params.enabled": True}
+ROW = {**AXES, "error": "", "status": "goal", "log": "a.mcap", "relative_error": 0.1, "final_error.distance_m": 0.1,
+       "final_error.dx_m": 0.1, "final_error.dy_m": 0.0, "final_error.dyaw_deg": 1.0}
+TABLE = {"name": "t", "suite": "s.yaml", "methods": ["walk"], "robots": ["hexapod"], "courses": ["flat"], "seeds": [1],
+         "baseline": "walk", "paper_courses": {}, "descriptions": {},
+         "cells": [{"method": "walk", "robot": "hexapod", "course": "flat", "reason": "cannot"}]}
+
+
+def without(mapping, key):
+    return {k: v for k, v in mapping.items() if k != key}
+
+
+#: (label, report, file, content: text, or None for a directory, what the line says after the file name)
+REPORT_INPUTS = [
+    ("summary not JSON", "hexapod", "summary.json", "{not json", "expected JSON as legbot writes it"),
+    ("summary a mapping", "hexapod", "summary.json", '{"a": 1}', "the file: expected a list, found a mapping"),
+    ("summary of numbers", "hexapod", "summary.json", "[1, 2, 3]", "0: expected a mapping, found an integer"),
+    ("a row without relative_error", "hexapod", "summary.json", json.dumps([without(ROW, "relative_error")]),
+     "0.relative_error: required field missing"),
+    ("a row with a text error", "hexapod", "summary.json", json.dumps([{**ROW, "final_error.dx_m": "abc"}]),
+     '0.final_error.dx_m: expected a number, found "abc"'),
+    ("summary a directory", "hexapod", "summary.json", None, "cannot read the file: Is a directory"),
+    ("cells not JSON", "benchmark", "cells.json", "{not json", "expected JSON as legbot writes it"),
+    ("cells a list", "benchmark", "cells.json", "[1]", "the file: expected a mapping, found a list"),
+    ("cells empty", "benchmark", "cells.json", "{}", "name: required field missing"),
+    ("a cell without reason", "benchmark", "cells.json",
+     json.dumps({**TABLE, "cells": [without(TABLE["cells"][0], "reason")]}), "cells.0.reason: required field missing"),
+    ("a missing cell", "benchmark", "cells.json", json.dumps({**TABLE, "cells": []}),
+     "cells: expected a cell for method, robot and course ('walk', 'hexapod', 'flat')"),
+    ("metrics of text", "benchmark", "cells.json", json.dumps({**TABLE, "cells": [
+        {**TABLE["cells"][0], "reason": None, "metrics": "x"}]}), "cells.0.metrics: expected a mapping or null"),
+]
+
+
+@pytest.mark.parametrize("label,paper,name,content,expected", REPORT_INPUTS, ids=[c[0] for c in REPORT_INPUTS])
+def test_a_malformed_report_input_is_one_line(tmp_path, label, paper, name, content, expected):
+    source = tmp_path / "in" / name
+    source.parent.mkdir()
+    source.mkdir() if content is None else source.write_text(content)
+    code, out, err = legbot("report", paper, source.parent, "--out", tmp_path / "out")
+    assert_one_line(code, err, f"{source}: {expected}")
+
+
+def test_a_well_formed_cells_table_loads(tmp_path):
+    from legbot.reports.benchmark import load_table
+
+    (tmp_path / "cells.json").write_text(json.dumps(TABLE))
+    assert load_table(tmp_path / "cells.json") == TABLE
+
+
+REPORT_OUTS = [
+    ("under /proc", lambda tmp: "/proc/xx", "--out /proc/xx: cannot create the directory"),
+    ("under a file", lambda tmp: tmp / "run.mcap" / "sub", "cannot create the directory"),
+    ("report.md a directory", lambda tmp: tmp / "out", "report.md: cannot write the report: Is a directory"),
+]
+
+
+@pytest.mark.parametrize("label,out,expected", REPORT_OUTS, ids=[c[0] for c in REPORT_OUTS])
+def test_a_report_that_cannot_be_written_is_one_line(tmp_path, label, out, expected):
+    (tmp_path / "logs").mkdir()
+    write_run(tmp_path / "logs" / "run.mcap")
+    write_run(tmp_path / "run.mcap")
+    (tmp_path / "out" / "report.md").mkdir(parents=True)
+    code, stdout, err = legbot("report", "titan8", tmp_path / "logs", "--out", out(tmp_path))
+    assert_one_line(code, err, expected)
+
+
+def test_titan8_report_of_only_unreadable_logs_is_exit_2(tmp_path):
+    (tmp_path / "a.mcap").write_bytes(bytes(range(256)) * 12)
+    code, out, err = legbot("report", "titan8", tmp_path, "--out", tmp_path / "out")
+    assert_one_line(code, err, f"{tmp_path / 'a.mcap'}: not an MCAP file")

@@ -8,7 +8,7 @@ and cost of transport; and per paper method whether it beats the blind `walk` ba
 success rate on a course of its paper's obstacle kinds, and where it does not.
 """
 
-import json
+import itertools
 import math
 import os
 import pathlib
@@ -19,8 +19,50 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from legbot.analysis.benchmark_metrics import COLLISION_KINDS  # noqa: E402
 from legbot.benchmark.runner import CELLS_FILE  # noqa: E402
 from legbot.errors import UserError  # noqa: E402
+from legbot.reports.inputs import NUMBER, OPTIONAL_NUMBER, check_fields, check_strings, read_json  # noqa: E402
+
+
+#: What the report reads of cells.json (legbot.benchmark.runner.cell_table): the table, each
+#: cell, and a runnable cell's aggregate metrics (legbot.analysis.benchmark_metrics.cell_metrics).
+TABLE_FIELDS = {"name": str, "suite": str, "methods": list, "robots": list, "courses": list, "seeds": list,
+                "baseline": str, "paper_courses": dict, "descriptions": dict, "cells": list}
+CELL_FIELDS = {"method": str, "robot": str, "course": str, "reason": (str, type(None))}
+#: Of a runnable cell, each when present (an older cells.json lacks some).
+RUNNABLE_FIELDS = {"runs": (list, type(None)), "failed": (list, type(None)), "pending": (int, type(None)),
+                   "metrics": (dict, type(None)), "representative_log": (str, type(None))}
+METRIC_FIELDS = {"n": int, "success_rate": NUMBER, "time_to_goal_s": OPTIONAL_NUMBER,
+                 "cost_of_transport": OPTIONAL_NUMBER, "final_error_m": OPTIONAL_NUMBER, "falls": NUMBER,
+                 "collisions": (dict, type(None)), "step_time_s": OPTIONAL_NUMBER}
+
+
+def load_table(source):
+    """cells.json at ``source``; UserError naming the file and the entry when it does not have
+    the shape legbot benchmark writes (every method x robot x course cell included)."""
+    table = check_fields(source, "", read_json(source), TABLE_FIELDS)
+    for key in ("methods", "robots", "courses"):
+        check_strings(source, key, table[key])
+    for method, courses in table["paper_courses"].items():
+        check_strings(source, f"paper_courses.{method}", courses)
+    for i, cell in enumerate(table["cells"]):
+        check_fields(source, f"cells.{i}", cell, CELL_FIELDS)
+        if cell["reason"] is None:
+            check_fields(source, f"cells.{i}", cell, RUNNABLE_FIELDS, required=False)
+            for j, failed in enumerate(cell.get("failed") or []):
+                check_fields(source, f"cells.{i}.failed.{j}", failed, {"error": (str, type(None))})
+            for j, run in enumerate(cell.get("runs") or []):
+                check_fields(source, f"cells.{i}.runs.{j}", run, {})
+            if cell.get("metrics") is not None:
+                metrics = check_fields(source, f"cells.{i}.metrics", cell["metrics"], METRIC_FIELDS)
+                check_fields(source, f"cells.{i}.metrics.collisions", metrics["collisions"] or {},
+                             dict.fromkeys(COLLISION_KINDS, OPTIONAL_NUMBER), required=False)
+    cells = _cell_map(table)
+    for key in itertools.product(table["methods"], table["robots"], table["courses"]):
+        if key not in cells:
+            raise UserError(f"{source}: cells: expected a cell for method, robot and course {key}, found none")
+    return table
 
 
 def _cell_map(table):
@@ -35,7 +77,7 @@ def _text(cell):
     metrics = cell.get("metrics")
     if metrics is None:
         failed = cell.get("failed") or []
-        return f"failed: {failed[0]['error'][:120].replace('|', '/')}" if failed else "not run yet"
+        return f"failed: {(failed[0]['error'] or 'no result')[:120].replace('|', '/')}" if failed else "not run yet"
     extra = []
     if metrics["time_to_goal_s"] is not None:
         extra.append(f"{metrics['time_to_goal_s']:.0f} s")
@@ -223,7 +265,7 @@ def write_report(bench_dir, out):
     source = bench_dir / CELLS_FILE
     if not source.is_file():
         raise UserError(f"{bench_dir}: no {CELLS_FILE}; run `legbot benchmark SUITE.yaml --out {bench_dir}` first")
-    table = json.loads(source.read_text())
+    table = load_table(source)
     out.mkdir(parents=True, exist_ok=True)
     runs = sum(len(c.get("runs") or []) for c in table["cells"])
     failed = sum(len(c.get("failed") or []) for c in table["cells"])

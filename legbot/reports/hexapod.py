@@ -1,7 +1,6 @@
 """The tactile hexapod paper's report (Fig. 16-18 and 20, sec. 4) from a `legbot sweep` of
 scenarios/hexapod/sweep.yaml: Markdown tables and PNG plots, ours beside the paper's."""
 
-import json
 import pathlib
 
 import numpy as np
@@ -9,21 +8,33 @@ import numpy as np
 from legbot.analysis import paper_values as paper
 from legbot.analysis.aggregate import stats
 from legbot.errors import UserError
+from legbot.reports.inputs import NUMBER, OPTIONAL_NUMBER, check_fields, check_list, read_json
 
 GAIT, DENSITY, HEIGHT, DISTANCE, ENABLED = ("controller.params.gait", "obstacle_field.density", "height",
                                             "distance", "controller.params.enabled")
 CONDITIONS = [(d, h, s) for s in ("1m", "2m") for d in ("low", "high") for h in ("small", "large")]
 
 
+#: What the report reads of a row that has a result (see _usable), beside the axes.
+RESULT_FIELDS = {"log": str, "relative_error": OPTIONAL_NUMBER, "final_error.distance_m": NUMBER,
+                 "final_error.dx_m": NUMBER, "final_error.dy_m": NUMBER, "final_error.dyaw_deg": NUMBER}
+
+
 def load_rows(sweep_dir):
-    """The sweep's summary rows that finished with a final error (failed runs are counted apart)."""
+    """The sweep's summary rows (failed runs are counted apart); UserError naming summary.json
+    and the row when it is not a summary of scenarios/hexapod/sweep.yaml."""
     path = pathlib.Path(sweep_dir) / "summary.json"
     if not path.exists():
         raise UserError(f"{path}: no sweep summary here; run `legbot sweep` first")
-    rows = json.loads(path.read_text())
+    rows = check_list(path, "the file", read_json(path))
+    for i, row in enumerate(rows):
+        check_fields(path, str(i), row, {})
     missing = [k for k in (GAIT, DENSITY, HEIGHT, DISTANCE, ENABLED) if rows and k not in rows[0]]
     if missing:
         raise UserError(f"{path}: expected a sweep of scenarios/hexapod/sweep.yaml; missing axes {missing}")
+    for i, row in enumerate(rows):
+        if _usable([row]):
+            check_fields(path, str(i), row, RESULT_FIELDS)
     return rows
 
 

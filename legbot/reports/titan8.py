@@ -13,7 +13,8 @@ _NUMBER_OF_LEG = {leg: number for number, leg in LEG_NUMBERS.items()}
 
 def load_runs(log_dir):
     """Analyse every .mcap in ``log_dir``: (experiment -> [Titan8Analysis] sorted by log name,
-    [Titan8Analysis of other scenarios], [(log path, error line)] of unreadable logs)."""
+    [Titan8Analysis of other scenarios], [(log path, error line)] of unreadable logs); a
+    UserError with the error lines when no log is readable."""
     log_dir = pathlib.Path(log_dir)
     if not log_dir.is_dir():
         raise UserError(f"{log_dir}: no such directory of logs")
@@ -31,6 +32,8 @@ def load_runs(log_dir):
             runs.setdefault(result.experiment, []).append(result)
         else:
             others.append(result)
+    if failed and not runs and not others:  # nothing to report on: the error, as the other reports give it
+        raise UserError([reason for _, reason in failed])
     return runs, others, failed
 
 

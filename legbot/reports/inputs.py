@@ -1,0 +1,70 @@
+"""The JSON files a report is made from (a sweep's summary.json, a benchmark's cells.json): one
+line naming the file and the entry when one is not what legbot wrote, instead of a traceback
+from deep inside a table."""
+
+import json
+
+from legbot.errors import UserError
+
+NUMBER = (int, float)
+OPTIONAL_NUMBER = (int, float, type(None))
+
+
+def read_json(path):
+    """The parsed JSON of the file at ``path``; UserError naming it when it cannot be read or parsed."""
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UserError(f"{path}: cannot read the file: {getattr(exc, 'strerror', None) or exc}") from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise UserError(f"{path}: expected JSON as legbot writes it, found a syntax error ({exc})") from None
+
+
+NAMES = {dict: "a mapping", list: "a list", str: "a string", type(None): "null", bool: "true or false",
+         int: "an integer", float: "a number"}
+
+
+def _kind(value):
+    return NAMES.get(type(value), type(value).__name__)
+
+
+def _expected(kinds):
+    """"a number or null" for (int, float, NoneType): an int is a number too."""
+    names = [NAMES[k] for k in kinds if not (k is int and float in kinds)]
+    return " or ".join(names)
+
+
+def check_list(path, where, value):
+    """``value`` (entry ``where`` of file ``path``) must be a list; returns it."""
+    if not isinstance(value, list):
+        raise UserError(f"{path}: {where}: expected a list, found {_kind(value)}")
+    return value
+
+
+def check_fields(path, where, value, fields, required=True):
+    """``value`` (entry ``where`` of file ``path``, "" for the whole file) must be a mapping with
+    each key of ``fields`` (key -> the type or tuple of types its value must have; a bool is not
+    taken for a number), or without some of them when not ``required``; returns it."""
+    if not isinstance(value, dict):
+        raise UserError(f"{path}: {where or 'the file'}: expected a mapping, found {_kind(value)}")
+    for key, kinds in fields.items():
+        name = f"{where}.{key}" if where else key
+        if key not in value:
+            if not required:
+                continue
+            raise UserError(f"{path}: {name}: required field missing")
+        kinds = kinds if isinstance(kinds, tuple) else (kinds,)
+        found = value[key]
+        if not isinstance(found, kinds) or (isinstance(found, bool) and bool not in kinds):
+            raise UserError(f"{path}: {name}: expected {_expected(kinds)}, found {json.dumps(found)[:40]}")
+    return value
+
+
+def check_strings(path, where, value):
+    """``value`` (entry ``where`` of file ``path``) must be a list of strings; returns it."""
+    for i, item in enumerate(check_list(path, where, value)):
+        if not isinstance(item, str):
+            raise UserError(f"{path}: {where}.{i}: expected a string, found {json.dumps(item)[:40]}")
+    return value
