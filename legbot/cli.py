@@ -122,7 +122,7 @@ def _expand_logs(paths):
     """Log files named directly, plus every .mcap file in a named directory (a sweep's)."""
     logs = []
     for path in paths:
-        if path.is_dir():
+        if os.path.isdir(path):  # not Path.is_dir, as in _check_log_path
             found = sorted(path.glob("*.mcap"))
             if not found:
                 raise UserError(f"{path}: no .mcap logs in this directory")

@@ -198,3 +198,41 @@ def test_titan8_report_of_only_unreadable_logs_is_exit_2(tmp_path):
     (tmp_path / "a.mcap").write_bytes(bytes(range(256)) * 12)
     code, out, err = legbot("report", "titan8", tmp_path, "--out", tmp_path / "out")
     assert_one_line(code, err, f"{tmp_path / 'a.mcap'}: not an MCAP file")
+
+
+SCENARIO_YAMLS = [
+    ("bad YAML", "a: [1, 2", "expected the run's scenario as YAML, found a YAML error (ParserError)"),
+    ("a python tag", 'a: !!python/object/apply:os.system ["echo PWNED"]', "found a YAML error (ConstructorError)"),
+    ("a list", "- 1\n- 2\n", "expected a mapping of scenario fields, found list"),
+]
+
+
+@pytest.mark.parametrize("label,text,expected", SCENARIO_YAMLS, ids=[c[0] for c in SCENARIO_YAMLS])
+def test_a_log_whose_scenario_is_not_a_yaml_mapping_is_one_line(tmp_path, monkeypatch, label, text, expected):
+    import test_analysis
+    from legbot.errors import UserError
+    from legbot.recording.reader import LogReader
+
+    monkeypatch.setattr(test_analysis, "METADATA", {**test_analysis.METADATA, "scenario_yaml": text})
+    write_run(tmp_path / "run.mcap")
+    with pytest.raises(UserError) as caught:
+        LogReader(tmp_path / "run.mcap").scenario()
+    [line] = caught.value.problems
+    assert line.startswith(f"{tmp_path / 'run.mcap'}: metadata scenario_yaml: ") and line.endswith(expected)
+
+
+LOGS = [
+    ("a symlink loop", lambda tmp: (tmp / "loop.mcap").symlink_to("loop.mcap") or tmp / "loop.mcap",
+     "cannot open the log: Too many levels of symbolic links"),
+    ("a name longer than 255 bytes", lambda tmp: tmp / ("d" * 300 + ".mcap"), "cannot open the log: File name too long"),
+    ("a final status that is a number", lambda tmp: write_run(tmp / "run.mcap", final_status=5) or tmp / "run.mcap",
+     "/run/status: status: expected one of running, goal, finished, timeout, fall, stuck, interrupted, error, "
+     "found 5"),
+]
+
+
+@pytest.mark.parametrize("label,make,expected", LOGS, ids=[c[0] for c in LOGS])
+def test_a_log_path_or_status_that_is_wrong_is_one_line(tmp_path, label, make, expected):
+    path = make(tmp_path)
+    code, out, err = legbot("analyze", path)
+    assert_one_line(code, err, f"{path}: {expected}")

@@ -199,6 +199,9 @@ def _analyze(log_path):
                             tilt=metrics.tilt_from_quaternions(quaternions))
     if final is None or final.get("status") == "running":
         status, reason = "incomplete", "the log has no final run status"
+    elif final.get("status") not in channels.RUN_STATUSES:
+        raise UserError(f"{log_path}: /run/status: status: expected one of {', '.join(channels.RUN_STATUSES)}, "
+                        f"found {final.get('status')!r}")
     else:
         status, reason = final["status"], final.get("reason", "")
     duration = float(trajectory.t[-1] - trajectory.t[0])

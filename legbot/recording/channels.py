@@ -77,6 +77,8 @@ TIMING = Channel("/controller/timing", "legbot.StepTiming", JSON,
                  "gait), only when the scenario sets recording.timing.")
 CONTACTS = Channel("/contacts", "legbot.ContactEvent", JSON,
                    "Robot-obstacle contact begin/end events: t, robot link, obstacle index.")
+#: Every status a run writes on /run/status ("running" at the start; legbot.sim.loop).
+RUN_STATUSES = ("running", "goal", "finished", "timeout", "fall", "stuck", "interrupted", "error")
 RUN_STATUS = Channel("/run/status", "legbot.RunStatus", JSON,
                      "\"running\" at the start; the final status, reason and pose at the end.")
 

@@ -10,6 +10,7 @@ import contextlib
 import dataclasses
 import json
 import pathlib
+import stat
 import struct
 
 import numpy as np
@@ -101,11 +102,15 @@ class LogReader:
             self.warnings.append(message)
 
     def _scan(self):
-        if not self.path.exists():
-            raise UserError(f"{self.path}: no such log file")
-        if not self.path.is_file():  # a FIFO or device would block or never end
+        try:  # not Path.exists: it raises on a name over 255 bytes
+            info = self.path.stat()
+        except FileNotFoundError:
+            raise UserError(f"{self.path}: no such log file") from None
+        except OSError as exc:  # a symlink loop, a name too long, a file as a directory
+            raise UserError(f"{self.path}: cannot open the log: {exc.strerror or exc}") from None
+        if not stat.S_ISREG(info.st_mode):  # a FIFO or device would block or never end
             raise UserError(f"{self.path}: expected a regular file (an MCAP log)")
-        if self.path.stat().st_size == 0:
+        if info.st_size == 0:
             raise UserError(f"{self.path}: the file is empty; expected an MCAP log")
         with open(self.path, "rb") as stream:
             try:
@@ -130,9 +135,18 @@ class LogReader:
 
     def scenario(self):
         """The run's resolved scenario (the mapping its YAML loads to), from the log's legbot
-        metadata record; {} when the log has none."""
+        metadata record; {} when the log has none; UserError naming the log when it is not a
+        YAML mapping."""
         text = self.metadata.get(channels.METADATA_NAME, {}).get("scenario_yaml", "")
-        return (yaml.safe_load(text) or {}) if text else {}
+        try:
+            scenario = (yaml.safe_load(text) or {}) if text else {}
+        except yaml.YAMLError as exc:  # a damaged or forged log (safe_load refuses !!python tags)
+            raise UserError(f"{self.path}: metadata scenario_yaml: expected the run's scenario as YAML, "
+                            f"found a YAML error ({exc.__class__.__name__})") from None
+        if not isinstance(scenario, dict):
+            raise UserError(f"{self.path}: metadata scenario_yaml: expected a mapping of scenario fields, "
+                            f"found {type(scenario).__name__}")
+        return scenario
 
     def derived(self, key, compute):
         """``compute()`` the first time ``key`` is asked for, the kept value after that: a result
@@ -221,7 +235,10 @@ def open_log(path):
     """Open the MCAP log at ``path``; a missing or non-MCAP file raises UserError."""
     if _shared is None:
         return LogReader(path)
-    key = pathlib.Path(path).resolve()
+    try:
+        key = pathlib.Path(path).resolve()
+    except (OSError, RuntimeError):  # a symlink loop (RuntimeError before Python 3.13), a name too long
+        return LogReader(path)  # which says why in one line
     if key not in _shared:
         _shared[key] = LogReader(path)
     return _shared[key]
