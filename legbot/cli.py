@@ -77,7 +77,7 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
 
     loaded = load_scenario(scenario, overrides, seed)
     if out is not None:
-        _check_writable_dir(out.parent, f"--out {out}")
+        _check_log_path(out)
     if not quiet:
         _echo_cost(loaded)
     mirror = None
@@ -99,6 +99,14 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
         sys.exit(130)  # the log is complete; the exit code says the run did not end on its own
 
 
+def _check_log_path(out):
+    """A UserError when --out ``out`` names a directory (click lets "" through as ".") or one
+    that cannot be created or written."""
+    if os.path.isdir(out):  # not Path.is_dir: it raises on a name longer than 255 bytes
+        raise UserError(f"--out {str(out)!r}: expected a log file, found a directory")
+    _check_writable_dir(out.parent, f"--out {out}")
+
+
 def _check_writable_dir(directory, origin):
     """Create ``directory`` if needed; a UserError naming ``origin`` if that fails or it is
     not writable (caught before a run, not as a traceback after it)."""
@@ -114,7 +122,7 @@ def _expand_logs(paths):
     """Log files named directly, plus every .mcap file in a named directory (a sweep's)."""
     logs = []
     for path in paths:
-        if path.is_dir():
+        if os.path.isdir(path):  # not Path.is_dir, as in _check_log_path
             found = sorted(path.glob("*.mcap"))
             if not found:
                 raise UserError(f"{path}: no .mcap logs in this directory")
@@ -145,11 +153,13 @@ def analyze(logs, as_json, plot):
     from legbot.analysis.aggregate import format_groups, group_runs
     from legbot.analysis.analyze import analyze as analyze_log
     from legbot.analysis.analyze import format_table
-    from legbot.analysis.plot import plot_run
+    from legbot.analysis.plot import check_plot_path, plot_run
 
     paths = _expand_logs(logs)
     if plot and len(paths) > 1:
         raise UserError("--plot: expected a single log, found several")
+    if plot:
+        check_plot_path(plot)
     if len(paths) == 1:
         result = analyze_log(paths[0])
         for warning in result.warnings:
@@ -264,7 +274,12 @@ def report(paper, sweep_dir, out):
     else:
         from legbot.reports.hexapod import write_report
 
-    path = write_report(sweep_dir, out or pathlib.Path("reports") / paper)
+    out = out or pathlib.Path("reports") / paper
+    _check_writable_dir(out, f"--out {out}")
+    try:
+        path = write_report(sweep_dir, out)
+    except OSError as exc:  # a full disk, or a file of the report that is a directory
+        raise UserError(f"{exc.filename or out}: cannot write the report: {exc.strerror or exc}") from None
     click.echo(str(path))
 
 

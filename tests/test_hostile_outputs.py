@@ -1,0 +1,238 @@
+"""Hostile input around runs and their outputs (sensor loads, robot URDFs, --out and --plot paths,
+report inputs, log metadata): one line naming the file and exit 2, never a traceback."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from conftest import SCENARIOS
+from test_analysis import write_run
+
+MINIMAL = ("name: t\nduration_s: 0.2\nrobot: {name: hexapod}\ngoal: {position: [1.0, 0.0]}\n"
+           "controller: {name: walk, rate_hz: 120}\nsensors: [{name: pose, type: body_pose, rate_hz: 60}]\n")
+
+
+def legbot(*args):
+    """(exit code, stdout, stderr) of the CLI."""
+    done = subprocess.run([sys.executable, "-m", "legbot.cli", *map(str, args)], capture_output=True, text=True,
+                          timeout=120)
+    return done.returncode, done.stdout, done.stderr
+
+
+def assert_one_line(code, err, *expected):
+    """Exit 2 and one error line holding each of ``expected``."""
+    lines = err.strip().splitlines()
+    assert code == 2 and "Traceback" not in err and len(lines) == 1, err
+    assert all(text in lines[0] for text in expected), err
+
+
+LIDARS = [("fine resolution", "1.0e-7", "found 57,600,000,000"), ("subnormal resolution", "5.0e-324", "found inf")]
+
+
+@pytest.mark.parametrize("label,resolution,found", LIDARS, ids=[c[0] for c in LIDARS])
+@pytest.mark.parametrize("command", ["validate", "run"])
+def test_a_lidar_casting_too_many_rays_is_refused(tmp_path, label, resolution, found, command):
+    path = tmp_path / "s.yaml"
+    path.write_text(MINIMAL)
+    lidar = (f"sensors=[{{name: pose, type: body_pose, rate_hz: 60}}, "
+             f"{{name: lidar, type: lidar, rate_hz: 10, horizontal_resolution_deg: {resolution}}}]")
+    extra = ["--out", tmp_path / "x.mcap"] if command == "run" else []
+    code, out, err = legbot(command, path, "--set", lidar, *extra)
+    assert_one_line(code, err, f"{path}: sensors.1: rays per read: expected at most 1,048,576", found)
+    assert not (tmp_path / "x.mcap").exists()
+
+
+def test_the_largest_real_lidars_pass():
+    from legbot.preflight import check_runnable
+    from legbot.scenario import load_scenario
+
+    check_runnable(load_scenario(SCENARIOS / "demo.yaml", ["sensors.7.n_beams=128",
+                                                           "sensors.7.horizontal_resolution_deg=0.1"]))
+
+
+#: (label, text of robots/hexapod.urdf, its replacement, what the line says): the first match is replaced.
+BROKEN_URDFS = [
+    ("mass not a number", '<mass value="0.6"/>', '<mass value="abc"/>', "link 'base' <mass value>: expected a finite"),
+    ("mass without value", '<mass value="0.6"/>', "<mass/>", "link 'base' <mass value>: expected a finite number"),
+    ("nan mass", '<mass value="0.6"/>', '<mass value="nan"/>',
+     "link 'base' <mass value>: expected a finite number, found 'nan'"),
+    ("no limit", '<limit lower="-1.3" upper="1.3" effort="2.0" velocity="6.0"/>', "",
+     "joint 'LF_coxa': expected a <limit> element"),
+    ("lower not a number", 'lower="-1.3"', 'lower="x"', "joint 'LF_coxa' <limit lower>: expected a finite number"),
+    ("no parent", '<parent link="base"/>', "", "joint 'LF_coxa': expected a <parent> element"),
+    ("parent without link", '<parent link="base"/>', "<parent/>", "joint 'LF_coxa' <parent link>: expected a link"),
+    ("sphere without radius", '<sphere radius="0.01"/>', "<sphere/>", "link 'LF_foot' <sphere radius>: expected"),
+    ("box size of two numbers", '<box size="0.16 0.1 0.03"/>', '<box size="0.16 0.1"/>',
+     "link 'base' <box size>: expected 3 finite numbers"),
+    ("origin not numbers", '<origin xyz="0 0 0"', '<origin xyz="a b c"', "link 'base' <origin xyz>: expected 3"),
+]
+
+
+@pytest.mark.parametrize("label,text,replacement,expected", BROKEN_URDFS, ids=[c[0] for c in BROKEN_URDFS])
+def test_a_broken_urdf_is_one_line_from_validate(tmp_path, label, text, replacement, expected):
+    robots = SCENARIOS.parent / "robots"
+    urdf = robots.joinpath("hexapod.urdf").read_text()
+    assert text in urdf
+    (tmp_path / "broken.urdf").write_text(urdf.replace(text, replacement, 1))
+    card = robots.joinpath("hexapod.yaml").read_text().replace("name: hexapod", "name: broken")
+    (tmp_path / "broken.yaml").write_text(card.replace("urdf: hexapod.urdf", "urdf: broken.urdf"))
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(MINIMAL.replace("{name: hexapod}", f"{{name: {tmp_path / 'broken.yaml'}}}"))
+    code, out, err = legbot("validate", scenario)
+    assert_one_line(code, err, f"{tmp_path / 'broken.urdf'}: {expected}")
+
+
+LOG_PATHS = [
+    ("a missing directory of /proc", "/proc/x.mcap", "/proc/x.mcap: cannot write the log: No such file or directory"),
+    ("a full device", "/dev/full", "/dev/full: cannot write the log: No space left on device"),
+    ("empty", "", "--out '.': expected a log file, found a directory"),
+    ("a name longer than 255 bytes", "d" * 300 + ".mcap", "cannot write the log: File name too long"),
+]
+
+
+@pytest.mark.parametrize("label,out,expected", LOG_PATHS, ids=[c[0] for c in LOG_PATHS])
+def test_a_log_that_cannot_be_written_is_one_line(tmp_path, label, out, expected):
+    path = tmp_path / "s.yaml"
+    path.write_text(MINIMAL)
+    code, stdout, err = legbot("run", path, "--quiet", "--out", tmp_path / out if out.startswith("d") else out)
+    assert_one_line(code, err, expected)
+    assert stdout == ""
+
+
+PLOTS = [
+    ("a missing directory of /proc", lambda tmp: "/proc/x.png", "cannot write the file: No such file or directory"),
+    ("a file as the directory", lambda tmp: tmp / "run.mcap" / "x.png", "cannot write the file: Not a directory"),
+    ("no image extension", lambda tmp: tmp / "x.txt", "expected an image extension (avif, eps"),
+]
+
+
+@pytest.mark.parametrize("label,plot,expected", PLOTS, ids=[c[0] for c in PLOTS])
+def test_a_plot_that_cannot_be_written_is_refused_before_the_metrics(tmp_path, label, plot, expected):
+    write_run(tmp_path / "run.mcap")
+    code, out, err = legbot("analyze", tmp_path / "run.mcap", "--plot", plot(tmp_path))
+    assert_one_line(code, err, f"--plot {plot(tmp_path)}: {expected}")
+    assert out == ""
+
+
+def test_a_good_plot_path_is_left_as_it_was_by_the_check(tmp_path):
+    from legbot.analysis.plot import check_plot_path
+
+    check_plot_path(tmp_path / "new.png")
+    (tmp_path / "old.png").write_bytes(b"old")
+    check_plot_path(tmp_path / "old.png")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["old.png"]
+    assert (tmp_path / "old.png").read_bytes() == b"old"
+
+
+AXES = {"controller.params.gait": "wave", "obstacle_field.density": "low", "height": "small", "distance": "1m",
+        "controller.params.enabled": True}
+ROW = {**AXES, "error": "", "status": "goal", "log": "a.mcap", "relative_error": 0.1, "final_error.distance_m": 0.1,
+       "final_error.dx_m": 0.1, "final_error.dy_m": 0.0, "final_error.dyaw_deg": 1.0}
+TABLE = {"name": "t", "suite": "s.yaml", "methods": ["walk"], "robots": ["hexapod"], "courses": ["flat"], "seeds": [1],
+         "baseline": "walk", "paper_courses": {}, "descriptions": {},
+         "cells": [{"method": "walk", "robot": "hexapod", "course": "flat", "reason": "cannot"}]}
+
+
+def without(mapping, key):
+    return {k: v for k, v in mapping.items() if k != key}
+
+
+#: (label, report, file, content: text, or None for a directory, what the line says after the file name)
+REPORT_INPUTS = [
+    ("summary not JSON", "hexapod", "summary.json", "{not json", "expected JSON as legbot writes it"),
+    ("summary a mapping", "hexapod", "summary.json", '{"a": 1}', "the file: expected a list, found a mapping"),
+    ("summary of numbers", "hexapod", "summary.json", "[1, 2, 3]", "0: expected a mapping, found an integer"),
+    ("a row without relative_error", "hexapod", "summary.json", json.dumps([without(ROW, "relative_error")]),
+     "0.relative_error: required field missing"),
+    ("a row with a text error", "hexapod", "summary.json", json.dumps([{**ROW, "final_error.dx_m": "abc"}]),
+     '0.final_error.dx_m: expected a number, found "abc"'),
+    ("summary a directory", "hexapod", "summary.json", None, "cannot read the file: Is a directory"),
+    ("cells not JSON", "benchmark", "cells.json", "{not json", "expected JSON as legbot writes it"),
+    ("cells a list", "benchmark", "cells.json", "[1]", "the file: expected a mapping, found a list"),
+    ("cells empty", "benchmark", "cells.json", "{}", "name: required field missing"),
+    ("a cell without reason", "benchmark", "cells.json",
+     json.dumps({**TABLE, "cells": [without(TABLE["cells"][0], "reason")]}), "cells.0.reason: required field missing"),
+    ("a missing cell", "benchmark", "cells.json", json.dumps({**TABLE, "cells": []}),
+     "cells: expected a cell for method, robot and course ('walk', 'hexapod', 'flat')"),
+    ("metrics of text", "benchmark", "cells.json", json.dumps({**TABLE, "cells": [
+        {**TABLE["cells"][0], "reason": None, "metrics": "x"}]}), "cells.0.metrics: expected a mapping or null"),
+]
+
+
+@pytest.mark.parametrize("label,paper,name,content,expected", REPORT_INPUTS, ids=[c[0] for c in REPORT_INPUTS])
+def test_a_malformed_report_input_is_one_line(tmp_path, label, paper, name, content, expected):
+    source = tmp_path / "in" / name
+    source.parent.mkdir()
+    source.mkdir() if content is None else source.write_text(content)
+    code, out, err = legbot("report", paper, source.parent, "--out", tmp_path / "out")
+    assert_one_line(code, err, f"{source}: {expected}")
+
+
+def test_a_well_formed_cells_table_loads(tmp_path):
+    from legbot.reports.benchmark import load_table
+
+    (tmp_path / "cells.json").write_text(json.dumps(TABLE))
+    assert load_table(tmp_path / "cells.json") == TABLE
+
+
+REPORT_OUTS = [
+    ("under /proc", lambda tmp: "/proc/xx", "--out /proc/xx: cannot create the directory"),
+    ("under a file", lambda tmp: tmp / "run.mcap" / "sub", "cannot create the directory"),
+    ("report.md a directory", lambda tmp: tmp / "out", "report.md: cannot write the report: Is a directory"),
+]
+
+
+@pytest.mark.parametrize("label,out,expected", REPORT_OUTS, ids=[c[0] for c in REPORT_OUTS])
+def test_a_report_that_cannot_be_written_is_one_line(tmp_path, label, out, expected):
+    (tmp_path / "logs").mkdir()
+    write_run(tmp_path / "logs" / "run.mcap")
+    write_run(tmp_path / "run.mcap")
+    (tmp_path / "out" / "report.md").mkdir(parents=True)
+    code, stdout, err = legbot("report", "titan8", tmp_path / "logs", "--out", out(tmp_path))
+    assert_one_line(code, err, expected)
+
+
+def test_titan8_report_of_only_unreadable_logs_is_exit_2(tmp_path):
+    (tmp_path / "a.mcap").write_bytes(bytes(range(256)) * 12)
+    code, out, err = legbot("report", "titan8", tmp_path, "--out", tmp_path / "out")
+    assert_one_line(code, err, f"{tmp_path / 'a.mcap'}: not an MCAP file")
+
+
+SCENARIO_YAMLS = [
+    ("bad YAML", "a: [1, 2", "expected the run's scenario as YAML, found a YAML error (ParserError)"),
+    ("a python tag", 'a: !!python/object/apply:os.system ["echo PWNED"]', "found a YAML error (ConstructorError)"),
+    ("a list", "- 1\n- 2\n", "expected a mapping of scenario fields, found list"),
+]
+
+
+@pytest.mark.parametrize("label,text,expected", SCENARIO_YAMLS, ids=[c[0] for c in SCENARIO_YAMLS])
+def test_a_log_whose_scenario_is_not_a_yaml_mapping_is_one_line(tmp_path, monkeypatch, label, text, expected):
+    import test_analysis
+    from legbot.errors import UserError
+    from legbot.recording.reader import LogReader
+
+    monkeypatch.setattr(test_analysis, "METADATA", {**test_analysis.METADATA, "scenario_yaml": text})
+    write_run(tmp_path / "run.mcap")
+    with pytest.raises(UserError) as caught:
+        LogReader(tmp_path / "run.mcap").scenario()
+    [line] = caught.value.problems
+    assert line.startswith(f"{tmp_path / 'run.mcap'}: metadata scenario_yaml: ") and line.endswith(expected)
+
+
+LOGS = [
+    ("a symlink loop", lambda tmp: (tmp / "loop.mcap").symlink_to("loop.mcap") or tmp / "loop.mcap",
+     "cannot open the log: Too many levels of symbolic links"),
+    ("a name longer than 255 bytes", lambda tmp: tmp / ("d" * 300 + ".mcap"), "cannot open the log: File name too long"),
+    ("a final status that is a number", lambda tmp: write_run(tmp / "run.mcap", final_status=5) or tmp / "run.mcap",
+     "/run/status: status: expected one of running, goal, finished, timeout, fall, stuck, interrupted, error, "
+     "found 5"),
+]
+
+
+@pytest.mark.parametrize("label,make,expected", LOGS, ids=[c[0] for c in LOGS])
+def test_a_log_path_or_status_that_is_wrong_is_one_line(tmp_path, label, make, expected):
+    path = make(tmp_path)
+    code, out, err = legbot("analyze", path)
+    assert_one_line(code, err, f"{path}: {expected}")
