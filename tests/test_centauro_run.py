@@ -143,6 +143,17 @@ def test_a_scenario_without_lidar_fails_with_one_line(tmp_path):
     assert all("\n" not in line for line in info.value.problems)
 
 
+@pytest.mark.parametrize("key, name", [("pose", "lidar"), ("lidar", "pose")])
+def test_a_sensor_name_of_the_wrong_type_is_refused_before_the_run(key, name):
+    from legbot.preflight import check_runnable
+
+    with pytest.raises(UserError) as info:
+        check_runnable(load_scenario(CENTAURO / "A.yaml", [f"controller.params.{key}={name}"]))
+    assert info.value.problems == [f"{CENTAURO / 'A.yaml'}: controller.params.{key}: expected the name of a "
+                                   f"{'body_pose' if key == 'pose' else 'lidar'} sensor, found {name!r}, a "
+                                   f"{'lidar' if key == 'pose' else 'body_pose'} sensor"]
+
+
 def test_same_seed_same_run(tmp_path):
     finals = []
     for k in range(2):

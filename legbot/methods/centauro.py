@@ -97,6 +97,19 @@ class Centauro(Controller):
     required_sensors = ("lidar", "body_pose")
     read_sensors = ("lidar", "body_pose")
 
+    @classmethod
+    def check(cls, scenario, robot):
+        """Also: ``params.pose`` and ``params.lidar`` do not name a sensor of another type (a
+        name no sensor has reads the first sensor of the type)."""
+        problems = super().check(scenario, robot)
+        for key, kind in (("pose", "body_pose"), ("lidar", "lidar")):
+            name = getattr(scenario.controller.params, key)
+            other = next((s.type for s in scenario.sensors if s.name == name and s.type != kind), None)
+            if other is not None:
+                problems.append(f"{scenario.source}: controller.params.{key}: expected the name of a {kind} sensor, "
+                                f"found {name!r}, a {other} sensor")
+        return problems
+
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)
         if len(robot.wheel_joints) != 4:
