@@ -22,11 +22,16 @@ OBSTACLE_TYPES = ("box", "ellipsoid", "cylinder")
 NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]{0,99}")
 MAX_EXTENDS = 32  # files in one extends chain
 TERRAIN_TYPES = ("flat",)
+# physics.timestep_s: 100 kHz to 20 Hz. Below 1e-5 s a run simulates next to nothing per second of
+# wall time (1e-300 s never ends); the upper bound keeps contacts stable.
+TIMESTEP_RANGE_S = (1e-5, 0.05)
 
 
 @dataclasses.dataclass(frozen=True)
 class Physics:
-    timestep_s: float = field(1 / 240, doc="fixed physics time step", unit="s", gt=0, max=0.05)
+    timestep_s: float = field(1 / 240, doc="fixed physics time step, 1e-05 to 0.05 s (a smaller step makes a run "
+                                           "take minutes per simulated second)", unit="s", gt=0,
+                              min=TIMESTEP_RANGE_S[0], max=TIMESTEP_RANGE_S[1])
     solver_iterations: int = field(50, doc="PyBullet constraint-solver iterations per step", min=1, max=1000)
     gravity_mps2: float = field(9.81, doc="gravity magnitude, acting along -z", unit="m/s^2", min=0)
 
@@ -203,11 +208,20 @@ def parse_override(text):
     return key.strip(), parse_value(raw, f"--set {shown}")
 
 
+def _usable_timestep(physics):
+    """``physics.timestep_s`` when it is within its range, else None (it has its own problem line)."""
+    timestep_s = physics.timestep_s if physics is not None else None
+    if timestep_s is None or not TIMESTEP_RANGE_S[0] <= timestep_s <= TIMESTEP_RANGE_S[1]:
+        return None
+    return timestep_s
+
+
 def _rate_check(problems, path, rate_hz, timestep_s):
-    if rate_hz is None or timestep_s is None or rate_hz <= 0 or timestep_s <= 0:
+    if rate_hz is None or timestep_s is None or rate_hz <= 0:
         return  # the invalid value has its own problem line
-    steps = 1.0 / (rate_hz * timestep_s)
-    if steps < 1 - 1e-9 or abs(steps - round(steps)) > 1e-6:
+    per_step = rate_hz * timestep_s  # samples per physics step; 0.0 for a rate like 5e-324 Hz
+    steps = 1.0 / per_step if per_step > 0 else math.inf
+    if not math.isfinite(steps) or steps < 1 - 1e-9 or abs(steps - round(steps)) > 1e-6:
         physics_hz = 1.0 / timestep_s
         whole = [physics_hz / k for k in range(1, 25) if abs(physics_hz / k - round(physics_hz / k)) < 1e-9]
         examples = ", ".join(f"{d:g}" for d in whole[:8]) or f"{physics_hz:g}"
@@ -312,9 +326,8 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None, genera
     sensors_raw = raw.pop("sensors", None)
     controller_raw = raw.pop("controller", None)
     scenario = config.build(Scenario, raw, (), problems)
-    physics = scenario.physics if scenario is not None else None
-    dt = physics.timestep_s if physics is not None and (physics.timestep_s or 0) > 0 else Physics().timestep_s
-    sensors = _build_sensors(sensors_raw, problems, dt)
+    dt = _usable_timestep(scenario.physics if scenario is not None else None)
+    sensors = _build_sensors(sensors_raw, problems, dt or Physics().timestep_s)
     if controller_raw is None:
         problems.add(("controller",), "required field missing; expected a mapping with name and params")
         controller = None
@@ -325,7 +338,6 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None, genera
             problems.add(("name",), f"expected letters, digits, '.', '_', '+' or '-' (at most 100; the log file "
                                     f"is named after it), found {scenario.name[:60]!r}")
         _check_robot(scenario.robot, problems, pathlib.Path(base_dir or "."))
-        dt = scenario.physics.timestep_s if scenario.physics else None
         if controller is not None:
             _rate_check(problems, ("controller", "rate_hz"), controller.rate_hz, dt)
         for spec in sensors:

@@ -1,0 +1,73 @@
+"""Hostile scenario fields, --set values and paths: each refused with one line naming the file or
+option and the field, exit code 2, at once (no hang, no traceback, no line per generated obstacle)."""
+
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+from legbot.errors import UserError
+from legbot.scenario import load_scenario
+
+from conftest import ROOT
+
+OK = ("name: ok\nseed: 0\nduration_s: 0.5\nrobot: {name: hexapod}\ngoal: {position: [1.0, 0.0]}\n"
+      "controller: {name: walk, rate_hz: 120, params: {gait: wave}}\n"
+      "sensors:\n  - {name: pose, type: body_pose, rate_hz: 60}\n")
+
+FIELD = "obstacle_field={density: low, height: small, "
+
+
+def validate(*args):
+    """`legbot validate ARGS` in a subprocess: (exit code, stderr lines, seconds taken)."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    start = time.monotonic()
+    done = subprocess.run([sys.executable, "-m", "legbot.cli", "validate", *args], capture_output=True,
+                          timeout=60, env=env, cwd=ROOT)
+    return done.returncode, done.stderr.decode(errors="replace").strip().splitlines(), time.monotonic() - start
+
+
+def assert_one_line(code, lines, expected):
+    assert code == 2, lines
+    assert len(lines) == 1 and lines[0].startswith("error: "), lines
+    assert "Traceback" not in lines[0] and expected in lines[0], lines
+
+
+BAD_SETS = [
+    ("attempts 2**63-1", FIELD + "attempts: 9223372036854775807}", "obstacle_field.attempts: expected a value <= 20000"),
+    ("reversed length", FIELD + "obstacle_length_m: [0.5, 0.01]}",
+     "obstacle_length_m: expected a range [min, max] with min <= max, found [0.5, 0.01]"),
+    ("reversed width", FIELD + "obstacle_width_m: [0.2, 0.1]}", "obstacle_width_m: expected a range [min, max]"),
+    ("sizes that round to 0", FIELD + "obstacle_length_m: [1.0e-9, 1.0e-9]}",
+     "obstacle_field.obstacle_length_m: expected a value >= 0.001 m"),
+    ("far field", FIELD + "start_x: 1.0e+300}", "obstacle_field.start_x: expected a value <= 100.0 m"),
+    ("huge field", FIELD + "length_m: 1.0e+6, width_m: 2.0}", "obstacle_field.length_m: expected a value <= 20.0 m"),
+    ("tiny timestep", "physics.timestep_s=1.0e-300", "physics.timestep_s: expected a value >= 1e-05 s"),
+    ("subnormal timestep", "physics.timestep_s=5.0e-324", "physics.timestep_s: expected a value >= 1e-05 s"),
+    ("zero timestep", "physics.timestep_s=0", "physics.timestep_s: expected a value > 0"),
+    ("subnormal control rate", "controller.rate_hz=5.0e-324", "controller.rate_hz: expected a rate that divides"),
+    ("subnormal sensor rate", "sensors.0.rate_hz=5.0e-324", "sensors.0.rate_hz: expected a rate that divides"),
+]
+
+
+@pytest.mark.parametrize("label,override,expected", BAD_SETS, ids=[b[0] for b in BAD_SETS])
+def test_a_bad_field_value_is_one_line_naming_the_option(write_yaml, label, override, expected):
+    with pytest.raises(UserError) as caught:
+        load_scenario(write_yaml(OK), [override])
+    problems = caught.value.problems
+    assert len(problems) == 1 and expected in problems[0], problems
+    assert problems[0].startswith("--set "), problems
+
+
+def test_cli_refuses_an_endless_obstacle_field_at_once(write_yaml):
+    code, lines, seconds = validate(str(write_yaml(OK)), "--set", FIELD + "attempts: 9223372036854775807}")
+    assert_one_line(code, lines, "attempts: expected a value <= 20000")
+    assert seconds < 20
+
+
+def test_the_smallest_timestep_is_accepted(write_yaml):
+    scenario = load_scenario(write_yaml(OK), ["physics.timestep_s=1.0e-5", "controller.rate_hz=100",
+                                              "sensors.0.rate_hz=50"])
+    assert scenario.physics.timestep_s == 1e-5
