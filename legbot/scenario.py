@@ -20,6 +20,10 @@ from legbot.yamlio import Sourced, deep_merge, load_yaml, parse_value, set_path
 OBSTACLE_TYPES = ("box", "ellipsoid", "cylinder")
 # The name goes into the default log file name: no '/' (a path out of logs/), no '..', short.
 NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]{0,99}")
+# A sensor's channels are /sensors/<name> and /sensors/<name>/<sub> and it is a /tf frame: without
+# '/' no name can be another's sub-topic, and without '.' Foxglove message paths
+# (/sensors/pose.linear_velocity) stay unambiguous.
+SENSOR_NAME_PATTERN = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_-]{0,63}")
 MAX_EXTENDS = 32  # files in one extends chain
 TERRAIN_TYPES = ("flat",)
 # physics.timestep_s: 100 kHz to 20 Hz. Below 1e-5 s a run simulates next to nothing per second of
@@ -86,7 +90,8 @@ class Obstacle:
 class SensorSpec:
     """A sensor entry; ``params`` holds the validated type-specific fields."""
 
-    name: str = field(doc="unique sensor name; its channels are /sensors/<name>...")
+    name: str = field(doc="unique sensor name: letters, digits, _ or -, at most 64; its channels are "
+                          "/sensors/<name> and /sensors/<name>/<image, depth, ...>")
     type: str = field(doc="sensor type (see `legbot list sensors`)")
     link: str = field("base", doc="robot link the sensor is mounted on")
     xyz: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount offset in the link frame", unit="m")
@@ -260,7 +265,10 @@ def _build_sensors(raw, problems, timestep_s):
             continue
         if spec is None or sensor_type is None:
             continue
-        if spec.name in names:
+        if spec.name is not None and not SENSOR_NAME_PATTERN.fullmatch(spec.name):
+            problems.add(path + ("name",), f"expected letters, digits, '_' or '-' (at most 64; it names the "
+                                           f"channels /sensors/<name>/...), found {spec.name[:60]!r}")
+        elif spec.name in names:
             problems.add(path + ("name",), f"sensor name {spec.name!r} is used twice")
         names.add(spec.name)
         sensor_cls = SENSORS.get(sensor_type)

@@ -1,15 +1,17 @@
 """Hostile scenario fields, --set values and paths: each refused with one line naming the file or
 option and the field, exit code 2, at once (no hang, no traceback, no line per generated obstacle)."""
 
+import json
 import os
 import subprocess
 import sys
 import time
 
 import pytest
+import yaml
 
 from legbot.errors import UserError
-from legbot.scenario import load_scenario
+from legbot.scenario import SENSOR_NAME_PATTERN, load_scenario
 
 from conftest import ROOT
 
@@ -71,3 +73,31 @@ def test_the_smallest_timestep_is_accepted(write_yaml):
     scenario = load_scenario(write_yaml(OK), ["physics.timestep_s=1.0e-5", "controller.rate_hz=100",
                                               "sensors.0.rate_hz=50"])
     assert scenario.physics.timestep_s == 1e-5
+
+
+@pytest.mark.parametrize("name", ["", "cam/image", "../../x", "a\nb", "x" * 5000, "a.b", "-x", "a b", "caf\u00e9"],
+                         ids=["empty", "sub-topic", "dot-dot", "newline", "long", "dot", "dash first", "space",
+                              "non-ascii"])
+def test_a_sensor_name_that_is_unsafe_in_a_topic_is_refused(write_yaml, name):
+    with pytest.raises(UserError) as caught:
+        load_scenario(write_yaml(OK), [f"sensors.0.name={json.dumps(name)}"])
+    problems = caught.value.problems
+    assert len(problems) == 1 and "sensors.0.name: expected letters, digits, '_' or '-'" in problems[0], problems
+    assert len(problems[0]) < 300
+
+
+def test_cli_refuses_a_sensor_named_like_another_sensors_sub_topic(write_yaml):
+    path = write_yaml(OK + "  - {name: cam, type: camera, rate_hz: 10, width: 16, height: 12}\n"
+                           "  - {name: cam/image, type: body_pose, rate_hz: 60}\n")
+    code, lines, _ = validate(str(path))
+    assert_one_line(code, lines, f"{path}:10: sensors.2.name: expected letters, digits")
+
+
+def test_every_shipped_sensor_name_is_valid():
+    kits = sorted((ROOT / "robots" / "kits").glob("*.yaml"))
+    names = {s["name"] for kit in kits for s in yaml.safe_load(kit.read_text())["sensors"]}
+    for path in sorted((ROOT / "scenarios").rglob("*.yaml")):
+        data = yaml.safe_load(path.read_text())
+        names |= {s["name"] for s in (data.get("sensors") or []) if isinstance(s, dict) and "name" in s}
+    assert len(names) > 10
+    assert all(SENSOR_NAME_PATTERN.fullmatch(n) for n in names), sorted(names)
