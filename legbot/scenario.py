@@ -15,7 +15,7 @@ from legbot import config
 from legbot.config import field
 from legbot.errors import UserError
 from legbot.terrain.obstacle_field import ObstacleField, generate as generate_obstacle_field
-from legbot.yamlio import Sourced, deep_merge, load_yaml, parse_value, set_path
+from legbot.yamlio import Sourced, deep_merge, file_problem, load_yaml, parse_value, set_path
 
 OBSTACLE_TYPES = ("box", "ellipsoid", "cylinder")
 # The name goes into the default log file name: no '/' (a path out of logs/), no '..', short.
@@ -181,24 +181,47 @@ class Scenario:
         return next(s for s in self.sensors if s.name == name)
 
 
-def _resolve_extends(path, seen=()):
-    """Load ``path`` and the chain of files it ``extends``, merged base-first."""
+def _scenario_keys():
+    """The top-level keys a scenario file may have."""
+    return [f.name for f in dataclasses.fields(Scenario) if f.init] + ["extends"]
+
+
+def _load_part(path, via):
+    """One file of an extends chain; a problem with the file as a whole is one line, after
+    ``via`` (the 'file:line: extends' that named it) for a base file."""
+    try:
+        sourced = load_yaml(path)
+        known = _scenario_keys()
+        if sourced.data and not any(key in known for key in sourced.data):  # e.g. /etc/passwd: one line, not each
+            raise UserError(f"{sourced.locate(())}: expected a mapping of scenario fields ({', '.join(known[:4])}, "
+                            f"...), found none of them among its {len(sourced.data)} keys")
+    except UserError as exc:
+        raise UserError([f"{via}: {line}" for line in exc.problems] if via else exc.problems) from None
+    return sourced
+
+
+def _resolve_extends(path, seen=(), via=None):
+    """Load ``path`` and the chain of files it ``extends``, merged base-first; ``via`` is the
+    'file:line: extends' that named a base file."""
     path = pathlib.Path(path)
-    if path.resolve() in seen:
+    sourced = _load_part(path, via)
+    identity = path.resolve()  # a regular file was read from it: no symlink loop
+    if identity in seen:
         raise UserError(f"{path}: extends: the chain of files extends itself")
     if len(seen) >= MAX_EXTENDS:
         raise UserError(f"{path}: extends: a chain of more than {MAX_EXTENDS} files")
-    sourced = load_yaml(path)
     data = dict(sourced.data)
     base_name = data.pop("extends", None)
     if base_name is None:
         return Sourced(data, sourced.lines)
+    at = f"{sourced.locate(('extends',))}: extends"
     if not isinstance(base_name, str):
-        raise UserError(f"{sourced.locate(('extends',))}: extends: expected a file name, found {base_name!r}")
+        raise UserError(f"{at}: expected a file name, found {base_name!r}")
     base_path = path.parent / base_name
-    if not base_path.exists():
-        raise UserError(f"{sourced.locate(('extends',))}: extends: file not found: {base_path}")
-    base = _resolve_extends(base_path, seen + (path.resolve(),))
+    problem = file_problem(base_path)
+    if problem is not None:
+        raise UserError(f"{at}: {problem}: {base_path}")
+    base = _resolve_extends(base_path, seen + (identity,), via=at)
     lines = dict(base.lines)
     lines.update(sourced.lines)
     return Sourced(deep_merge(base.data, data), lines)
@@ -302,8 +325,9 @@ def _check_robot(robot, problems, base_dir):
     if robot.name in ROBOTS:
         return
     if robot.name.endswith((".yaml", ".yml")):
-        if not (base_dir / robot.name).exists():
-            problems.add(("robot", "name"), f"robot card file not found: {base_dir / robot.name}")
+        problem = file_problem(base_dir / robot.name)
+        if problem is not None:
+            problems.add(("robot", "name"), f"robot card: {problem}: {base_dir / robot.name}")
         return
     problems.add(("robot", "name"), f"unknown robot {robot.name!r}{ROBOTS.suggestion(robot.name)}; "
                                     f"expected one of {', '.join(ROBOTS.names())} or a card .yaml path")

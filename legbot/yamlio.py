@@ -6,7 +6,9 @@ deeper than ``MAX_DEPTH`` and anchors/aliases whose expansion passes ``MAX_NODES
 """
 
 import copy
+import os
 import pathlib
+import stat
 
 import yaml
 
@@ -138,12 +140,27 @@ def parse_text(text, where, numbered=True):
     return data, builder.lines
 
 
+def file_problem(path):
+    """Why ``path`` cannot be read as a regular file ("file not found", ...), or None if it can.
+
+    A directory, FIFO or device would fail or block in read(); a symlink loop or a name longer
+    than the system allows is an OSError, given here as its reason."""
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        return "file not found"
+    except OSError as exc:
+        return f"cannot open the file ({exc.strerror})"
+    if stat.S_ISDIR(mode):
+        return "expected a regular file, found a directory"
+    return None if stat.S_ISREG(mode) else "expected a regular file"
+
+
 def _read_text(path):
     """The text of regular file ``path``, at most MAX_FILE_BYTES; a UserError otherwise."""
-    if not path.exists():
-        raise UserError(f"{path}: file not found")
-    if not path.is_file():  # a directory, FIFO or device would fail or block in read()
-        raise UserError(f"{path}: expected a regular file")
+    problem = file_problem(path)
+    if problem is not None:
+        raise UserError(f"{path}: {problem}")
     try:
         with open(path, "rb") as handle:
             raw = handle.read(MAX_FILE_BYTES + 1)

@@ -101,3 +101,63 @@ def test_every_shipped_sensor_name_is_valid():
         names |= {s["name"] for s in (data.get("sensors") or []) if isinstance(s, dict) and "name" in s}
     assert len(names) > 10
     assert all(SENSOR_NAME_PATTERN.fullmatch(n) for n in names), sorted(names)
+
+
+def test_a_file_of_no_scenario_fields_is_one_line_not_one_per_line(write_yaml):
+    passwd = write_yaml("".join(f"user{i}:*:20228:0:99999:7:::\n" for i in range(30)), "passwd")
+    code, lines, _ = validate(str(passwd))
+    assert_one_line(code, lines, f"{passwd}:1: expected a mapping of scenario fields")
+    assert "user" not in lines[0]  # nothing of the file's content is shown
+    child = write_yaml("extends: passwd\nname: x\n", "child.yaml")
+    code, lines, _ = validate(str(child))
+    assert_one_line(code, lines, f"{child}:1: extends: {child.parent / 'passwd'}:1: expected a mapping of "
+                                 f"scenario fields (name, robot, goal, controller, ...), found none of them")
+
+
+EXTENDS = [
+    ("a directory", "sub", "expected a regular file, found a directory"),
+    ("empty", '""', "expected a regular file, found a directory"),
+    ("dot", ".", "expected a regular file, found a directory"),
+    ("a device", "/dev/null", "expected a regular file: /dev/null"),
+    ("a top-level list", "list.yaml", "list.yaml:1: expected a mapping of scenario fields at the top level"),
+    ("a symlink loop", "loop.yaml", "cannot open the file (Too many levels of symbolic links)"),
+    ("a 300-byte name", "a" * 300 + ".yaml", "cannot open the file (File name too long)"),
+]
+
+
+@pytest.mark.parametrize("label,base,expected", EXTENDS, ids=[e[0] for e in EXTENDS])
+def test_extends_of_a_non_scenario_names_the_extending_file_and_field(tmp_path, write_yaml, label, base, expected):
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "list.yaml").write_text("- a\n- b\n")
+    os.symlink("loop.yaml", tmp_path / "loop.yaml")
+    child = write_yaml(f"name: x\nextends: {base}\n", "child.yaml")
+    with pytest.raises(UserError) as caught:
+        load_scenario(child)
+    problems = caught.value.problems
+    assert len(problems) == 1 and problems[0].startswith(f"{child}:2: extends: "), problems
+    assert expected in problems[0], problems
+
+
+@pytest.mark.parametrize("label", ["symlink loop", "300-byte name"])
+def test_cli_refuses_an_unopenable_scenario_path(tmp_path, label):
+    if label == "symlink loop":
+        path = tmp_path / "loop.yaml"
+        os.symlink("loop.yaml", path)
+        expected = "loop.yaml: cannot open the file (Too many levels of symbolic links)"
+    else:
+        path = tmp_path / ("d" * 300 + ".yaml")
+        expected = "cannot open the file (File name too long)"
+    code, lines, _ = validate(str(path))
+    assert_one_line(code, lines, expected)
+
+
+@pytest.mark.parametrize("name,expected", [("loop.yaml", "Too many levels of symbolic links"),
+                                           ("c" * 300 + ".yaml", "File name too long"),
+                                           ("sub.yaml", "found a directory")])
+def test_a_robot_card_path_that_cannot_be_opened_is_one_line(tmp_path, write_yaml, name, expected):
+    os.symlink("loop.yaml", tmp_path / "loop.yaml")
+    (tmp_path / "sub.yaml").mkdir()
+    with pytest.raises(UserError) as caught:
+        load_scenario(write_yaml(OK), [f"robot.name={name}"])
+    problems = caught.value.problems
+    assert len(problems) == 1 and "robot.name: robot card: " in problems[0] and expected in problems[0], problems
