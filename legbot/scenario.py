@@ -25,6 +25,7 @@ NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]{0,99}")
 # (/sensors/pose.linear_velocity) stay unambiguous.
 SENSOR_NAME_PATTERN = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_-]{0,63}")
 MAX_EXTENDS = 32  # files in one extends chain
+MAX_OVERRIDE_PATH = 200  # characters of a --set dotted.path; the schema's longest is under 60
 TERRAIN_TYPES = ("flat",)
 # physics.timestep_s: 100 kHz to 20 Hz. Below 1e-5 s a run simulates next to nothing per second of
 # wall time (1e-300 s never ends); the upper bound keeps contacts stable.
@@ -229,11 +230,26 @@ def _resolve_extends(path, seen=(), via=None):
 
 def parse_override(text):
     """Split a ``dotted.path=value`` override; the value is read as YAML (numbers, lists, ...)."""
-    shown = text if len(text) <= 80 else f"{text[:77]}..."  # a hostile value stays one short line
+    printable = text.encode("utf-8", "backslashreplace").decode("utf-8")  # an undecodable argv byte: \udcff
+    shown = printable if len(printable) <= 80 else f"{printable[:77]}..."  # a hostile value stays one short line
+    if printable != text:
+        raise UserError(f"--set {shown}: expected UTF-8 text, found a byte that is not UTF-8")
     if "=" not in text:
         raise UserError(f"--set {shown}: expected dotted.path=value")
     key, raw = text.split("=", 1)
+    if len(key.strip()) > MAX_OVERRIDE_PATH:
+        raise UserError(f"--set {shown}: expected a dotted.path of at most {MAX_OVERRIDE_PATH} characters")
     return key.strip(), parse_value(raw, f"--set {shown}")
+
+
+def _blame_override(lines, path, origin):
+    """Point ``lines`` (path -> 'file:line') at ``origin`` for ``path`` and everything it replaced
+    or created, so that a problem there names the option, not a line of the file."""
+    for known in [k for k in lines if k[:len(path)] == path]:
+        del lines[known]
+    for depth in range(1, len(path) + 1):
+        lines.setdefault(path[:depth], origin)
+    lines[path] = origin
 
 
 def _usable_timestep(physics):
@@ -261,6 +277,16 @@ def default_rate(device_rate_hz, timestep_s):
     """The highest rate (Hz) at or below ``device_rate_hz`` that divides the physics rate."""
     physics_hz = 1.0 / timestep_s
     return physics_hz / math.ceil(physics_hz / device_rate_hz - 1e-9)
+
+
+def _type_fields(params_cls, rest, path, problems):
+    """The entries of ``rest`` that are fields of ``params_cls``; each other key is a problem
+    that lists every key a sensor entry takes (body_pose's Params alone takes none)."""
+    own = [f.name for f in dataclasses.fields(params_cls)]
+    for key in rest:
+        if key not in own:
+            problems.add(path + (key,), config.unknown_key_message(key, list(SENSOR_COMMON_KEYS) + own))
+    return {k: v for k, v in rest.items() if k in own}
 
 
 def _build_sensors(raw, problems, timestep_s):
@@ -295,7 +321,8 @@ def _build_sensors(raw, problems, timestep_s):
             problems.add(path + ("name",), f"sensor name {spec.name!r} is used twice")
         names.add(spec.name)
         sensor_cls = SENSORS.get(sensor_type)
-        params = config.build(sensor_cls.Params, rest, path, problems)
+        params = config.build(sensor_cls.Params, _type_fields(sensor_cls.Params, rest, path, problems), path,
+                              problems)
         rate = spec.rate_hz if spec.rate_hz is not None else default_rate(sensor_cls.device_rate_hz, timestep_s)
         if spec.enabled:
             specs.append(dataclasses.replace(spec, params=params, rate_hz=rate, position=i))
@@ -401,10 +428,10 @@ def load_scenario(path, overrides=(), seed=None, generate=True):
     data = sourced.data
     for text in overrides:
         key, value = parse_override(text)
-        set_path(data, key, value, f"--set {text}")
-        sourced.lines[tuple(int(k) if k.isdigit() else k for k in key.split("."))] = f"--set {key}"
+        _blame_override(sourced.lines, set_path(data, key, value, f"--set {key}"), f"--set {key}")
     if seed is not None:
         data["seed"] = seed
+        _blame_override(sourced.lines, ("seed",), "--seed")
     return build_scenario(data, source=str(path), locate=sourced.locate, base_dir=path.parent, generate=generate)
 
 

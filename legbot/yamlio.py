@@ -8,6 +8,7 @@ deeper than ``MAX_DEPTH`` and anchors/aliases whose expansion passes ``MAX_NODES
 import copy
 import os
 import pathlib
+import re
 import stat
 
 import yaml
@@ -17,6 +18,7 @@ from legbot.errors import UserError
 MAX_FILE_BYTES = 4 * 1024 * 1024  # a scenario or sweep file; the shipped ones are < 3 kB
 MAX_DEPTH = 64  # nested mappings/lists; the scenario schema needs 5
 MAX_NODES = 100_000  # scalars + collections after every alias is expanded
+_INDEX = re.compile(r"-?[0-9]+")  # a list index in a dotted path: ASCII digits ('²'.isdigit() is true)
 
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
@@ -210,25 +212,26 @@ def deep_merge(base, override):
 def set_path(data, dotted, value, origin):
     """Set ``data[a][b][0]...`` for dotted path 'a.b.0' to ``value``; list items by index.
 
-    Missing mappings on the way are created. ``origin`` names the override in errors.
+    Missing mappings on the way are created. ``origin`` names the override in errors. Returns
+    the path set, as a tuple of keys and (non-negative) list indexes.
     """
     keys = dotted.split(".")
+    if "" in keys:
+        raise UserError(f"{origin}: expected a dotted.path of names and list indexes, found an empty part")
     node = data
+    path = []
     for depth, key in enumerate(keys):
         last = depth == len(keys) - 1
         if isinstance(node, list):
-            if not key.lstrip("-").isdigit() or not -len(node) <= int(key) < len(node):
+            if not _INDEX.fullmatch(key) or not -len(node) <= int(key) < len(node):
                 raise UserError(f"{origin}: {'.'.join(keys[:depth + 1])}: expected a list index "
                                 f"below {len(node)}, found {key!r}")
-            key = int(key)
-            if last:
-                node[key] = value
-            else:
-                node = node[key]
-            continue
-        if not isinstance(node, dict):
+            key = int(key) % len(node)
+        elif not isinstance(node, dict):
             raise UserError(f"{origin}: {'.'.join(keys[:depth])}: is not a mapping or list, cannot set {key!r}")
+        path.append(key)
         if last:
             node[key] = value
         else:
-            node = node.setdefault(key, {})
+            node = node[key] if isinstance(node, list) else node.setdefault(key, {})
+    return tuple(path)

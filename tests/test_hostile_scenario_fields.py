@@ -23,7 +23,7 @@ FIELD = "obstacle_field={density: low, height: small, "
 
 
 def validate(*args):
-    """`legbot validate ARGS` in a subprocess: (exit code, stderr lines, seconds taken)."""
+    """`legbot validate ARGS` (str or bytes) in a subprocess: (exit code, stderr lines, seconds taken)."""
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     start = time.monotonic()
     done = subprocess.run([sys.executable, "-m", "legbot.cli", "validate", *args], capture_output=True,
@@ -161,3 +161,54 @@ def test_a_robot_card_path_that_cannot_be_opened_is_one_line(tmp_path, write_yam
         load_scenario(write_yaml(OK), [f"robot.name={name}"])
     problems = caught.value.problems
     assert len(problems) == 1 and "robot.name: robot card: " in problems[0] and expected in problems[0], problems
+
+
+OVERRIDES = [
+    ("superscript key", "\u00b2=1", "--set \u00b2: \u00b2: unknown key '\u00b2'"),
+    ("superscript index", "sensors.\u00b2=1", "--set sensors.\u00b2: sensors.\u00b2: expected a list index below 1"),
+    ("arabic-indic index", "sensors.\u0663=1", "expected a list index below 1, found '\u0663'"),
+    ("non-UTF-8 value", "description=\udcff", "--set description=\\udcff: expected UTF-8 text"),
+    ("non-UTF-8 key", "\udcff=1", "--set \\udcff=1: expected UTF-8 text"),
+    ("two dots", "..=1", "--set ..: expected a dotted.path of names and list indexes, found an empty part"),
+    ("one dot", ".=1", "--set .: expected a dotted.path"),
+    ("empty part", "a..b=1", "--set a..b: expected a dotted.path"),
+    ("very long path", "a" * 300 + "=1", "expected a dotted.path of at most 200 characters"),
+    ("replaced mapping", "robot=null", "--set robot: robot.name: required field missing"),
+    ("created mapping", "foo.bar=1", "--set foo.bar: foo: unknown key 'foo'"),
+    ("key in a sensor", "sensors.0.0=1",
+     "--set sensors.0.0: sensors.0.0: unknown key '0'; expected one of name, type, link, xyz, rpy_deg, rate_hz"),
+    ("negative index", "sensors.-1.rate_hz=7", "--set sensors.-1.rate_hz: sensors.0.rate_hz: expected a rate"),
+]
+
+
+@pytest.mark.parametrize("label,override,expected", OVERRIDES, ids=[o[0] for o in OVERRIDES])
+def test_a_bad_override_is_one_line_that_names_the_option(write_yaml, label, override, expected):
+    with pytest.raises(UserError) as caught:
+        load_scenario(write_yaml(OK), [override])
+    problems = caught.value.problems
+    assert len(problems) == 1 and expected in problems[0], problems
+    assert "ok.yaml" not in problems[0] and len(problems[0]) < 300, problems
+
+
+def test_a_typo_in_a_sensor_entry_suggests_any_of_its_keys(write_yaml):
+    with pytest.raises(UserError) as caught:
+        load_scenario(write_yaml(OK), ["sensors.0.rate_h=60"])
+    assert caught.value.problems == ["--set sensors.0.rate_h: sensors.0.rate_h: unknown key 'rate_h' (did you "
+                                     "mean 'rate_hz'?); expected one of name, type, link, xyz, rpy_deg, rate_hz, "
+                                     "enabled"]
+
+
+@pytest.mark.parametrize("seed,expected", [(2**70, "--seed: seed: expected an integer that fits in 64 bits"),
+                                           (-1, "--seed: seed: expected a value >= 0")])
+def test_a_bad_seed_option_is_blamed_on_the_option(write_yaml, seed, expected):
+    with pytest.raises(UserError) as caught:
+        load_scenario(write_yaml(OK), seed=seed)
+    assert len(caught.value.problems) == 1 and caught.value.problems[0].startswith(expected), caught.value.problems
+
+
+def test_cli_refuses_unicode_digits_and_undecodable_bytes_in_set(write_yaml):
+    path = str(write_yaml(OK))
+    for override, expected in ((b"sensors.\xc2\xb2=1", "expected a list index below 1"),
+                               (b"description=\xff", "expected UTF-8 text")):
+        code, lines, _ = validate(path, "--set", override)  # argv bytes, as a shell passes them
+        assert_one_line(code, lines, expected)
