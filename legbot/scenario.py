@@ -182,9 +182,13 @@ class Scenario:
         return next(s for s in self.sensors if s.name == name)
 
 
-def _scenario_keys():
-    """The top-level keys a scenario file may have."""
-    return [f.name for f in dataclasses.fields(Scenario) if f.init] + ["extends"]
+def _check_scenario_keys(sourced):
+    """A UserError for a mapping with no scenario field at all (e.g. /etc/passwd): one line
+    instead of an unknown key per line of the file, and none of its content shown."""
+    known = [f.name for f in dataclasses.fields(Scenario) if f.init] + ["extends"]
+    if sourced.data and not any(key in known for key in sourced.data):
+        raise UserError(f"{sourced.locate(())}: expected a mapping of scenario fields ({', '.join(known[:4])}, "
+                        f"...), found none of them among its {len(sourced.data)} keys")
 
 
 def _load_part(path, via):
@@ -192,10 +196,7 @@ def _load_part(path, via):
     ``via`` (the 'file:line: extends' that named it) for a base file."""
     try:
         sourced = load_yaml(path)
-        known = _scenario_keys()
-        if sourced.data and not any(key in known for key in sourced.data):  # e.g. /etc/passwd: one line, not each
-            raise UserError(f"{sourced.locate(())}: expected a mapping of scenario fields ({', '.join(known[:4])}, "
-                            f"...), found none of them among its {len(sourced.data)} keys")
+        _check_scenario_keys(sourced)
     except UserError as exc:
         raise UserError([f"{via}: {line}" for line in exc.problems] if via else exc.problems) from None
     return sourced
@@ -249,7 +250,6 @@ def _blame_override(lines, path, origin):
         del lines[known]
     for depth in range(1, len(path) + 1):
         lines.setdefault(path[:depth], origin)
-    lines[path] = origin
 
 
 def _usable_timestep(physics):
