@@ -15,18 +15,28 @@ from legbot import config
 from legbot.config import field
 from legbot.errors import UserError
 from legbot.terrain.obstacle_field import ObstacleField, generate as generate_obstacle_field
-from legbot.yamlio import Sourced, deep_merge, load_yaml, parse_value, set_path
+from legbot.yamlio import Sourced, deep_merge, file_problem, load_yaml, parse_value, set_path
 
 OBSTACLE_TYPES = ("box", "ellipsoid", "cylinder")
 # The name goes into the default log file name: no '/' (a path out of logs/), no '..', short.
 NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]{0,99}")
+# A sensor's channels are /sensors/<name> and /sensors/<name>/<sub> and it is a /tf frame: without
+# '/' no name can be another's sub-topic, and without '.' Foxglove message paths
+# (/sensors/pose.linear_velocity) stay unambiguous.
+SENSOR_NAME_PATTERN = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_-]{0,63}")
 MAX_EXTENDS = 32  # files in one extends chain
+MAX_OVERRIDE_PATH = 200  # characters of a --set dotted.path; the schema's longest is under 60
 TERRAIN_TYPES = ("flat",)
+# physics.timestep_s: 100 kHz to 20 Hz. Below 1e-5 s a run simulates next to nothing per second of
+# wall time (1e-300 s never ends); the upper bound keeps contacts stable.
+TIMESTEP_RANGE_S = (1e-5, 0.05)
 
 
 @dataclasses.dataclass(frozen=True)
 class Physics:
-    timestep_s: float = field(1 / 240, doc="fixed physics time step", unit="s", gt=0, max=0.05)
+    timestep_s: float = field(1 / 240, doc="fixed physics time step, 1e-05 to 0.05 s (a smaller step makes a run "
+                                           "take minutes per simulated second)", unit="s", gt=0,
+                              min=TIMESTEP_RANGE_S[0], max=TIMESTEP_RANGE_S[1])
     solver_iterations: int = field(50, doc="PyBullet constraint-solver iterations per step", min=1, max=1000)
     gravity_mps2: float = field(9.81, doc="gravity magnitude, acting along -z", unit="m/s^2", min=0)
 
@@ -81,7 +91,8 @@ class Obstacle:
 class SensorSpec:
     """A sensor entry; ``params`` holds the validated type-specific fields."""
 
-    name: str = field(doc="unique sensor name; its channels are /sensors/<name>...")
+    name: str = field(doc="unique sensor name: letters, digits, _ or -, at most 64; its channels are "
+                          "/sensors/<name> and /sensors/<name>/<image, depth, ...>")
     type: str = field(doc="sensor type (see `legbot list sensors`)")
     link: str = field("base", doc="robot link the sensor is mounted on")
     xyz: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount offset in the link frame", unit="m")
@@ -171,24 +182,48 @@ class Scenario:
         return next(s for s in self.sensors if s.name == name)
 
 
-def _resolve_extends(path, seen=()):
-    """Load ``path`` and the chain of files it ``extends``, merged base-first."""
+def _check_scenario_keys(sourced):
+    """A UserError for a mapping with no scenario field at all (e.g. /etc/passwd): one line
+    instead of an unknown key per line of the file, and none of its content shown."""
+    known = [f.name for f in dataclasses.fields(Scenario) if f.init] + ["extends"]
+    if sourced.data and not any(key in known for key in sourced.data):
+        raise UserError(f"{sourced.locate(())}: expected a mapping of scenario fields ({', '.join(known[:4])}, "
+                        f"...), found none of them among its {len(sourced.data)} keys")
+
+
+def _load_part(path, via):
+    """One file of an extends chain; a problem with the file as a whole is one line, after
+    ``via`` (the 'file:line: extends' that named it) for a base file."""
+    try:
+        sourced = load_yaml(path)
+        _check_scenario_keys(sourced)
+    except UserError as exc:
+        raise UserError([f"{via}: {line}" for line in exc.problems] if via else exc.problems) from None
+    return sourced
+
+
+def _resolve_extends(path, seen=(), via=None):
+    """Load ``path`` and the chain of files it ``extends``, merged base-first; ``via`` is the
+    'file:line: extends' that named a base file."""
     path = pathlib.Path(path)
-    if path.resolve() in seen:
+    sourced = _load_part(path, via)
+    identity = path.resolve()  # a regular file was read from it: no symlink loop
+    if identity in seen:
         raise UserError(f"{path}: extends: the chain of files extends itself")
     if len(seen) >= MAX_EXTENDS:
         raise UserError(f"{path}: extends: a chain of more than {MAX_EXTENDS} files")
-    sourced = load_yaml(path)
     data = dict(sourced.data)
     base_name = data.pop("extends", None)
     if base_name is None:
         return Sourced(data, sourced.lines)
+    at = f"{sourced.locate(('extends',))}: extends"
     if not isinstance(base_name, str):
-        raise UserError(f"{sourced.locate(('extends',))}: extends: expected a file name, found {base_name!r}")
+        raise UserError(f"{at}: expected a file name, found {base_name!r}")
     base_path = path.parent / base_name
-    if not base_path.exists():
-        raise UserError(f"{sourced.locate(('extends',))}: extends: file not found: {base_path}")
-    base = _resolve_extends(base_path, seen + (path.resolve(),))
+    problem = file_problem(base_path)
+    if problem is not None:
+        raise UserError(f"{at}: {problem}: {base_path}")
+    base = _resolve_extends(base_path, seen + (identity,), via=at)
     lines = dict(base.lines)
     lines.update(sourced.lines)
     return Sourced(deep_merge(base.data, data), lines)
@@ -196,18 +231,41 @@ def _resolve_extends(path, seen=()):
 
 def parse_override(text):
     """Split a ``dotted.path=value`` override; the value is read as YAML (numbers, lists, ...)."""
-    shown = text if len(text) <= 80 else f"{text[:77]}..."  # a hostile value stays one short line
+    printable = text.encode("utf-8", "backslashreplace").decode("utf-8")  # an undecodable argv byte: \udcff
+    shown = printable if len(printable) <= 80 else f"{printable[:77]}..."  # a hostile value stays one short line
+    if printable != text:
+        raise UserError(f"--set {shown}: expected UTF-8 text, found a byte that is not UTF-8")
     if "=" not in text:
         raise UserError(f"--set {shown}: expected dotted.path=value")
     key, raw = text.split("=", 1)
+    if len(key.strip()) > MAX_OVERRIDE_PATH:
+        raise UserError(f"--set {shown}: expected a dotted.path of at most {MAX_OVERRIDE_PATH} characters")
     return key.strip(), parse_value(raw, f"--set {shown}")
 
 
+def _blame_override(lines, path, origin):
+    """Point ``lines`` (path -> 'file:line') at ``origin`` for ``path`` and everything it replaced
+    or created, so that a problem there names the option, not a line of the file."""
+    for known in [k for k in lines if k[:len(path)] == path]:
+        del lines[known]
+    for depth in range(1, len(path) + 1):
+        lines.setdefault(path[:depth], origin)
+
+
+def _usable_timestep(physics):
+    """``physics.timestep_s`` when it is within its range, else None (it has its own problem line)."""
+    timestep_s = physics.timestep_s if physics is not None else None
+    if timestep_s is None or not TIMESTEP_RANGE_S[0] <= timestep_s <= TIMESTEP_RANGE_S[1]:
+        return None
+    return timestep_s
+
+
 def _rate_check(problems, path, rate_hz, timestep_s):
-    if rate_hz is None or timestep_s is None or rate_hz <= 0 or timestep_s <= 0:
+    if rate_hz is None or timestep_s is None or rate_hz <= 0:
         return  # the invalid value has its own problem line
-    steps = 1.0 / (rate_hz * timestep_s)
-    if steps < 1 - 1e-9 or abs(steps - round(steps)) > 1e-6:
+    per_step = rate_hz * timestep_s  # samples per physics step; 0.0 for a rate like 5e-324 Hz
+    steps = 1.0 / per_step if per_step > 0 else math.inf
+    if not math.isfinite(steps) or steps < 1 - 1e-9 or abs(steps - round(steps)) > 1e-6:
         physics_hz = 1.0 / timestep_s
         whole = [physics_hz / k for k in range(1, 25) if abs(physics_hz / k - round(physics_hz / k)) < 1e-9]
         examples = ", ".join(f"{d:g}" for d in whole[:8]) or f"{physics_hz:g}"
@@ -219,6 +277,16 @@ def default_rate(device_rate_hz, timestep_s):
     """The highest rate (Hz) at or below ``device_rate_hz`` that divides the physics rate."""
     physics_hz = 1.0 / timestep_s
     return physics_hz / math.ceil(physics_hz / device_rate_hz - 1e-9)
+
+
+def _type_fields(params_cls, rest, path, problems):
+    """The entries of ``rest`` that are fields of ``params_cls``; each other key is a problem
+    that lists every key a sensor entry takes (body_pose's Params alone takes none)."""
+    own = [f.name for f in dataclasses.fields(params_cls)]
+    for key in rest:
+        if key not in own:
+            problems.add(path + (key,), config.unknown_key_message(key, list(SENSOR_COMMON_KEYS) + own))
+    return {k: v for k, v in rest.items() if k in own}
 
 
 def _build_sensors(raw, problems, timestep_s):
@@ -246,11 +314,15 @@ def _build_sensors(raw, problems, timestep_s):
             continue
         if spec is None or sensor_type is None:
             continue
-        if spec.name in names:
+        if spec.name is not None and not SENSOR_NAME_PATTERN.fullmatch(spec.name):
+            problems.add(path + ("name",), f"expected letters, digits, '_' or '-' (at most 64; it names the "
+                                           f"channels /sensors/<name>/...), found {spec.name[:60]!r}")
+        elif spec.name in names:
             problems.add(path + ("name",), f"sensor name {spec.name!r} is used twice")
         names.add(spec.name)
         sensor_cls = SENSORS.get(sensor_type)
-        params = config.build(sensor_cls.Params, rest, path, problems)
+        params = config.build(sensor_cls.Params, _type_fields(sensor_cls.Params, rest, path, problems), path,
+                              problems)
         rate = spec.rate_hz if spec.rate_hz is not None else default_rate(sensor_cls.device_rate_hz, timestep_s)
         if spec.enabled:
             specs.append(dataclasses.replace(spec, params=params, rate_hz=rate, position=i))
@@ -280,8 +352,9 @@ def _check_robot(robot, problems, base_dir):
     if robot.name in ROBOTS:
         return
     if robot.name.endswith((".yaml", ".yml")):
-        if not (base_dir / robot.name).exists():
-            problems.add(("robot", "name"), f"robot card file not found: {base_dir / robot.name}")
+        problem = file_problem(base_dir / robot.name)
+        if problem is not None:
+            problems.add(("robot", "name"), f"robot card: {problem}: {base_dir / robot.name}")
         return
     problems.add(("robot", "name"), f"unknown robot {robot.name!r}{ROBOTS.suggestion(robot.name)}; "
                                     f"expected one of {', '.join(ROBOTS.names())} or a card .yaml path")
@@ -312,9 +385,8 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None, genera
     sensors_raw = raw.pop("sensors", None)
     controller_raw = raw.pop("controller", None)
     scenario = config.build(Scenario, raw, (), problems)
-    physics = scenario.physics if scenario is not None else None
-    dt = physics.timestep_s if physics is not None and (physics.timestep_s or 0) > 0 else Physics().timestep_s
-    sensors = _build_sensors(sensors_raw, problems, dt)
+    dt = _usable_timestep(scenario.physics if scenario is not None else None)
+    sensors = _build_sensors(sensors_raw, problems, dt or Physics().timestep_s)
     if controller_raw is None:
         problems.add(("controller",), "required field missing; expected a mapping with name and params")
         controller = None
@@ -325,7 +397,6 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None, genera
             problems.add(("name",), f"expected letters, digits, '.', '_', '+' or '-' (at most 100; the log file "
                                     f"is named after it), found {scenario.name[:60]!r}")
         _check_robot(scenario.robot, problems, pathlib.Path(base_dir or "."))
-        dt = scenario.physics.timestep_s if scenario.physics else None
         if controller is not None:
             _rate_check(problems, ("controller", "rate_hz"), controller.rate_hz, dt)
         for spec in sensors:
@@ -357,10 +428,10 @@ def load_scenario(path, overrides=(), seed=None, generate=True):
     data = sourced.data
     for text in overrides:
         key, value = parse_override(text)
-        set_path(data, key, value, f"--set {text}")
-        sourced.lines[tuple(int(k) if k.isdigit() else k for k in key.split("."))] = f"--set {key}"
+        _blame_override(sourced.lines, set_path(data, key, value, f"--set {key}"), f"--set {key}")
     if seed is not None:
         data["seed"] = seed
+        _blame_override(sourced.lines, ("seed",), "--seed")
     return build_scenario(data, source=str(path), locate=sourced.locate, base_dir=path.parent, generate=generate)
 
 

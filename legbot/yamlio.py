@@ -6,7 +6,10 @@ deeper than ``MAX_DEPTH`` and anchors/aliases whose expansion passes ``MAX_NODES
 """
 
 import copy
+import os
 import pathlib
+import re
+import stat
 
 import yaml
 
@@ -15,6 +18,7 @@ from legbot.errors import UserError
 MAX_FILE_BYTES = 4 * 1024 * 1024  # a scenario or sweep file; the shipped ones are < 3 kB
 MAX_DEPTH = 64  # nested mappings/lists; the scenario schema needs 5
 MAX_NODES = 100_000  # scalars + collections after every alias is expanded
+_INDEX = re.compile(r"-?[0-9]+")  # a list index in a dotted path: ASCII digits ('²'.isdigit() is true)
 
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
@@ -138,12 +142,27 @@ def parse_text(text, where, numbered=True):
     return data, builder.lines
 
 
+def file_problem(path):
+    """Why ``path`` cannot be read as a regular file ("file not found", ...), or None if it can.
+
+    A directory, FIFO or device would fail or block in read(); a symlink loop or a name longer
+    than the system allows is an OSError, given here as its reason."""
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        return "file not found"
+    except OSError as exc:
+        return f"cannot open the file ({exc.strerror})"
+    if stat.S_ISDIR(mode):
+        return "expected a regular file, found a directory"
+    return None if stat.S_ISREG(mode) else "expected a regular file"
+
+
 def _read_text(path):
     """The text of regular file ``path``, at most MAX_FILE_BYTES; a UserError otherwise."""
-    if not path.exists():
-        raise UserError(f"{path}: file not found")
-    if not path.is_file():  # a directory, FIFO or device would fail or block in read()
-        raise UserError(f"{path}: expected a regular file")
+    problem = file_problem(path)
+    if problem is not None:
+        raise UserError(f"{path}: {problem}")
     try:
         with open(path, "rb") as handle:
             raw = handle.read(MAX_FILE_BYTES + 1)
@@ -193,25 +212,26 @@ def deep_merge(base, override):
 def set_path(data, dotted, value, origin):
     """Set ``data[a][b][0]...`` for dotted path 'a.b.0' to ``value``; list items by index.
 
-    Missing mappings on the way are created. ``origin`` names the override in errors.
+    Missing mappings on the way are created. ``origin`` names the override in errors. Returns
+    the path set, as a tuple of keys and (non-negative) list indexes.
     """
     keys = dotted.split(".")
+    if "" in keys:
+        raise UserError(f"{origin}: expected a dotted.path of names and list indexes, found an empty part")
     node = data
+    path = []
     for depth, key in enumerate(keys):
         last = depth == len(keys) - 1
         if isinstance(node, list):
-            if not key.lstrip("-").isdigit() or not -len(node) <= int(key) < len(node):
+            if not _INDEX.fullmatch(key) or not -len(node) <= int(key) < len(node):
                 raise UserError(f"{origin}: {'.'.join(keys[:depth + 1])}: expected a list index "
                                 f"below {len(node)}, found {key!r}")
-            key = int(key)
-            if last:
-                node[key] = value
-            else:
-                node = node[key]
-            continue
-        if not isinstance(node, dict):
+            key = int(key) % len(node)
+        elif not isinstance(node, dict):
             raise UserError(f"{origin}: {'.'.join(keys[:depth])}: is not a mapping or list, cannot set {key!r}")
+        path.append(key)
         if last:
             node[key] = value
         else:
-            node = node.setdefault(key, {})
+            node = node[key] if isinstance(node, list) else node.setdefault(key, {})
+    return tuple(path)
