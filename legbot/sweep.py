@@ -14,6 +14,7 @@ import itertools
 import json
 import math
 import pathlib
+import re
 
 from legbot.config import unknown_key_message
 from legbot.errors import UserError
@@ -59,12 +60,47 @@ class RunSpec:
     @property
     def set_args(self):
         """The overrides as --set strings."""
-        return [f"{key}={json.dumps(value)}" for key, value in self.overrides]
+        return [set_arg(key, value) for key, value in self.overrides]
 
     @property
     def label(self):
         """The log file name without its extension."""
         return self.log_path.stem
+
+
+_ASTRAL = re.compile("([\U00010000-\U0010ffff])")  # one character beyond U+FFFF
+
+
+def set_arg(key, value):
+    """The --set string that gives field ``key`` exactly ``value`` (a plain YAML value)."""
+    return f"{key}={_yaml_text(value)}"
+
+
+def _yaml_text(value):
+    """``value`` as flow YAML that reads back as the same value: JSON text, except that a float
+    is written the YAML 1.1 way (JSON's 1e-05 reads as a string there; 1.0e-05 is a float) and
+    a character beyond U+FFFF as \\UXXXXXXXX (JSON's surrogate pair is invalid YAML)."""
+    if isinstance(value, float):
+        return _yaml_float(value)
+    if isinstance(value, str):
+        parts = _ASTRAL.split(value)
+        return '"' + "".join(f"\\U{ord(part):08x}" if i % 2 else json.dumps(part)[1:-1]
+                             for i, part in enumerate(parts)) + '"'
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{_yaml_text(key)}: {_yaml_text(item)}" for key, item in value.items()) + "}"
+    if isinstance(value, list):
+        return "[" + ", ".join(_yaml_text(v) for v in value) + "]"
+    return json.dumps(value)
+
+
+def _yaml_float(value):
+    """A float as YAML 1.1 text that reads back exactly: repr with a '.' before any exponent."""
+    if math.isnan(value):
+        return ".nan"
+    if math.isinf(value):
+        return ".inf" if value > 0 else "-.inf"
+    text = repr(value)
+    return text if "." in text or "e" not in text else text.replace("e", ".0e", 1)
 
 
 def _expand(axis, value):
@@ -88,7 +124,7 @@ class Sweep:
     @property
     def fixed_args(self):
         """The fixed overrides as --set strings."""
-        return [f"{key}={json.dumps(value)}" for key, value in self.fixed]
+        return [set_arg(key, value) for key, value in self.fixed]
 
     def scenario_of(self, run):
         """The Scenario of one of its runs: base + fixed + the run's overrides, with its seed."""
@@ -101,6 +137,16 @@ class Sweep:
         return {"sweep_overrides": json.dumps(dict(run.point)), "sweep_file": str(self.source)}
 
     after_run = None  # nothing to do after a run beyond its analysis (see legbot.sweep_named)
+
+
+def _not_plain(value):
+    """The type name of the first value inside ``value`` that is not a number, string, boolean,
+    null, list or mapping (a YAML date, !!binary, !!set: what a --set string cannot carry), or None."""
+    if isinstance(value, dict):
+        value = list(value.values())
+    if isinstance(value, list):
+        return next(filter(None, map(_not_plain, value)), None)
+    return None if isinstance(value, (str, int, float, type(None))) else type(value).__name__
 
 
 def _slug(value):
@@ -154,6 +200,11 @@ def load_sweep(path):
         fail("set", "expected a mapping of dotted.path: value")
     lines = {(section, key): sourced.locate((section, key)) or str(path)
              for section in ("grid", "set") for key in (data.get(section) or {})}
+    for (section, key), where in lines.items():
+        odd = _not_plain(data[section][key])
+        if odd:
+            raise UserError(f"{where}: {section}: {key}: expected numbers, strings, booleans, null, lists and "
+                            f"mappings, found a YAML {odd} value (quote it to mean text)")
     return Sweep(path, base, tuple((k, tuple(v)) for k, v in grid.items()), tuple(seeds), tuple(fixed.items()),
                  lines)
 
