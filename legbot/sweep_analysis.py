@@ -56,11 +56,15 @@ def store_analysis(log_path):
 
 
 def _kept(log_path):
+    """The kept file of ``log_path`` as a mapping, or None when it is missing, unreadable or not
+    of the shape written here (an analysis mapping with its complete and status fields): a
+    damaged or tampered file counts as absent, so the log is analysed again."""
     try:
         kept = json.loads(analysis_path(log_path).read_text())
-        return kept if isinstance(kept, dict) else None
-    except (OSError, ValueError):
+    except (OSError, ValueError, RecursionError):
         return None
+    analysis = kept.get("analysis") if isinstance(kept, dict) else None
+    return kept if isinstance(analysis, dict) and {"complete", "status"} <= analysis.keys() else None
 
 
 def log_dropped(log_path):
@@ -68,7 +72,7 @@ def log_dropped(log_path):
     if log_path.is_file():
         return False
     kept = _kept(log_path)
-    return bool(kept and kept.get("log_dropped") and "analysis" in kept)
+    return bool(kept and kept.get("log_dropped"))
 
 
 def has_result(log_path):
@@ -89,7 +93,7 @@ def load_analysis(log_path):
     was dropped), else a new one (kept for next time). Raises UserError when the log cannot be
     analysed."""
     kept = _kept(log_path)
-    if kept is not None and made_from(kept, log_path) and "analysis" in kept:
+    if kept is not None and made_from(kept, log_path):
         return kept["analysis"]
     return store_analysis(log_path)
 
