@@ -15,6 +15,7 @@ import json
 import math
 import pathlib
 import re
+import tempfile
 
 from legbot.config import unknown_key_message
 from legbot.errors import UserError
@@ -420,10 +421,7 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
     this process after each run."""
     from legbot.sweep_backends import StopRequests, run_local
 
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"--out {out_dir}: cannot create the directory ({exc.strerror})") from None
+    _check_writable(out_dir)
     todo = [run for run in runs if not run_is_done(run.log_path)]
     events = _Events(progress, on_finished)
     if progress:
@@ -444,6 +442,20 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
     if stop.requested:
         raise SweepInterrupted(rows)
     return rows
+
+
+def _check_writable(out_dir):
+    """Create ``out_dir`` if needed and make sure a file can be written there (a read-only or
+    immutable directory), so that a mistake is one line before the first run, not a traceback
+    when the summary is written after all of them."""
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"--out {out_dir}: cannot create the directory ({exc.strerror})") from None
+    try:
+        tempfile.TemporaryFile(dir=out_dir).close()
+    except OSError as exc:
+        raise UserError(f"--out {out_dir}: cannot write files in the directory ({exc.strerror})") from None
 
 
 def execute(sweep, run, log_path):
