@@ -115,12 +115,20 @@ def cell_scenario(suite, cell, seed):
     except UserError as exc:  # parameters the controller refuses are a reason; anything else a broken suite
         if all(line.startswith("controller.") for line in exc.problems):
             return reason_line(exc.problems[0], source)
-        raise
+        raise UserError([_from_file(suite, cell, line) for line in exc.problems]) from None
     problems = CONTROLLERS.get(method_controller(cell)).check(scenario, load_robot(cell.robot))
     if problems:
         return reason_line(problems[0], source)
     check_runnable(scenario)  # the robot, its URDF and its kit: a problem here is a bug, a UserError
     return data
+
+
+def _from_file(suite, cell, problem):
+    """A problem of a cell's scenario with the file it comes from in front: the course file for
+    its goal and obstacles (as laid out for the robot), else the suite file and the cell."""
+    if problem.split(":", 1)[0].split(".", 1)[0] in ("goal", "obstacles"):
+        return f"{suite.course_path(cell.course)}: {problem} (as laid out for robot {cell.robot})"
+    return f"{cell_source(suite, cell)}: {problem}"
 
 
 def method_controller(cell):

@@ -23,6 +23,10 @@ from legbot.terrain.obstacle_field import place_centres
 from legbot.yamlio import load_yaml
 
 UNITS = ("standing_height", "leg_length", "stance_length", "body_length", "m")
+#: The most obstacles a scattered field may place: 10x the densest field of the hexapod paper
+#: (high density, 10 cm spacing over 1 x 0.5 m: at most ~85), so that drawing and building it
+#: stays a matter of seconds.
+MAX_FIELD_OBSTACLES = 1000
 
 
 def robot_lengths(card):
@@ -75,7 +79,8 @@ class CourseField:
     height: tuple[float, float] = field(doc="range of obstacle heights, in units.height", gt=0)
     obstacle_length: tuple[float, float] = field(doc="range of obstacle lengths, in units.length", gt=0)
     obstacle_width: tuple[float, float] = field(doc="range of obstacle widths, in units.length", gt=0)
-    attempts: int = field(4000, doc="random placement attempts", min=1)
+    attempts: int = field(4000, doc="random placement attempts (each costs a distance check against the "
+                                    "obstacles placed so far)", min=1, max=100_000)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -184,11 +189,25 @@ def load_course(path):
     f = spec.scattered
     if f is not None and f.spacing[1] is not None and f.spacing[1] <= f.spacing[0]:
         raise UserError(f"{sourced.locate(('scattered', 'spacing'))}: scattered.spacing: expected min < max")
+    if f is not None and max_field_obstacles(f) > MAX_FIELD_OBSTACLES:
+        raise UserError(f"{sourced.locate(('scattered',))}: scattered: can place up to {max_field_obstacles(f):,} "
+                        f"obstacles (spacing min {f.spacing[0]:g} in a {f.length:g} x {f.width:g} field, "
+                        f"{f.attempts} attempts); expected at most {MAX_FIELD_OBSTACLES}: a larger spacing min "
+                        f"or fewer attempts")
     for i, o in enumerate(spec.obstacles):
         if o.type == "cylinder" and o.size[0] != o.size[1]:
             raise UserError(f"{sourced.locate(('obstacles', i, 'size'))}: obstacles.{i}.size: expected a cylinder "
                             f"with depth == width (its diameter)")
     return Course(path=path, spec=spec)
+
+
+def max_field_obstacles(spec):
+    """The most obstacles a scattered field ``spec`` can place: one per attempt, and no more
+    than discs of diameter spacing min fit in the field grown by one spacing (any scale)."""
+    low = spec.spacing[0]
+    if low <= 0:
+        return spec.attempts
+    return min(spec.attempts, math.floor((spec.length + low) * (spec.width + low) / (math.pi * low * low / 4)))
 
 
 def course_lengths(suite, card):

@@ -11,13 +11,16 @@ Bad input is one line naming the file, the field and what was expected (UserErro
 
 import dataclasses
 import pathlib
+import re
 
 from legbot import config
 from legbot.config import field
 from legbot.errors import UserError
+from legbot.scenario import NAME_PATTERN, Recording
 from legbot.yamlio import load_yaml
 
 SCALES = ("relative", "absolute")
+NAME_CHARS = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]*")  # those of a scenario name (legbot.scenario)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -156,6 +159,8 @@ def load_suite(path):
     data = dict(sourced.data) if isinstance(sourced.data, dict) else sourced.data
     units_m = data.pop("units_m", None) if isinstance(data, dict) else None  # a number or a mapping
     spec = config.build(SuiteSpec, data, (), problems)
+    if spec is not None:  # the recording fields every cell's scenario gets, checked here to name this file
+        config.build(Recording, spec.recording, ("recording",), problems)
     if problems.lines:
         raise UserError(problems.lines)
     where = lambda key: f"{sourced.locate((key,)) or path}: {key}"  # noqa: E731
@@ -187,9 +192,27 @@ def load_suite(path):
         lines.append(f"{where('duration')}: expected min_s <= max_s")
     if lines:
         raise UserError(lines)
-    return Suite(path=path, name=spec.name, methods=spec.methods, robots=spec.robots, courses=spec.courses,
+    suite = Suite(path=path, name=spec.name, methods=spec.methods, robots=spec.robots, courses=spec.courses,
                  seeds=spec.seeds, scale=spec.scale, units_m=_units(units_m, where("units_m")),
                  courses_dir=courses_dir, goal_scale=spec.goal_scale, duration=spec.duration,
                  recording=dict(spec.recording), description=spec.description, free_scale=spec.free_scale,
                  min_free=spec.min_free, max_rate_hz=dict(spec.max_rate_hz), keep_logs=spec.keep_logs,
-                 unread_sensors=spec.unread_sensors, start_jitter=spec.start_jitter)
+                  unread_sensors=spec.unread_sensors, start_jitter=spec.start_jitter)
+    _check_names(suite, where)
+    return suite
+
+
+def _check_names(suite, where):
+    """UserError when the suite's name or a course name makes a cell's scenario (and log) name
+    that a scenario refuses: the name starts every one of them, so it is blamed for the length."""
+    from legbot.benchmark.cells import scenario_name
+
+    for key, names in (("name", [suite.name]), ("courses", suite.courses)):
+        for name in names:
+            if not NAME_CHARS.fullmatch(name):
+                raise UserError(f"{where(key)}: expected letters, digits, '.', '_', '+' or '-' (it is part of "
+                                f"every cell's scenario and log name), found {name[:60]!r}")
+    longest = max((scenario_name(suite, cell, seed) for cell in suite.cells() for seed in suite.seeds), key=len)
+    if not NAME_PATTERN.fullmatch(longest):
+        raise UserError(f"{where('name')}: too long: it makes the scenario name {longest[:60]!r}... of "
+                        f"{len(longest)} characters; expected at most 100 in all")
