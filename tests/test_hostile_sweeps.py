@@ -1,0 +1,268 @@
+"""Hostile and unusual sweep and benchmark input: refused with one line naming the file and the
+field (exit 2) before the first run, never a traceback or a sweep of failed runs; and valid
+values that used to be lost on the way to a run (floats in exponent form) reach it exactly."""
+
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from legbot.benchmark.courses import load_course
+from legbot.errors import UserError
+from legbot.recording.reader import LogReader
+from legbot.scenario import load_scenario, parse_override
+from legbot.sweep import check_runs, load_sweep, plan_runs, run_is_done, run_sweep, set_arg
+from legbot.sweep_analysis import analysis_path, log_stamp
+
+from conftest import ROOT as REPO, SCENARIOS
+
+BASE = ("name: ok\nseed: 0\nduration_s: 0.5\nrobot: {name: hexapod}\ngoal: {position: [1.0, 0.0]}\n"
+        "controller: {name: walk, rate_hz: 120, params: {gait: wave}}\n"
+        "sensors:\n  - {name: pose, type: body_pose, rate_hz: 60}\n")
+
+
+def legbot(*args, timeout=120):
+    done = subprocess.run([sys.executable, "-m", "legbot.cli", *args], capture_output=True, text=True,
+                          timeout=timeout)
+    return done.returncode, done.stdout, done.stderr
+
+
+def one_line_exit_2(args, expected):
+    """Run the CLI; check exit 2, one stderr line (no traceback) holding every ``expected``."""
+    code, _, err = legbot(*args)
+    lines = err.strip().splitlines()
+    assert code == 2 and "Traceback" not in err, err
+    assert len(lines) == 1, lines
+    assert all(text in lines[0] for text in expected), lines
+    return lines[0]
+
+
+@pytest.fixture
+def base(tmp_path):
+    path = tmp_path / "base.yaml"
+    path.write_text(BASE)
+    return path
+
+
+# 23: every float (and string) a sweep sets reaches the run as --set would give it.
+
+ROUND_TRIP = [1.0e-5, -2.5e-7, 1e-4, 9.999e-5, 1e16, 1.5e16, -1e300, 5e-324, 2.2250738585072014e-308, 0.1,
+              1 / 3, 123456789.123456789, 0.0, -0.0, math.inf, -math.inf, 7, -3, 10**30, True, None, "",
+              "1e-05", "yes", "null", "caf\u00e9", "\U0001f600 ok", "a\x85b\x80", 'tab\t"q\\',
+              [1.0e-5, [2e20, {"a": 1e-9, "\U0001f600": "v"}]]]
+
+
+@pytest.mark.parametrize("value", ROUND_TRIP, ids=[repr(v)[:30] for v in ROUND_TRIP])
+def test_a_set_arg_reads_back_as_the_same_value(value):
+    key, back = parse_override(set_arg("description", value))
+    assert key == "description"
+    assert back == value and type(back) is type(value)
+    if isinstance(value, float):
+        assert math.copysign(1, back) == math.copysign(1, value)
+
+
+def test_nan_reads_back_as_nan():
+    assert math.isnan(parse_override(set_arg("x", math.nan))[1])
+
+
+def test_exponent_floats_reach_the_run_as_with_set(tmp_path, base):
+    path = tmp_path / "sweep.yaml"
+    path.write_text("base: base.yaml\nset:\n  termination.stuck_min_progress_m: 1.0e-5\n"
+                    "grid:\n  goal.tolerance_m: [0.05, 1.0e-5]\n  goal.position: [[1.0e-7, -2.0e+20]]\n")
+    sweep = load_sweep(path)
+    runs = plan_runs(sweep, tmp_path / "out")
+    assert [run.label for run in runs] == ["tolerance_m=0.05-position=_1e-07__-2e_20_-seed0",
+                                           "tolerance_m=1e-05-position=_1e-07__-2e_20_-seed0"]
+    check_runs(sweep, runs)
+    by_set = load_scenario(base, ["termination.stuck_min_progress_m=1.0e-5", "goal.tolerance_m=1.0e-5",
+                                  "goal.position=[1.0e-7, -2.0e+20]"], seed=0)
+    scenario = sweep.scenario_of(runs[1])
+    assert scenario.termination == by_set.termination and scenario.goal == by_set.goal
+    assert scenario.termination.stuck_min_progress_m == 1e-5 and scenario.goal.position == (1e-7, -2e20)
+
+
+# 9: values YAML reads but a --set string cannot carry.
+
+@pytest.mark.parametrize("text,expected", [
+    ("grid:\n  description: [2001-12-14]\n", "sweep.yaml:3: grid: description: expected numbers, strings, "
+                                            "booleans, null, lists and mappings, found a YAML date value"),
+    ("set: {description: 2001-12-14}\n", "sweep.yaml:2: set: description: expected numbers"),
+    ("set: {description: 2001-12-14 10:00:00}\n", "set: description: expected numbers, strings, booleans, "
+                                                 "null, lists and mappings, found a YAML datetime value"),
+    ("grid:\n  description: [!!binary aGVsbG8=]\n", "sweep.yaml:3: grid: description: expected numbers, "
+                                                   "strings, booleans, null, lists and mappings, found a YAML "
+                                                   "bytes value"),
+    ("grid:\n  d:\n    - {name: a, set: {description: [1, !!binary aGVsbG8=]}}\n", "sweep.yaml:4: grid: d: expected"),
+])
+def test_a_value_json_cannot_hold_is_one_line(tmp_path, base, text, expected):
+    path = tmp_path / "sweep.yaml"
+    path.write_text("base: base.yaml\n" + text)
+    one_line_exit_2(["sweep", str(path), "--out", str(tmp_path / "out")], [expected])
+    assert not (tmp_path / "out").exists()
+
+
+# 19: what `legbot run` would refuse is found before the first run.
+
+def broken_card(tmp_path):
+    """A copy of the hexapod card whose URDF lost one joint's <parent>."""
+    urdf = (REPO / "robots" / "hexapod.urdf").read_text()
+    start = urdf.index("<parent ")
+    (tmp_path / "broken.urdf").write_text(urdf[:start] + urdf[urdf.index("/>", start) + 2:])
+    card = yaml.safe_load((REPO / "robots" / "hexapod.yaml").read_text())
+    card.update(name="broken", urdf="broken.urdf")
+    (tmp_path / "broken.yaml").write_text(yaml.safe_dump(card, sort_keys=False))
+    return tmp_path / "broken.yaml"
+
+
+@pytest.mark.parametrize("text,expected", [
+    ("grid:\n  sensors.0.link: [base, nolink]\n", ["sweep.yaml:4: grid: sensors.0.link: robot has no link 'nolink'"]),
+    ("set:\n  sensors: [{name: pose, type: body_pose, link: nolink}]\n",
+     ["sweep.yaml:3: set: sensors.0.link: robot has no link 'nolink'"]),
+    ("set:\n  obstacle_field: {density: low, height: small, obstacle_length_m: [0.5, 0.01]}\n",
+     ["sweep.yaml:3: set: obstacle_field: cannot draw the field:"]),
+    ("set:\n  obstacle_field: {density: low, height: small, obstacle_length_m: [1.0e-9, 1.0e-9]}\n",
+     ["sweep.yaml:3: set: obstacle_field"]),
+    ("set:\n  robot.name: broken.yaml\n", ["sweep.yaml: base: "]),
+    ("grid:\n  robot.name: [hexapod, broken.yaml]\n", ["sweep.yaml: run name=broken.yaml-seed0: "]),
+])
+def test_what_run_would_refuse_is_one_line_before_the_first_run(tmp_path, base, text, expected):
+    broken_card(tmp_path)
+    path = tmp_path / "sweep.yaml"
+    path.write_text("base: base.yaml\nseeds: [0, 1]\n" + text if text.startswith("grid") else
+                    "base: base.yaml\n" + text)
+    one_line_exit_2(["sweep", str(path), "--out", str(tmp_path / "out")], [f"error: {tmp_path}/", *expected])
+    assert not (tmp_path / "out").exists()
+
+
+def test_the_check_runs_once_per_grid_point_not_per_run(monkeypatch):
+    import legbot.preflight
+
+    calls = []
+    monkeypatch.setattr(legbot.preflight, "check_runnable", calls.append)
+    sweep = load_sweep(SCENARIOS / "hexapod" / "sweep.yaml")
+    runs = plan_runs(sweep, "/nonexistent")
+    check_runs(sweep, runs)
+    assert len(runs) == 288 and len(calls) == 32  # 9 seeds per grid point
+
+
+# 17: a kept analysis that is valid JSON of the wrong shape counts as absent.
+
+@pytest.fixture(scope="module")
+def swept(tmp_path_factory):
+    """One tiny sweep run (0.5 s simulated) with an exponent-form float: (sweep, out dir)."""
+    root = tmp_path_factory.mktemp("swept")
+    (root / "base.yaml").write_text(BASE)
+    path = root / "sweep.yaml"
+    path.write_text("base: base.yaml\nset: {termination.stuck_min_progress_m: 1.0e-5}\n")
+    sweep = load_sweep(path)
+    run_sweep(sweep, root / "out", jobs=1)
+    return sweep, root / "out"
+
+
+def test_the_tiny_run_recorded_the_exponent_float(swept):
+    _, out = swept
+    log = out / "base-seed0.mcap"
+    assert LogReader(log).scenario()["termination"]["stuck_min_progress_m"] == 1e-5
+
+
+@pytest.mark.parametrize("analysis", [{"complete": True}, [1], "x", None, {"status": "timeout"}, 5])
+def test_a_tampered_analysis_file_is_analysed_again(swept, analysis):
+    sweep, out = swept
+    log = out / "base-seed0.mcap"
+    kept = analysis_path(log)
+    kept.write_text(json.dumps({**log_stamp(log), "analysis": analysis}))
+    assert run_is_done(log)  # re-analysed: the log is complete
+    assert json.loads(kept.read_text())["analysis"]["status"] == "timeout"
+    kept.write_text(json.dumps({**log_stamp(log), "analysis": analysis}))
+    rows = run_sweep(sweep, out, jobs=1)
+    assert [row["status"] for row in rows] == ["timeout"] and not rows[0]["error"]
+
+
+def test_a_dropped_log_with_a_tampered_analysis_is_not_done(swept, tmp_path):
+    _, out = swept
+    log = tmp_path / "gone.mcap"
+    analysis_path(log).write_text(json.dumps({"log_dropped": True, "analysis": {"complete": True}}))
+    assert not run_is_done(log)
+
+
+# 15: --out that cannot be written is refused before the first run.
+
+def test_an_unwritable_out_directory_is_one_line_before_the_first_run(tmp_path, base):
+    out = tmp_path / "ro"
+    out.mkdir()
+    out.chmod(0o500)
+    immutable = os.geteuid() == 0 and subprocess.run(["chattr", "+i", str(out)], capture_output=True).returncode == 0
+    try:
+        if os.access(out, os.W_OK) and not immutable:
+            pytest.skip("cannot make a directory read-only here")
+        path = tmp_path / "sweep.yaml"
+        path.write_text("base: base.yaml\n")
+        one_line_exit_2(["sweep", str(path), "--out", str(out)], [f"--out {out}: cannot write files in the directory"])
+        assert not list(out.iterdir())
+    finally:
+        if immutable:
+            subprocess.run(["chattr", "-i", str(out)], check=True)
+        out.chmod(0o700)
+
+
+# 26 and 4: benchmark suite and course mistakes name the file and the field.
+
+SUITE = ("name: bq\nmethods: [walk]\nrobots: [hexapod]\ncourses: [flat]\nseeds: [1]\ngoal_scale: 0.1\n"
+         "duration: {factor: 1.0, min_s: 0.5, max_s: 0.5}\n")
+
+
+def course(name, body):
+    return f"name: {name}\nunits: {{height: standing_height, length: stance_length}}\n" \
+           f"goal: {{distance: 1.0, tolerance: 0.4}}\n{body}"
+
+
+@pytest.mark.parametrize("suite,courses,expected", [
+    (SUITE.replace("name: bq", "name: " + "n" * 250), {}, ["suite.yaml:1: name: too long", "of 271 characters"]),
+    (SUITE.replace("name: bq", "name: ../evil"), {}, ["suite.yaml:1: name: expected letters, digits",
+                                                       "found '../evil'"]),
+    (SUITE + "recording: {bogus: 1}\n", {}, ["suite.yaml:8: recording.bogus: unknown key 'bogus'"]),
+    (SUITE + "recording: {jpeg_quality: 500}\n", {}, ["suite.yaml:8: recording.jpeg_quality: "]),
+    (SUITE.replace("[flat]", "[tiny]"), {"tiny": course("tiny", "obstacles:\n  - {type: box, at: 0.5, "
+                                                                "size: [1.0e-9, 1.0e-9, 1.0e-9]}\n")},
+     ["courses/tiny.yaml: obstacles.0.size: expected a value > 0 m, found 0.0 (as laid out for robot hexapod)"]),
+    (SUITE.replace("[flat]", "[zero]"), {"zero": course("zero", "scattered: {start: 0.2, length: 1.0, width: 1.0, "
+                                                                "spacing: [0.0, null], height: [0.32, 0.53], "
+                                                                "obstacle_length: [0.08, 0.12], "
+                                                                "obstacle_width: [0.12, 0.38]}\n")},
+     ["courses/zero.yaml:4: scattered: can place up to 4,000 obstacles", "expected at most 1000"]),
+    (SUITE.replace("[flat]", "[many]"), {"many": course("many", "scattered: {start: 0.2, length: 1.0, width: 1.0, "
+                                                                "spacing: [0.1, null], height: [0.32, 0.53], "
+                                                                "obstacle_length: [0.08, 0.12], "
+                                                                "obstacle_width: [0.12, 0.38], "
+                                                                "attempts: 9223372036854775807}\n")},
+     ["courses/many.yaml:4: scattered.attempts: "]),
+])
+def test_benchmark_mistakes_name_the_file_and_field(tmp_path, suite, courses, expected):
+    shutil.copytree(REPO / "scenarios" / "benchmark" / "courses", tmp_path / "courses")
+    for name, text in courses.items():
+        (tmp_path / "courses" / f"{name}.yaml").write_text(text)
+    path = tmp_path / "suite.yaml"
+    path.write_text(suite)
+    one_line_exit_2(["benchmark", str(path), "--out", str(tmp_path / "out")], [f"{tmp_path}/", *expected])
+    assert not list((tmp_path / "out").glob("*.mcap"))
+
+
+def test_the_shipped_scattered_course_is_within_the_bound():
+    from legbot.benchmark.courses import MAX_FIELD_OBSTACLES, max_field_obstacles
+
+    spec = load_course(REPO / "scenarios" / "benchmark" / "courses" / "scattered.yaml").spec.scattered
+    assert max_field_obstacles(spec) < MAX_FIELD_OBSTACLES / 10
+
+
+def test_a_course_bound_is_a_user_error_from_load_course(tmp_path):
+    path = tmp_path / "zero.yaml"
+    path.write_text(course("zero", "scattered: {start: 0.2, length: 1.0, width: 1.0, spacing: [0.0, null], "
+                                   "height: [0.32, 0.53], obstacle_length: [0.08, 0.12], "
+                                   "obstacle_width: [0.12, 0.38]}\n"))
+    with pytest.raises(UserError, match="can place up to 4,000 obstacles"):
+        load_course(path)
