@@ -234,7 +234,7 @@ def course(name, body):
                                                                 "spacing: [0.0, null], height: [0.32, 0.53], "
                                                                 "obstacle_length: [0.08, 0.12], "
                                                                 "obstacle_width: [0.12, 0.38]}\n")},
-     ["courses/zero.yaml:4: scattered: can place up to 4,000 obstacles", "expected at most 1000"]),
+     ["courses/zero.yaml:4: scattered: can place up to 4,000 obstacles", "expected at most 500"]),
     (SUITE.replace("[flat]", "[many]"), {"many": course("many", "scattered: {start: 0.2, length: 1.0, width: 1.0, "
                                                                 "spacing: [0.1, null], height: [0.32, 0.53], "
                                                                 "obstacle_length: [0.08, 0.12], "

@@ -23,10 +23,11 @@ from legbot.terrain.obstacle_field import place_centres
 from legbot.yamlio import load_yaml
 
 UNITS = ("standing_height", "leg_length", "stance_length", "body_length", "m")
-#: The most obstacles a scattered field may place: 10x the densest field of the hexapod paper
-#: (high density, 10 cm spacing over 1 x 0.5 m: at most ~85), so that drawing and building it
-#: stays a matter of seconds.
-MAX_FIELD_OBSTACLES = 1000
+#: The most obstacles a scattered field may be able to place (``max_field_obstacles``): 6x the
+#: densest field of the hexapod paper (high density, 10 cm spacing over 1 x 0.5 m: at most 84).
+#: Drawing a field costs attempts x obstacles distance checks, done for every cell and seed when
+#: a suite is planned; with at most 10000 attempts this keeps one draw to about a second.
+MAX_FIELD_OBSTACLES = 500
 
 
 def robot_lengths(card):
@@ -80,7 +81,8 @@ class CourseField:
     obstacle_length: tuple[float, float] = field(doc="range of obstacle lengths, in units.length", gt=0)
     obstacle_width: tuple[float, float] = field(doc="range of obstacle widths, in units.length", gt=0)
     attempts: int = field(4000, doc="random placement attempts (each costs a distance check against the "
-                                    "obstacles placed so far)", min=1, max=100_000)
+                                    "obstacles placed so far; the default already fills the paper's fields)",
+                          min=1, max=10_000)
 
 
 @dataclasses.dataclass(frozen=True)
