@@ -3,8 +3,9 @@ parallel (local processes, or Ray tasks with ``backend="ray"``), with a summary 
 analysis. The file format is documented in docs/sweep.md (`legbot schema sweep`), generated
 from ``SWEEP_KEYS`` below.
 
-Every run is checked against the scenario schema before the first one starts; runs whose logs
-are complete are skipped on a re-run, while interrupted, failed and truncated ones run again.
+Every run is checked against the scenario schema, and for what `legbot run` would refuse
+(legbot.preflight), before the first one starts; runs whose logs are complete are skipped on a
+re-run, while interrupted, failed and truncated ones run again.
 """
 
 import collections
@@ -142,7 +143,7 @@ class Sweep:
 
 def _not_plain(value):
     """The type name of the first value inside ``value`` that is not a number, string, boolean,
-    null, list or mapping (a YAML date, !!binary, !!set: what a --set string cannot carry), or None."""
+    null, list or mapping (a YAML date or !!binary: what a --set string cannot carry), or None."""
     if isinstance(value, dict):
         value = list(value.values())
     if isinstance(value, list):
@@ -274,7 +275,7 @@ def _distinct(runs):
 
 def check_runs(sweep, runs):
     """Check every distinct run configuration (base + fixed + grid overrides) before anything
-    runs: against the schema, then for what `legbot run` would refuse (``runnable_problems``);
+    runs: against the schema, then for what `legbot run` would refuse (``_runnable_problems``);
     a UserError with one line per distinct problem, pointing at the sweep file."""
     from legbot.scenario import load_scenario
 
@@ -286,7 +287,7 @@ def check_runs(sweep, runs):
         except UserError as exc:
             problems += [_schema_line(sweep, run, problem) for problem in exc.problems]
     if not problems:
-        problems = _runnable_lines(sweep, [(run, runnable_problems(sweep, run, scenario))
+        problems = _runnable_lines(sweep, [(run, _runnable_problems(sweep, run, scenario))
                                            for run, scenario in loaded])
     if problems:
         raise UserError(list(dict.fromkeys(problems)))
@@ -303,7 +304,7 @@ def _schema_line(sweep, run, problem):
     return f"{where}: {section}: {problem[cut:]}"
 
 
-def runnable_problems(sweep, run, scenario):
+def _runnable_problems(sweep, run, scenario):
     """Problem lines of what would stop a run whose ``scenario`` passed the schema: what
     legbot.preflight.check_runnable finds (robot card, URDF, sensor links, controller) and what
     drawing its obstacle field finds, drawn with one placement attempt so that the check stays
@@ -332,7 +333,7 @@ def _problems_of(check, crashed):
 
 
 def _runnable_lines(sweep, found):
-    """The sweep's lines for ``found``, (run, its runnable_problems) pairs: a problem about a field
+    """The sweep's lines for ``found``, (run, its _runnable_problems) pairs: a problem about a field
     an override sets is put at that override, one that every run has at the base, any other at
     its run."""
     counts = collections.Counter(problem for _, problems in found for problem in set(problems))
