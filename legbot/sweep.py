@@ -3,8 +3,9 @@ parallel (local processes, or Ray tasks with ``backend="ray"``), with a summary 
 analysis. The file format is documented in docs/sweep.md (`legbot schema sweep`), generated
 from ``SWEEP_KEYS`` below.
 
-Every run is checked against the scenario schema before the first one starts; runs whose logs
-are complete are skipped on a re-run, while interrupted, failed and truncated ones run again.
+Every run is checked against the scenario schema, and for what `legbot run` would refuse
+(legbot.preflight), before the first one starts; runs whose logs are complete are skipped on a
+re-run, while interrupted, failed and truncated ones run again.
 """
 
 import collections
@@ -14,6 +15,8 @@ import itertools
 import json
 import math
 import pathlib
+import re
+import tempfile
 
 from legbot.config import unknown_key_message
 from legbot.errors import UserError
@@ -59,12 +62,47 @@ class RunSpec:
     @property
     def set_args(self):
         """The overrides as --set strings."""
-        return [f"{key}={json.dumps(value)}" for key, value in self.overrides]
+        return [set_arg(key, value) for key, value in self.overrides]
 
     @property
     def label(self):
         """The log file name without its extension."""
         return self.log_path.stem
+
+
+_ASTRAL = re.compile("([\U00010000-\U0010ffff])")  # one character beyond U+FFFF
+
+
+def set_arg(key, value):
+    """The --set string that gives field ``key`` exactly ``value`` (a plain YAML value)."""
+    return f"{key}={_yaml_text(value)}"
+
+
+def _yaml_text(value):
+    """``value`` as flow YAML that reads back as the same value: JSON text, except that a float
+    is written the YAML 1.1 way (JSON's 1e-05 reads as a string there; 1.0e-05 is a float) and
+    a character beyond U+FFFF as \\UXXXXXXXX (JSON's surrogate pair is invalid YAML)."""
+    if isinstance(value, float):
+        return _yaml_float(value)
+    if isinstance(value, str):
+        parts = _ASTRAL.split(value)
+        return '"' + "".join(f"\\U{ord(part):08x}" if i % 2 else json.dumps(part)[1:-1]
+                             for i, part in enumerate(parts)) + '"'
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{_yaml_text(key)}: {_yaml_text(item)}" for key, item in value.items()) + "}"
+    if isinstance(value, list):
+        return "[" + ", ".join(_yaml_text(v) for v in value) + "]"
+    return json.dumps(value)
+
+
+def _yaml_float(value):
+    """A float as YAML 1.1 text that reads back exactly: repr with a '.' before any exponent."""
+    if math.isnan(value):
+        return ".nan"
+    if math.isinf(value):
+        return ".inf" if value > 0 else "-.inf"
+    text = repr(value)
+    return text if "." in text or "e" not in text else text.replace("e", ".0e", 1)
 
 
 def _expand(axis, value):
@@ -88,7 +126,7 @@ class Sweep:
     @property
     def fixed_args(self):
         """The fixed overrides as --set strings."""
-        return [f"{key}={json.dumps(value)}" for key, value in self.fixed]
+        return [set_arg(key, value) for key, value in self.fixed]
 
     def scenario_of(self, run):
         """The Scenario of one of its runs: base + fixed + the run's overrides, with its seed."""
@@ -101,6 +139,16 @@ class Sweep:
         return {"sweep_overrides": json.dumps(dict(run.point)), "sweep_file": str(self.source)}
 
     after_run = None  # nothing to do after a run beyond its analysis (see legbot.sweep_named)
+
+
+def _not_plain(value):
+    """The type name of the first value inside ``value`` that is not a number, string, boolean,
+    null, list or mapping (a YAML date or !!binary: what a --set string cannot carry), or None."""
+    if isinstance(value, dict):
+        value = list(value.values())
+    if isinstance(value, list):
+        return next(filter(None, map(_not_plain, value)), None)
+    return None if isinstance(value, (str, int, float, type(None))) else type(value).__name__
 
 
 def _slug(value):
@@ -154,6 +202,11 @@ def load_sweep(path):
         fail("set", "expected a mapping of dotted.path: value")
     lines = {(section, key): sourced.locate((section, key)) or str(path)
              for section in ("grid", "set") for key in (data.get(section) or {})}
+    for (section, key), where in lines.items():
+        odd = _not_plain(data[section][key])
+        if odd:
+            raise UserError(f"{where}: {section}: {key}: expected numbers, strings, booleans, null, lists and "
+                            f"mappings, found a YAML {odd} value (quote it to mean text)")
     return Sweep(path, base, tuple((k, tuple(v)) for k, v in grid.items()), tuple(seeds), tuple(fixed.items()),
                  lines)
 
@@ -181,16 +234,29 @@ def plan_runs(sweep, out_dir):
     return runs
 
 
+def _origins(sweep, run):
+    """(dotted key, sweep 'file:line', section) of each override of a run: fixed, then grid."""
+    for key, _ in sweep.fixed:
+        yield key, sweep.lines[("set", key)], "set"
+    for (axis, _), (key, _) in itertools.product(sweep.grid, run.overrides):
+        if _axis_sets(sweep, axis, key):
+            yield key, sweep.lines[("grid", axis)], "grid"
+
+
 def _override_origin(sweep, run, problem):
     """(sweep 'file:line', section, length of the '--set key: ' prefix) of the override that a
     problem line is about, or None."""
-    for key, _ in sweep.fixed:
+    for key, where, section in _origins(sweep, run):
         if problem.startswith(f"--set {key}:"):
-            return sweep.lines[("set", key)], "set", len(f"--set {key}: ")
-    for (axis, _), (key, _) in itertools.product(sweep.grid, run.overrides):
-        if problem.startswith(f"--set {key}:") and _axis_sets(sweep, axis, key):
-            return sweep.lines[("grid", axis)], "grid", len(f"--set {key}: ")
+            return where, section, len(f"--set {key}: ")
     return None
+
+
+def _field_origin(sweep, run, dotted):
+    """(sweep 'file:line', section) of the override that sets field ``dotted`` or a mapping or
+    list holding it, or None."""
+    return next(((where, section) for key, where, section in _origins(sweep, run)
+                 if dotted == key or dotted.startswith(f"{key}.")), None)
 
 
 def _axis_sets(sweep, axis, key):
@@ -199,34 +265,94 @@ def _axis_sets(sweep, axis, key):
     return axis == key or any(isinstance(v, dict) and key in v["set"] for v in values)
 
 
+def _distinct(runs):
+    """The first run of each distinct set of overrides: seeds only change random draws."""
+    first = {}
+    for run in runs:
+        first.setdefault(json.dumps(run.overrides), run)
+    return list(first.values())
+
+
 def check_runs(sweep, runs):
-    """Check every run's scenario (base + fixed + grid overrides) against the schema before
-    anything runs; a UserError with one line per distinct problem, pointing at the sweep file."""
+    """Check every distinct run configuration (base + fixed + grid overrides) before anything
+    runs: against the schema, then for what `legbot run` would refuse (``_runnable_problems``);
+    a UserError with one line per distinct problem, pointing at the sweep file."""
     from legbot.scenario import load_scenario
 
-    problems = []
-    seen_points = set()
-    for run in runs:
-        point = json.dumps(run.overrides)
-        if point in seen_points:
-            continue  # seeds only change random draws, not what the schema accepts
-        seen_points.add(point)
+    problems, loaded = [], []
+    for run in _distinct(runs):
         try:
-            load_scenario(sweep.base, sweep.fixed_args + run.set_args, seed=run.seed, generate=False)
+            loaded.append((run, load_scenario(sweep.base, sweep.fixed_args + run.set_args, seed=run.seed,
+                                              generate=False)))
         except UserError as exc:
-            for problem in exc.problems:
-                origin = _override_origin(sweep, run, problem)
-                if origin is None and problem.startswith("--set"):  # overrides that clash together
-                    line = f"{sweep.source}: run {run.label}: {problem}"
-                elif origin is None:  # the base scenario's own problem, the same for every run
-                    line = f"{sweep.source}: base: {problem}"
-                else:
-                    where, section, cut = origin
-                    line = f"{where}: {section}: {problem[cut:]}"
-                if line not in problems:
-                    problems.append(line)
+            problems += [_schema_line(sweep, run, problem) for problem in exc.problems]
+    if not problems:
+        problems = _runnable_lines(sweep, [(run, _runnable_problems(sweep, run, scenario))
+                                           for run, scenario in loaded])
     if problems:
-        raise UserError(problems)
+        raise UserError(list(dict.fromkeys(problems)))
+
+
+def _schema_line(sweep, run, problem):
+    """The sweep's line for a schema problem of a run's scenario."""
+    origin = _override_origin(sweep, run, problem)
+    if origin is None and problem.startswith("--set"):  # overrides that clash together
+        return f"{sweep.source}: run {run.label}: {problem}"
+    if origin is None:  # the base scenario's own problem, the same for every run
+        return f"{sweep.source}: base: {problem}"
+    where, section, cut = origin
+    return f"{where}: {section}: {problem[cut:]}"
+
+
+def _runnable_problems(sweep, run, scenario):
+    """Problem lines of what would stop a run whose ``scenario`` passed the schema: what
+    legbot.preflight.check_runnable finds (robot card, URDF, sensor links, controller) and what
+    drawing its obstacle field finds, drawn with one placement attempt so that the check stays
+    fast and bounded. A crash here is the run's crash, reported the way a failed run is."""
+    from legbot.preflight import check_runnable
+    from legbot.scenario import load_scenario
+
+    problems = _problems_of(lambda: check_runnable(scenario), "the run would fail: ")
+    if scenario.obstacle_field is not None:
+        drawn_once = sweep.fixed_args + run.set_args + ["obstacle_field.attempts=1"]
+        problems += _problems_of(lambda: load_scenario(sweep.base, drawn_once, seed=run.seed),
+                                 f"{sweep.base}: obstacle_field: cannot draw the field: ")
+    return problems
+
+
+def _problems_of(check, crashed):
+    """The problem lines of calling ``check``: its UserError's, or ``crashed`` followed by the
+    error for any other exception (what the run would end with)."""
+    try:
+        check()
+    except UserError as exc:
+        return exc.problems
+    except Exception as exc:  # noqa: BLE001  (the run would fail the same way, after the sweep began)
+        return [f"{crashed}{exc.__class__.__name__}: {exc}"]
+    return []
+
+
+def _runnable_lines(sweep, found):
+    """The sweep's lines for ``found``, (run, its _runnable_problems) pairs: a problem about a field
+    an override sets is put at that override, one that every run has at the base, any other at
+    its run."""
+    counts = collections.Counter(problem for _, problems in found for problem in set(problems))
+    prefix = f"{sweep.base}: "
+    lines = []
+    for run, problems in found:
+        for problem in problems:
+            if problem.startswith("--set"):
+                lines.append(_schema_line(sweep, run, problem))
+                continue
+            rest = problem.removeprefix(prefix)
+            origin = rest != problem and _field_origin(sweep, run, rest.split(": ", 1)[0])
+            if origin:
+                lines.append(f"{origin[0]}: {origin[1]}: {rest}")
+            elif counts[problem] == len(found):
+                lines.append(f"{sweep.source}: base: {problem}")
+            else:
+                lines.append(f"{sweep.source}: run {run.label}: {problem}")
+    return lines
 
 
 def run_is_done(path):
@@ -296,10 +422,7 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
     this process after each run."""
     from legbot.sweep_backends import StopRequests, run_local
 
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"--out {out_dir}: cannot create the directory ({exc.strerror})") from None
+    _check_writable(out_dir)
     todo = [run for run in runs if not run_is_done(run.log_path)]
     events = _Events(progress, on_finished)
     if progress:
@@ -320,6 +443,20 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
     if stop.requested:
         raise SweepInterrupted(rows)
     return rows
+
+
+def _check_writable(out_dir):
+    """Create ``out_dir`` if needed and make sure a file can be written there (a read-only or
+    immutable directory), so that a mistake is one line before the first run, not a traceback
+    when the summary is written after all of them."""
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"--out {out_dir}: cannot create the directory ({exc.strerror})") from None
+    try:
+        tempfile.TemporaryFile(dir=out_dir).close()
+    except OSError as exc:
+        raise UserError(f"--out {out_dir}: cannot write files in the directory ({exc.strerror})") from None
 
 
 def execute(sweep, run, log_path):
