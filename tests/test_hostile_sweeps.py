@@ -124,7 +124,7 @@ def broken_card(tmp_path):
     ("set:\n  sensors: [{name: pose, type: body_pose, link: nolink}]\n",
      ["sweep.yaml:3: set: sensors.0.link: robot has no link 'nolink'"]),
     ("set:\n  obstacle_field: {density: low, height: small, obstacle_length_m: [0.5, 0.01]}\n",
-     ["sweep.yaml:3: set: obstacle_field: cannot draw the field:"]),
+     ["sweep.yaml:3: set: obstacle_field: obstacle_length_m: expected a range [min, max] with min <= max"]),
     ("set:\n  obstacle_field: {density: low, height: small, obstacle_length_m: [1.0e-9, 1.0e-9]}\n",
      ["sweep.yaml:3: set: obstacle_field"]),
     ("set:\n  robot.name: broken.yaml\n", ["sweep.yaml: base: "]),

@@ -41,7 +41,8 @@ def test_sweep_records_a_failed_run_exits_1_and_resumes(sweep_file, tmp_path):
     blocked.mkdir(parents=True)  # the run cannot write its log: it fails at run time
     code, stdout, err = legbot("sweep", str(sweep_file), "--out", str(out))
     assert code == 1, err
-    assert "step_length_m=0.08-seed1.mcap: failed: IsADirectoryError" in err and "Traceback" not in err
+    assert "step_length_m=0.08-seed1.mcap: failed: " in err and "cannot write the log: Is a directory" in err
+    assert "Traceback" not in err
     assert err.strip().splitlines()[-1].startswith("4 runs (1 failed)")
     with open(out / "summary.csv") as handle:
         table = list(csv.DictReader(handle))

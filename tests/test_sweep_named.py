@@ -32,7 +32,7 @@ def test_named_scenarios_run_resume_and_record_failures(tmp_path):
     rows = run_planned(source, runs, out, jobs=2)
     assert [(row["method"], row["course"], row["seed"]) for row in rows] == [("walk", "flat", 5), ("walk", "far", 5)]
     assert rows[0]["error"] == "" and rows[0]["status"] == "timeout"
-    assert "IsADirectoryError" in rows[1]["error"]
+    assert "cannot write the log: Is a directory" in rows[1]["error"]
     assert (out / "summary.csv").is_file()
 
     runs[1].log_path.rmdir()

@@ -54,7 +54,7 @@ def test_ray_backend_gives_the_same_summary_as_processes(tmp_path, cluster, monk
 
     assert kept.stat().st_mtime_ns == kept_stamp  # complete: skipped, as with processes
     assert [row["status"] for row in rows if not row["error"]] == ["timeout"] * 3
-    assert "IsADirectoryError" in rows[2]["error"]
+    assert "cannot write the log: Is a directory" in rows[2]["error"]
     for name, data in expected.items():
         assert (out / name).read_bytes() == data, f"{name} differs between the backends"
 
