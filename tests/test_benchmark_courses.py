@@ -256,3 +256,19 @@ def test_the_titan8_rule_sizes_obstacles_with_the_kits_camera_at_its_body_mount(
     assert (params["aquro"]["camera"], params["aquro"]["camera_link"]) == ("head_camera", "head")
     # hyq's camera_link sits on the pan-tilt unit, which is fixed to the trunk
     assert (params["hyq"]["camera"], params["hyq"]["camera_link"]) == ("head_camera", "ptu_link")
+
+
+@pytest.mark.parametrize("key", ["height", "obstacle_length", "obstacle_width"])
+def test_a_reversed_range_of_a_scattered_field_is_one_line(tmp_path, key):
+    text = (COURSES / "scattered.yaml").read_text()
+    spec = load_course(COURSES / "scattered.yaml").spec.scattered
+    low, high = getattr(spec, key)
+    path = _write(tmp_path, "scattered.yaml", text.replace(f"{key}: [{low:g}, {high:g}]", f"{key}: [{high:g}, {low:g}]"))
+    with pytest.raises(UserError) as info:
+        load_course(path)
+    assert info.value.problems == [f"{path}:{_line_of(path, key)}: scattered.{key}: expected a range [min, max] with "
+                                   f"min <= max, found [{high:g}, {low:g}]"]
+
+
+def _line_of(path, key):
+    return next(n for n, line in enumerate(path.read_text().splitlines(), 1) if line.strip().startswith(f"{key}:"))

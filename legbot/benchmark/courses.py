@@ -191,6 +191,11 @@ def load_course(path):
     f = spec.scattered
     if f is not None and f.spacing[1] is not None and f.spacing[1] <= f.spacing[0]:
         raise UserError(f"{sourced.locate(('scattered', 'spacing'))}: scattered.spacing: expected min < max")
+    for key in ("height", "obstacle_length", "obstacle_width"):
+        low, high = getattr(f, key) if f is not None else (0, 0)
+        if low > high:
+            raise UserError(f"{sourced.locate(('scattered', key))}: scattered.{key}: expected a range [min, max] "
+                            f"with min <= max, found [{low:g}, {high:g}]")
     if f is not None and max_field_obstacles(f) > MAX_FIELD_OBSTACLES:
         raise UserError(f"{sourced.locate(('scattered',))}: scattered: can place up to {max_field_obstacles(f):,} "
                         f"obstacles (spacing min {f.spacing[0]:g} in a {f.length:g} x {f.width:g} field, "
