@@ -20,7 +20,7 @@ import tempfile
 
 from legbot.config import unknown_key_message
 from legbot.errors import UserError
-from legbot.yamlio import load_yaml
+from legbot.yamlio import file_problem, load_yaml
 
 # key, what it holds, its default, what it means: the sweep file reference (docs/sweep.md)
 SWEEP_KEYS = (
@@ -171,8 +171,9 @@ def load_sweep(path):
     if not isinstance(data.get("base"), str):
         fail("base", "expected the path of the base scenario file")
     base = path.parent / data["base"]
-    if not base.is_file():
-        fail("base", f"file not found: {base}")
+    problem = file_problem(base)  # a symlink loop or an over-long name too: one line, not an OSError
+    if problem is not None:
+        fail("base", f"{problem}: {base}")
     grid = data.get("grid") or {}
     if not isinstance(grid, dict) or not all(isinstance(v, list) and v for v in grid.values()):
         fail("grid", "expected a mapping of dotted.path: [value, value, ...]")

@@ -266,3 +266,13 @@ def test_a_course_bound_is_a_user_error_from_load_course(tmp_path):
                                    "obstacle_width: [0.12, 0.38]}\n"))
     with pytest.raises(UserError, match="can place up to 4,000 obstacles"):
         load_course(path)
+
+
+@pytest.mark.parametrize("base, reason", [("d" * 300 + ".yaml", "cannot open the file (File name too long)"),
+                                          ("loop.yaml", "cannot open the file (Too many levels of symbolic links)"),
+                                          ("nothere.yaml", "file not found")])
+def test_a_base_that_cannot_be_opened_is_one_line(tmp_path, base, reason):
+    (tmp_path / "loop.yaml").symlink_to("loop.yaml")
+    path = tmp_path / "sweep.yaml"
+    path.write_text(f"base: {base}\ngrid: {{seed: [1]}}\n")
+    one_line_exit_2(["sweep", str(path), "--out", str(tmp_path / "out")], [f"{path}:1: base: {reason}: "])
