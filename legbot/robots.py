@@ -160,7 +160,7 @@ def _check_stance(card, urdf, problems):
 
 def _load_card(path):
     """Load and check the card file at ``path``; UserError listing every problem."""
-    data = load_yaml(path).data  # bounded against hostile YAML like scenario files
+    data = load_yaml(path, "robot card fields").data  # bounded against hostile YAML like scenario files
     found = config.Problems(locate=lambda _: str(path))
     spec = config.build(CardSpec, data, problems=found)
     if found.lines:

@@ -159,7 +159,7 @@ def _slug(value):
 def load_sweep(path):
     """Read and check a sweep file; a UserError naming the field for each mistake."""
     path = pathlib.Path(path)
-    sourced = load_yaml(path)
+    sourced = load_yaml(path, "sweep fields")
     data = sourced.data
 
     def fail(key, message):

@@ -178,15 +178,15 @@ def _read_text(path):
                         f"{exc.start}") from None
 
 
-def load_yaml(path):
+def load_yaml(path, what="scenario fields"):
     """Read a YAML mapping from ``path``; a UserError for a missing, unreadable, oversized or
-    hostile file, bad syntax, or a top level that is not a mapping."""
+    hostile file, bad syntax, or a top level that is not a mapping (of ``what``, for the message)."""
     path = pathlib.Path(path)
     data, lines = parse_text(_read_text(path), str(path))
     if data is None:
         raise UserError(f"{path}: the file is empty; expected a YAML mapping")
     if not isinstance(data, dict):
-        raise UserError(f"{path}:1: expected a mapping of scenario fields at the top level")
+        raise UserError(f"{path}:1: expected a mapping of {what} at the top level")
     return Sourced(data, lines)
 
 

@@ -276,3 +276,11 @@ def test_a_base_that_cannot_be_opened_is_one_line(tmp_path, base, reason):
     path = tmp_path / "sweep.yaml"
     path.write_text(f"base: {base}\ngrid: {{seed: [1]}}\n")
     one_line_exit_2(["sweep", str(path), "--out", str(tmp_path / "out")], [f"{path}:1: base: {reason}: "])
+
+
+@pytest.mark.parametrize("command, what", [("sweep", "sweep fields"), ("benchmark", "benchmark suite fields")])
+def test_a_file_that_is_a_list_says_what_it_should_map(tmp_path, command, what):
+    path = tmp_path / "list.yaml"
+    path.write_text("- a\n- b\n")
+    one_line_exit_2([command, str(path), "--out", str(tmp_path / "out")],
+                    [f"{path}:1: expected a mapping of {what} at the top level"])

@@ -181,7 +181,7 @@ def _field(spec, ln, h, seed):
 
 def load_course(path):
     """The Course of the file at ``path``; UserError naming file, field and expectation on bad input."""
-    sourced = load_yaml(path)
+    sourced = load_yaml(path, "course fields")
     problems = config.Problems(locate=sourced.locate)
     spec = config.build(CourseSpec, sourced.data, (), problems)
     if problems.lines:

@@ -27,7 +27,7 @@ def load_kit(robot):
     path = kit_path(robot)
     if not path.is_file():
         raise UserError(f"{path}: sensor kit of robot {robot!r} not found")
-    data = load_yaml(path).data
+    data = load_yaml(path, "sensor kit fields").data
     if not isinstance(data, dict) or set(data) - {"robot", "sensors", "description"}:
         raise UserError(f"{path}: expected a mapping with robot, sensors (and description)")
     if data.get("robot") != path.stem:

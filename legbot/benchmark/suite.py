@@ -154,7 +154,7 @@ def load_suite(path):
     from legbot.robots import ROBOTS
 
     path = pathlib.Path(path)
-    sourced = load_yaml(path)
+    sourced = load_yaml(path, "benchmark suite fields")
     problems = config.Problems(locate=sourced.locate)
     data = dict(sourced.data) if isinstance(sourced.data, dict) else sourced.data
     units_m = data.pop("units_m", None) if isinstance(data, dict) else None  # a number or a mapping
