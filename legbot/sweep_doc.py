@@ -1,7 +1,9 @@
 """The sweep file reference page (docs/sweep.md), generated from legbot.sweep.SWEEP_KEYS and the
 YAML limits in legbot.yamlio, as docs/scenario.md is from the scenario classes."""
 
-from legbot import scenario, sweep, yamlio
+from legbot import preflight, scenario, sweep, yamlio
+from legbot.benchmark import courses
+from legbot.terrain import obstacle_field
 
 INTRO = """# Sweep file reference
 
@@ -78,6 +80,18 @@ limits; a file past one is refused (one line, exit 2) before anything is built:
 Files must be UTF-8 text; numbers must be finite (`.nan` and `.inf` are refused) and integers
 must fit in 64 bits. A scenario `name` is letters, digits, `.`, `_`, `+` or `-` (it names the
 log file).
+
+Values that would make a run hang or run out of memory are refused the same way:
+
+| limit | value |
+|---|---|
+| `physics.timestep_s` | {scenario.TIMESTEP_RANGE_S[0]:g} to {scenario.TIMESTEP_RANGE_S[1]:g} s |
+| `obstacle_field.attempts` | {obstacle_field.MAX_ATTEMPTS:,} |
+| rays one ray sensor casts per read (lidar beams x horizontal steps, ToF zones) | {preflight.MAX_RAYS_PER_READ:,} |
+| obstacles a benchmark course's scattered field can place | {courses.MAX_FIELD_OBSTACLES:,} |
+
+A sensor `name` is letters, digits, `_` or `-`, at most 64 characters (it names the sensor's
+topics, `/sensors/<name>/...`).
 """
 
 
