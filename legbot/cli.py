@@ -9,6 +9,7 @@ import click
 
 from legbot.cli_sweeps import benchmark, sweep
 from legbot.errors import UserError
+from legbot.yamlio import file_problem
 
 SCENARIOS_DIR = pathlib.Path(__file__).resolve().parents[1] / "scenarios"
 
@@ -100,11 +101,32 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
 
 
 def _check_log_path(out):
-    """A UserError when --out ``out`` names a directory (click lets "" through as ".") or one
-    that cannot be created or written."""
+    """A UserError when --out ``out`` names a directory (click lets "" through as "."), a FIFO
+    or device (opening a FIFO blocks), an existing file that is not an MCAP log (the scenario
+    itself, say: it would be overwritten), or one that cannot be created or written."""
     if os.path.isdir(out):  # not Path.is_dir: it raises on a name longer than 255 bytes
         raise UserError(f"--out {str(out)!r}: expected a log file, found a directory")
+    if os.path.lexists(out):
+        problem = file_problem(out)
+        if problem is not None and not problem.startswith("cannot open"):  # that one the writer names
+            raise UserError(f"--out {out}: {problem}")
+        if problem is None and not _starts_as_mcap(out):
+            raise UserError(f"--out {out}: the file exists and is not an MCAP log; expected a new or log file path "
+                            f"(it would be overwritten)")
     _check_writable_dir(out.parent, f"--out {out}")
+
+
+def _starts_as_mcap(path):
+    """Whether the file at ``path`` is empty or begins with the MCAP magic (or cannot be read:
+    the writer then names the problem)."""
+    from mcap.writer import MCAP0_MAGIC
+
+    try:
+        with open(path, "rb") as handle:
+            head = handle.read(len(MCAP0_MAGIC))
+    except OSError:
+        return True
+    return not head or MCAP0_MAGIC.startswith(head)
 
 
 def _check_writable_dir(directory, origin):

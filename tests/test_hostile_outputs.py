@@ -2,6 +2,7 @@
 report inputs, log metadata): one line naming the file and exit 2, never a traceback."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -86,7 +87,9 @@ def test_a_broken_urdf_is_one_line_from_validate(tmp_path, label, text, replacem
 
 LOG_PATHS = [
     ("a missing directory of /proc", "/proc/x.mcap", "/proc/x.mcap: cannot write the log: No such file or directory"),
-    ("a full device", "/dev/full", "/dev/full: cannot write the log: No space left on device"),
+    ("a device", "/dev/full", "--out /dev/full: expected a regular file"),
+    ("a FIFO (opening it would block)", "fifo.mcap", "fifo.mcap: expected a regular file"),
+    ("the scenario itself", "s.yaml", "s.yaml: the file exists and is not an MCAP log"),
     ("empty", "", "--out '.': expected a log file, found a directory"),
     ("a name longer than 255 bytes", "d" * 300 + ".mcap", "cannot write the log: File name too long"),
 ]
@@ -96,7 +99,9 @@ LOG_PATHS = [
 def test_a_log_that_cannot_be_written_is_one_line(tmp_path, label, out, expected):
     path = tmp_path / "s.yaml"
     path.write_text(MINIMAL)
-    code, stdout, err = legbot("run", path, "--quiet", "--out", tmp_path / out if out.startswith("d") else out)
+    if out == "fifo.mcap":
+        os.mkfifo(tmp_path / out)
+    code, stdout, err = legbot("run", path, "--quiet", "--out", out if out.startswith("/") or not out else tmp_path / out)
     assert_one_line(code, err, expected)
     assert stdout == ""
 
@@ -105,7 +110,15 @@ PLOTS = [
     ("a missing directory of /proc", lambda tmp: "/proc/x.png", "cannot write the file: No such file or directory"),
     ("a file as the directory", lambda tmp: tmp / "run.mcap" / "x.png", "cannot write the file: Not a directory"),
     ("no image extension", lambda tmp: tmp / "x.txt", "expected an image extension (avif, eps"),
+    ("none at all (matplotlib would write x.png)", lambda tmp: tmp / "x", "expected an image extension (avif, eps"),
+    ("a FIFO (opening it would block)", lambda tmp: _fifo(tmp / "f.png"), "expected a regular file"),
 ]
+
+
+def _fifo(path):
+    if not os.path.lexists(path):
+        os.mkfifo(path)
+    return path
 
 
 @pytest.mark.parametrize("label,plot,expected", PLOTS, ids=[c[0] for c in PLOTS])

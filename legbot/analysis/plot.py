@@ -15,6 +15,7 @@ from legbot.analysis.analyze import analyze
 from legbot.analysis.decisions import collapse
 from legbot.analysis.gait_plot import draw_gait_diagram
 from legbot.errors import UserError
+from legbot.yamlio import file_problem
 
 matplotlib.use("Agg")
 
@@ -25,9 +26,13 @@ def check_plot_path(png_path):
     found only after the metrics are printed. The file is left as it was."""
     formats = sorted(FigureCanvasBase.get_supported_filetypes())
     suffix = png_path.suffix.lower().removeprefix(".")
-    if suffix and suffix not in formats:
-        raise UserError(f"--plot {png_path}: expected an image extension ({', '.join(formats)}), found .{suffix}")
+    if suffix not in formats:  # no extension: matplotlib would write png_path + ".png", not png_path
+        found = f".{suffix}" if suffix else "none"
+        raise UserError(f"--plot {png_path}: expected an image extension ({', '.join(formats)}), found {found}")
     existed = os.path.lexists(png_path)
+    problem = file_problem(png_path) if existed else None
+    if problem is not None:  # a FIFO would block the open below, a device swallow the plot
+        raise UserError(f"--plot {png_path}: {problem}")
     with _writing(png_path):
         open(png_path, "ab").close()  # appends nothing: an existing plot is not truncated
     if not existed:
