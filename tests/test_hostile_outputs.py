@@ -68,6 +68,10 @@ BROKEN_URDFS = [
     ("box size of two numbers", '<box size="0.16 0.1 0.03"/>', '<box size="0.16 0.1"/>',
      "link 'base' <box size>: expected 3 finite numbers"),
     ("origin not numbers", '<origin xyz="0 0 0"', '<origin xyz="a b c"', "link 'base' <origin xyz>: expected 3"),
+    ("negative mass", '<mass value="0.6"/>', '<mass value="-0.6"/>', "link 'base' <mass value>: expected a mass >= 0"),
+    ("inertial without mass", '<mass value="0.6"/>', "", "link 'base' <inertial>: expected a <mass> element"),
+    ("nan inertia", 'ixx="0.000545"', 'ixx="nan"', "link 'base' <inertia ixx>: expected a finite number"),
+    ("nan damping", 'damping="0.01"', 'damping="nan"', "joint 'LF_coxa' <dynamics damping>: expected a finite"),
 ]
 
 
@@ -83,6 +87,16 @@ def test_a_broken_urdf_is_one_line_from_validate(tmp_path, label, text, replacem
     scenario.write_text(MINIMAL.replace("{name: hexapod}", f"{{name: {tmp_path / 'broken.yaml'}}}"))
     code, out, err = legbot("validate", scenario)
     assert_one_line(code, err, f"{tmp_path / 'broken.urdf'}: {expected}")
+
+
+def test_a_urdf_that_is_a_fifo_is_one_line_not_a_hang(tmp_path):
+    os.mkfifo(tmp_path / "fifo.urdf")
+    card = (SCENARIOS.parent / "robots" / "hexapod.yaml").read_text().replace("name: hexapod", "name: fifo")
+    (tmp_path / "fifo.yaml").write_text(card.replace("urdf: hexapod.urdf", "urdf: fifo.urdf"))
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(MINIMAL.replace("{name: hexapod}", f"{{name: {tmp_path / 'fifo.yaml'}}}"))
+    code, out, err = legbot("validate", scenario)
+    assert_one_line(code, err, f"{tmp_path / 'fifo.urdf'}: cannot read the URDF: expected a regular file")
 
 
 LOG_PATHS = [

@@ -7,6 +7,7 @@ import xml.etree.ElementTree as ET
 import numpy as np
 
 from legbot.errors import UserError
+from legbot.yamlio import file_problem
 
 
 class UnreachableError(ValueError):
@@ -56,10 +57,16 @@ def close(a, b, tol=1e-6):
 SHAPE_DIMENSIONS = {"sphere": ("radius",), "cylinder": ("radius", "length"), "capsule": ("radius", "length")}
 
 
+INERTIA_TERMS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")  # the six numbers of a URDF <inertia>
+
+
 class Urdf:
     """The parts of a URDF a robot card needs: joints, links, masses, foot radii, boxes."""
 
     def __init__(self, path):
+        problem = file_problem(path)  # a FIFO would block the parse
+        if problem is not None:
+            raise UserError(f"{path}: cannot read the URDF: {problem}")
         try:
             root = ET.parse(path).getroot()
         except (OSError, ET.ParseError) as exc:
@@ -78,6 +85,19 @@ class Urdf:
         with no detail, or read garbage as 0)."""
         for origin in owner.iter("origin"):
             self.origin(owner, origin)
+        for inertial in owner.iter("inertial"):
+            if inertial.find("mass") is None:
+                raise UserError(f"{self._where(owner, inertial)}: expected a <mass> element, found none")
+            if self.number(inertial.find("mass"), "value", owner) < 0:
+                raise UserError(f"{self._where(owner, inertial.find('mass'), 'value')}: expected a mass >= 0, "
+                                f"found {inertial.find('mass').get('value')!r}")
+            for inertia in inertial.iter("inertia"):
+                for attribute in INERTIA_TERMS:
+                    self.number(inertia, attribute, owner)
+        for dynamics in owner.iter("dynamics"):
+            for attribute in ("damping", "friction"):
+                if dynamics.get(attribute) is not None:
+                    self.number(dynamics, attribute, owner)
         for shape in owner.findall("*/geometry/*"):
             if shape.tag == "mesh" and not shape.get("filename"):
                 raise UserError(f"{self._where(owner, shape, 'filename')}: expected a file name, found none")
