@@ -169,6 +169,10 @@ def without(mapping, key):
 #: (label, report, file, content: text, or None for a directory, what the line says after the file name)
 REPORT_INPUTS = [
     ("summary not JSON", "hexapod", "summary.json", "{not json", "expected JSON as legbot writes it"),
+    ("summary nested too deep", "hexapod", "summary.json", "[" * 100_000 + "]" * 100_000,
+     "expected JSON as legbot writes it, found a value it cannot read (nested too deep)"),
+    ("summary with a 5000-digit integer", "hexapod", "summary.json", '[{"a": 1' + "0" * 5000 + "}]",
+     "expected JSON as legbot writes it, found a value it cannot read (Exceeds the limit (4300 digits)"),
     ("summary a mapping", "hexapod", "summary.json", '{"a": 1}', "the file: expected a list, found a mapping"),
     ("summary of numbers", "hexapod", "summary.json", "[1, 2, 3]", "0: expected a mapping, found an integer"),
     ("a row without relative_error", "hexapod", "summary.json", json.dumps([without(ROW, "relative_error")]),
@@ -228,8 +232,10 @@ def test_titan8_report_of_only_unreadable_logs_is_exit_2(tmp_path):
 
 
 SCENARIO_YAMLS = [
-    ("bad YAML", "a: [1, 2", "expected the run's scenario as YAML, found a YAML error (ParserError)"),
-    ("a python tag", 'a: !!python/object/apply:os.system ["echo PWNED"]', "found a YAML error (ConstructorError)"),
+    ("bad YAML", "a: [1, 2", "expected the run's scenario as YAML, found a value it cannot read (ParserError)"),
+    ("a python tag", 'a: !!python/object/apply:os.system ["echo PWNED"]',
+     "found a value it cannot read (ConstructorError)"),
+    ("an integer of 5000 digits", "seed: 1" + "0" * 5000, "found a value it cannot read (ValueError)"),
     ("a list", "- 1\n- 2\n", "expected a mapping of scenario fields, found list"),
 ]
 
@@ -263,3 +269,35 @@ def test_a_log_path_or_status_that_is_wrong_is_one_line(tmp_path, label, make, e
     path = make(tmp_path)
     code, out, err = legbot("analyze", path)
     assert_one_line(code, err, f"{path}: {expected}")
+
+
+@pytest.mark.parametrize("overrides", ["{not json", "[" * 100_000, "[1, 2]", '{"seed": 1' + "0" * 5000 + "}"])
+def test_a_log_whose_sweep_overrides_are_not_a_mapping_is_one_line(tmp_path, monkeypatch, overrides):
+    import test_analysis
+    from legbot.analysis.analyze import analyze
+    from legbot.errors import UserError
+
+    monkeypatch.setattr(test_analysis, "METADATA", {**test_analysis.METADATA, "sweep_overrides": overrides})
+    write_run(tmp_path / "run.mcap")
+    with pytest.raises(UserError) as caught:
+        analyze(tmp_path / "run.mcap")
+    assert caught.value.problems == [f"{tmp_path / 'run.mcap'}: metadata sweep_overrides: expected a JSON mapping "
+                                     f"of --set values as legbot sweep writes it"]
+
+
+@pytest.mark.parametrize("t", [None, "zero", float("nan"), True])
+def test_a_decision_whose_time_is_not_a_number_is_one_line(tmp_path, monkeypatch, t):
+    from legbot.recording import channels
+    from legbot.recording.writer import Recorder
+
+    original = Recorder.json
+
+    def forged(self, topic, time, payload):
+        if topic == channels.DECISIONS.topic:
+            payload = {**payload, "t": t}
+        return original(self, topic, time, payload)
+
+    monkeypatch.setattr(Recorder, "json", forged)
+    write_run(tmp_path / "run.mcap")
+    code, out, err = legbot("analyze", tmp_path / "run.mcap")
+    assert_one_line(code, err, f"{tmp_path / 'run.mcap'}: /controller/decisions: t: expected a finite number")

@@ -141,6 +141,29 @@ def _seed(text):
         return None
 
 
+def _decision_time(decision, t, log_path):
+    """The time (s) of a /controller/decisions message: its own "t", else the log time ``t``;
+    UserError naming the log when its "t" is not a finite number."""
+    value = decision.get("t", t)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise UserError(f"{log_path}: {channels.DECISIONS.topic}: t: expected a finite number of seconds, "
+                        f"found {str(value)[:40]!r}")
+    return value
+
+
+def _overrides(info, log_path):
+    """The swept --set values of the log's "legbot" metadata ``info`` ({} when it has none);
+    UserError naming the log when they are not the JSON mapping a sweep writes."""
+    try:
+        overrides = json.loads(info.get("sweep_overrides", "{}"))
+    except (ValueError, RecursionError):  # JSONDecodeError is a ValueError; so is an integer of 5000 digits
+        overrides = None
+    if not isinstance(overrides, dict):
+        raise UserError(f"{log_path}: metadata sweep_overrides: expected a JSON mapping of --set values as "
+                        f"legbot sweep writes it")
+    return overrides
+
+
 def _why_no_poses(log_path, log):
     """The one-line reason a log without /robot/pose messages cannot be analysed."""
     if not log.complete:
@@ -191,7 +214,7 @@ def _analyze(log_path):
         elif topic == channels.ESTIMATES.topic:
             estimates.append((t, payload.get("source", ""), payload))
         else:
-            decisions.append((payload.get("t", t), payload))
+            decisions.append((_decision_time(payload, t, log_path), payload))
     if not times:
         raise UserError(_why_no_poses(log_path, log))
     trajectory = Trajectory(t=np.array(times), xy=np.array(positions),
@@ -230,7 +253,7 @@ def _analyze(log_path):
         start={"x_m": float(start_xy[0]), "y_m": float(start_xy[1]),
                "yaw_deg": math.degrees(start_yaw)},
         goal=goal, obstacles=obstacles, trajectory=trajectory, warnings=list(log.warnings),
-        overrides=json.loads(info.get("sweep_overrides", "{}")), legged=legged_metrics(log),
+        overrides=_overrides(info, log_path), legged=legged_metrics(log),
         plans=plan_decisions(log),
         collisions=count_collisions(log_path, obstacles),
         velocity_profile=velocity_profile(trajectory.t, trajectory.xy, start_yaw))

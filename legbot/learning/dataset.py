@@ -30,7 +30,6 @@ ahead. ``current_error`` e(tau_k) is kept for the hold-last-error baseline.
 """
 
 import dataclasses
-import json
 import math
 import pathlib
 
@@ -38,6 +37,7 @@ import numpy as np
 import yaml
 
 from legbot.errors import UserError
+from legbot.reports.inputs import read_json
 
 FEATURES = ("robot_x_m", "robot_y_m", "planned_x_m", "planned_y_m",
             "planned_future_x_m", "planned_future_y_m")
@@ -203,10 +203,7 @@ def sweep_logs(sweep_dir):
         raise UserError(f"{sweep_dir}: not a directory")
     summary = sweep_dir / "summary.json"
     if summary.exists():
-        try:
-            rows = json.loads(summary.read_text())
-        except json.JSONDecodeError as exc:
-            raise UserError(f"{summary}: not valid JSON ({exc})") from None
+        rows = read_json(summary)
         if not isinstance(rows, list) or not all(isinstance(r, dict) and "log" in r for r in rows):
             raise UserError(f"{summary}: expected a list of rows with a 'log' key (legbot sweep's summary)")
         logs = []

@@ -140,9 +140,10 @@ class LogReader:
         text = self.metadata.get(channels.METADATA_NAME, {}).get("scenario_yaml", "")
         try:
             scenario = (yaml.safe_load(text) or {}) if text else {}
-        except yaml.YAMLError as exc:  # a damaged or forged log (safe_load refuses !!python tags)
+        except (yaml.YAMLError, ValueError, RecursionError) as exc:  # a damaged or forged log (safe_load
+            # refuses !!python tags; an integer of thousands of digits is a ValueError, deep nesting a RecursionError)
             raise UserError(f"{self.path}: metadata scenario_yaml: expected the run's scenario as YAML, "
-                            f"found a YAML error ({exc.__class__.__name__})") from None
+                            f"found a value it cannot read ({exc.__class__.__name__})") from None
         if not isinstance(scenario, dict):
             raise UserError(f"{self.path}: metadata scenario_yaml: expected a mapping of scenario fields, "
                             f"found {type(scenario).__name__}")

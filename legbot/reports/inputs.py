@@ -20,6 +20,9 @@ def read_json(path):
         return json.loads(text)
     except json.JSONDecodeError as exc:
         raise UserError(f"{path}: expected JSON as legbot writes it, found a syntax error ({exc})") from None
+    except (RecursionError, ValueError) as exc:  # nested past the parser's depth; an integer of thousands of digits
+        reason = "nested too deep" if isinstance(exc, RecursionError) else str(exc).split(";")[0]
+        raise UserError(f"{path}: expected JSON as legbot writes it, found a value it cannot read ({reason})") from None
 
 
 NAMES = {dict: "a mapping", list: "a list", str: "a string", type(None): "null", bool: "true or false",
