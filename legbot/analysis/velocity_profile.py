@@ -22,12 +22,20 @@ def forward_velocity(t, xy, start_yaw, window_s=0.3):
     return progress, velocity
 
 
+MAX_BINS = 2000  # the profile covers the first 2000 bins (200 m at 0.1 m) of progress
+
+
 def velocity_profile(t, xy, start_yaw, bin_m=0.1, window_s=0.3):
-    """{"distance_m": bin centres, "velocity_mps": mean velocity per bin, "min_velocity_mps"}."""
+    """{"distance_m": bin centres, "velocity_mps": mean velocity per bin, "min_velocity_mps"},
+    over the poses with finite numbers (a simulation that blew up logs NaN) and the first
+    MAX_BINS bins."""
     progress, velocity = forward_velocity(t, xy, start_yaw, window_s)
+    finite = np.isfinite(progress) & np.isfinite(velocity)
+    if not finite.all():
+        progress, velocity = progress[finite], velocity[finite]
     if len(progress) < 2:
         return {"distance_m": [], "velocity_mps": [], "min_velocity_mps": None}
-    edges = np.arange(0.0, max(progress.max(), 0.0) + bin_m, bin_m)
+    edges = np.arange(0.0, min(max(progress.max(), 0.0), MAX_BINS * bin_m) + bin_m, bin_m)
     index = np.digitize(progress, edges) - 1
     distance, mean = [], []
     for k in range(len(edges) - 1):
