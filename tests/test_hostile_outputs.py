@@ -81,22 +81,23 @@ def test_a_broken_urdf_is_one_line_from_validate(tmp_path, label, text, replacem
     urdf = robots.joinpath("hexapod.urdf").read_text()
     assert text in urdf
     (tmp_path / "broken.urdf").write_text(urdf.replace(text, replacement, 1))
-    card = robots.joinpath("hexapod.yaml").read_text().replace("name: hexapod", "name: broken")
-    (tmp_path / "broken.yaml").write_text(card.replace("urdf: hexapod.urdf", "urdf: broken.urdf"))
-    scenario = tmp_path / "s.yaml"
-    scenario.write_text(MINIMAL.replace("{name: hexapod}", f"{{name: {tmp_path / 'broken.yaml'}}}"))
-    code, out, err = legbot("validate", scenario)
+    code, out, err = legbot("validate", _scenario_on_urdf(tmp_path, "broken"))
     assert_one_line(code, err, f"{tmp_path / 'broken.urdf'}: {expected}")
 
 
 def test_a_urdf_that_is_a_fifo_is_one_line_not_a_hang(tmp_path):
     os.mkfifo(tmp_path / "fifo.urdf")
-    card = (SCENARIOS.parent / "robots" / "hexapod.yaml").read_text().replace("name: hexapod", "name: fifo")
-    (tmp_path / "fifo.yaml").write_text(card.replace("urdf: hexapod.urdf", "urdf: fifo.urdf"))
-    scenario = tmp_path / "s.yaml"
-    scenario.write_text(MINIMAL.replace("{name: hexapod}", f"{{name: {tmp_path / 'fifo.yaml'}}}"))
-    code, out, err = legbot("validate", scenario)
+    code, out, err = legbot("validate", _scenario_on_urdf(tmp_path, "fifo"))
     assert_one_line(code, err, f"{tmp_path / 'fifo.urdf'}: cannot read the URDF: expected a regular file")
+
+
+def _scenario_on_urdf(tmp_path, name):
+    """A scenario on a copy of the hexapod card named ``name`` whose URDF is ``name``.urdf."""
+    card = (SCENARIOS.parent / "robots" / "hexapod.yaml").read_text().replace("name: hexapod", f"name: {name}")
+    (tmp_path / f"{name}.yaml").write_text(card.replace("urdf: hexapod.urdf", f"urdf: {name}.urdf"))
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(MINIMAL.replace("{name: hexapod}", f"{{name: {tmp_path / f'{name}.yaml'}}}"))
+    return scenario
 
 
 LOG_PATHS = [
