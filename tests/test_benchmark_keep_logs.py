@@ -12,12 +12,17 @@ from legbot.sweep import RunSpec, run_is_done
 from legbot.sweep_analysis import analysis_path, log_dropped, log_stamp
 
 
+# the metrics of a run as store_metrics keeps them (the fields the cell table reads)
+METRICS = {"falls": 0, "final_error_m": 0.1, "time_to_goal_s": None, "cost_of_transport": 1.0, "collisions": {},
+           "step_time_s": 0.001}
+
+
 def _finished_run(tmp_path, seed, success, status="goal"):
     """A RunSpec whose log (any bytes) has a kept analysis and kept metrics stamped to it."""
     log = tmp_path / f"cell-seed{seed}.mcap"
     log.write_bytes(b"log of seed %d" % seed)
     analysis_path(log).write_text(json.dumps({**log_stamp(log), "analysis": {"complete": True, "status": status}}))
-    metrics_path(log).write_text(json.dumps({**log_stamp(log), "metrics": {"success": success}}))
+    metrics_path(log).write_text(json.dumps({**log_stamp(log), "metrics": {**METRICS, "success": success}}))
     return RunSpec((("method", "walk"),), (), seed, log)
 
 
@@ -32,7 +37,7 @@ def test_prune_keeps_the_lowest_seed_of_each_outcome(tmp_path):
     assert running.log_path.is_file()
     for run in runs:
         assert run_is_done(run.log_path)
-        assert load_metrics(run.log_path) == {"success": outcomes[run.seed]}
+        assert load_metrics(run.log_path) == {**METRICS, "success": outcomes[run.seed]}
         assert log_dropped(run.log_path) == (run.seed not in kept)
 
 

@@ -284,3 +284,16 @@ def test_a_file_that_is_a_list_says_what_it_should_map(tmp_path, command, what):
     path.write_text("- a\n- b\n")
     one_line_exit_2([command, str(path), "--out", str(tmp_path / "out")],
                     [f"{path}:1: expected a mapping of {what} at the top level"])
+
+
+@pytest.mark.parametrize("metrics", [[1], {"success": True}, {"collisions": 3}, None, "x"])
+def test_tampered_benchmark_metrics_are_measured_again(tmp_path, metrics):
+    from legbot.benchmark.logs import load_metrics, metrics_path, store_metrics
+    from test_analysis import write_run
+
+    log = tmp_path / "run.mcap"
+    write_run(log)
+    measured = store_metrics(log)
+    metrics_path(log).write_text(json.dumps({**log_stamp(log), "metrics": metrics}))
+    assert load_metrics(log) == measured
+    assert json.loads(metrics_path(log).read_text())["metrics"] == measured  # and kept again

@@ -37,13 +37,24 @@ def load_metrics(log_path):
     the log was dropped, else measured now (and kept). Raises UserError when neither works."""
     try:
         kept = json.loads(metrics_path(log_path).read_text())
-        if isinstance(kept, dict) and made_from(kept, log_path) and "metrics" in kept:
+        if isinstance(kept, dict) and made_from(kept, log_path) and _well_formed(kept.get("metrics")):
             return kept["metrics"]
-    except (OSError, ValueError):
+    except (OSError, ValueError, RecursionError):  # a damaged or edited file: measured again
         pass
     if log_dropped(log_path):
         raise UserError(f"{log_path}: the log was dropped (keep_logs) and its metrics are missing")
     return store_metrics(log_path)
+
+
+#: what the cell table reads of a run's metrics (legbot.analysis.benchmark_metrics.cell_metrics)
+READ_METRICS = ("success", "falls", "final_error_m", "time_to_goal_s", "cost_of_transport", "collisions",
+                "step_time_s")
+
+
+def _well_formed(metrics):
+    """Whether kept ``metrics`` have the shape store_metrics writes (an edited file may not)."""
+    return (isinstance(metrics, dict) and all(key in metrics for key in READ_METRICS)
+            and isinstance(metrics["collisions"], dict))
 
 
 def keep_metrics(log_path):
