@@ -92,6 +92,35 @@ def test_ctrl_c_ends_a_run_with_a_complete_log_and_exit_130(tmp_path):
     assert (result.status, result.complete) == ("interrupted", True)
 
 
+#: The console script's body, with a line on stderr once the light entry module is in (a SIGINT before
+#: that lands in Python's start-up or the script's own two imports, a few milliseconds legbot cannot guard).
+ENTRY = "import sys; from legbot.entry import main; sys.stderr.write('up\\n'); sys.stderr.flush(); main()"
+
+
+@pytest.mark.parametrize("delay_s", [0.0, 0.05, 0.15, 0.3])
+def test_ctrl_c_while_the_cli_loads_is_one_line_and_exit_130(tmp_path, delay_s):
+    # At 0 to 0.3 s the CLI is still importing click, yaml, numpy and pybullet; later it is running,
+    # which ends with 130 too: whenever the signal lands, there is no traceback.
+    process = subprocess.Popen([sys.executable, "-c", ENTRY, "run", str(SCENARIOS / "demo.yaml"),
+                                "--out", str(tmp_path / "run.mcap"), "--set", "duration_s=300", "--set",
+                                "sensors=[{name: pose, type: body_pose}]"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert process.stderr.readline() == "up\n"
+    time.sleep(delay_s)
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 130 and "Traceback" not in err, err
+    assert err.strip().splitlines()[-1] == "aborted" or "interrupted" in err, err
+
+
+def test_the_console_script_is_the_light_entry_module():
+    import tomllib
+
+    with open(SCENARIOS.parent / "pyproject.toml", "rb") as handle:
+        scripts = tomllib.load(handle)["project"]["scripts"]
+    assert scripts["legbot"] == "legbot.entry:main"
+
+
 LATE_SIGNAL = """
 import os, signal, sys
 from legbot.recording.writer import Recorder
