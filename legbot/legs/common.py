@@ -2,6 +2,7 @@
 
 import dataclasses
 import math
+import re
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -43,9 +44,29 @@ def reaches(leg, feet_xyz):
     return np.array(ok, dtype=bool)
 
 
+#: A number as URDF parsers (PyBullet's among them) read it: plain decimal or scientific notation.
+#: Python's float() also takes "0_6", "١" or "infinity", which PyBullet would read as something else.
+PLAIN_NUMBER = re.compile(r"[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?")
+
+#: The largest magnitude of any URDF number legbot accepts (m, rad, kg, kg m^2, N m, rad/s): beyond a
+#: thousand kilometres, tonnes or radians it is a typo, and PyBullet's float32 geometry loses millimetres.
+MAX_MAGNITUDE = 1e6
+
+#: How far (a fraction of the trace) a diagonal inertia may break the triangle inequality, such as
+#: ixx + iyy >= izz: a flat plate sits on the bound and its printed values are rounded.
+INERTIA_TOLERANCE = 1e-3
+
+JOINTS_THAT_MOVE = ("revolute", "continuous", "prismatic")
+
+
+def plain_float(text):
+    """The number a URDF attribute's (stripped) text spells in plain notation, else NaN."""
+    return float(text) if PLAIN_NUMBER.fullmatch(text.strip()) else math.nan
+
+
 def floats(text, default):
     """The numbers of a URDF attribute such as ``xyz="0 0.1 0"``, or ``default`` when absent."""
-    return tuple(float(v) for v in text.split()) if text is not None else default
+    return tuple(plain_float(v) for v in text.split()) if text is not None else default
 
 
 def close(a, b, tol=1e-6):
@@ -72,12 +93,24 @@ class Urdf:
         except (OSError, ET.ParseError) as exc:
             raise UserError(f"{path}: cannot read the URDF: {exc}") from None
         self.path = path
-        self.joints = {j.get("name"): j for j in root.iter("joint")}
-        self.links = {link.get("name"): link for link in root.iter("link")}
-        self.mass_kg = sum(self.number(mass, "value", link) for link in root.iter("link")
-                           for mass in link.iter("mass"))
+        self.joints = self._by_name(root, "joint")
+        self.links = self._by_name(root, "link")
         for owner in [*self.links.values(), *self.joints.values()]:
             self._check_geometry(owner)
+        self.mass_kg = sum(self.number(mass, "value", link) for link in root.iter("link")
+                           for mass in link.iter("mass"))
+
+    def _by_name(self, root, tag):
+        """Name -> element of the ``tag`` elements; UserError when two share a name (PyBullet
+        would load both, and legbot would read only the last)."""
+        elements = {}
+        for element in root.iter(tag):
+            name = element.get("name")
+            if name in elements:
+                raise UserError(f"{self.path}: {tag} {name!r} <{tag} name>: expected each {tag} name once, "
+                                f"found {name!r} twice")
+            elements[name] = element
+        return elements
 
     def _check_geometry(self, owner):
         """UserError naming the file, the element and the attribute when an origin or a shape of
@@ -86,25 +119,69 @@ class Urdf:
         for origin in owner.iter("origin"):
             self.origin(owner, origin)
         for inertial in owner.iter("inertial"):
-            if inertial.find("mass") is None:
+            mass = inertial.find("mass")
+            if mass is None:
                 raise UserError(f"{self._where(owner, inertial)}: expected a <mass> element, found none")
-            if self.number(inertial.find("mass"), "value", owner) < 0:
-                raise UserError(f"{self._where(owner, inertial.find('mass'), 'value')}: expected a mass >= 0, "
-                                f"found {inertial.find('mass').get('value')!r}")
+            self._at_least(mass, "value", owner, "a mass >= 0", 0.0)
             for inertia in inertial.iter("inertia"):
-                for attribute in INERTIA_TERMS:
-                    self.number(inertia, attribute, owner)
+                self._check_inertia(inertia, owner)
         for dynamics in owner.iter("dynamics"):
             for attribute in ("damping", "friction"):
                 if dynamics.get(attribute) is not None:
                     self.number(dynamics, attribute, owner)
+        if owner.tag == "joint" and owner.find("limit") is not None:
+            self._check_limit(owner, owner.find("limit"))
         for shape in owner.findall("*/geometry/*"):
             if shape.tag == "mesh" and not shape.get("filename"):
                 raise UserError(f"{self._where(owner, shape, 'filename')}: expected a file name, found none")
-            if shape.tag == "box":
-                self.vector(shape, "size", owner)
+            if shape.tag == "box" and min(self.vector(shape, "size", owner)) <= 0:
+                raise UserError(f"{self._where(owner, shape, 'size')}: expected 3 sizes > 0, "
+                                f"found {shape.get('size')!r}")
             for attribute in SHAPE_DIMENSIONS.get(shape.tag, ()):
-                self.number(shape, attribute, owner)
+                self._above(shape, attribute, owner, f"a {attribute} > 0", 0.0)
+
+    def _check_inertia(self, inertia, owner):
+        """UserError unless the diagonal of ``inertia`` is >= 0 and each term at most the sum of
+        the other two (within INERTIA_TOLERANCE): what any rigid body's inertia is."""
+        for attribute in INERTIA_TERMS:
+            self.number(inertia, attribute, owner)
+        diagonal = {attribute: self._at_least(inertia, attribute, owner, f"{attribute} >= 0", 0.0)
+                    for attribute in ("ixx", "iyy", "izz")}
+        trace = sum(diagonal.values())
+        for attribute, value in diagonal.items():
+            others = " + ".join(name for name in diagonal if name != attribute)
+            if value > trace - value + INERTIA_TOLERANCE * trace:
+                raise UserError(f"{self._where(owner, inertia, attribute)}: expected at most {others} "
+                                f"({trace - value:g}), as for any rigid body, found {inertia.get(attribute)!r}")
+
+    def _check_limit(self, joint, limit):
+        """UserError when a joint's <limit> has an effort < 0, a velocity <= 0 on a joint that
+        moves, or (revolute, prismatic) lower > upper; absent attributes are the card's business."""
+        if limit.get("effort") is not None:
+            self._at_least(limit, "effort", joint, "an effort >= 0", 0.0)
+        if limit.get("velocity") is not None and joint.get("type") in JOINTS_THAT_MOVE:
+            self._above(limit, "velocity", joint, "a velocity > 0", 0.0)
+        if joint.get("type") in ("revolute", "prismatic"):
+            lower = self.number(limit, "lower", joint) if limit.get("lower") is not None else 0.0
+            if limit.get("upper") is not None and lower > self.number(limit, "upper", joint):
+                raise UserError(f"{self._where(joint, limit, 'lower')}: expected lower <= upper "
+                                f"({limit.get('upper')}), found {limit.get('lower')!r}")
+
+    def _at_least(self, element, attribute, owner, expected, bound):
+        """The number in ``attribute``, which must be >= ``bound`` (``expected`` says so)."""
+        value = self.number(element, attribute, owner)
+        if value < bound:
+            raise UserError(f"{self._where(owner, element, attribute)}: expected {expected}, "
+                            f"found {element.get(attribute)!r}")
+        return value
+
+    def _above(self, element, attribute, owner, expected, bound):
+        """The number in ``attribute``, which must be > ``bound`` (``expected`` says so)."""
+        value = self.number(element, attribute, owner)
+        if value <= bound:
+            raise UserError(f"{self._where(owner, element, attribute)}: expected {expected}, "
+                            f"found {element.get(attribute)!r}")
+        return value
 
     def _where(self, owner, element, attribute=None):
         """How a problem line names ``element`` (an attribute of it) of link or joint ``owner``."""
@@ -112,15 +189,16 @@ class Urdf:
         return f"{self.path}: {owner.tag} {owner.get('name')!r} {tag}"
 
     def number(self, element, attribute, owner):
-        """The finite number in ``element``'s ``attribute`` (``owner``: its link or joint);
-        UserError naming the file, the element and the attribute otherwise."""
+        """The finite number, in plain notation and of magnitude at most MAX_MAGNITUDE, in
+        ``element``'s ``attribute`` (``owner``: its link or joint); UserError naming the file,
+        the element and the attribute otherwise."""
         text = element.get(attribute)
-        try:
-            value = float(text)
-        except (TypeError, ValueError):
-            value = math.nan
+        value = plain_float(text) if text is not None else math.nan
         if not math.isfinite(value):
             raise UserError(f"{self._where(owner, element, attribute)}: expected a finite number, found {text!r}")
+        if abs(value) > MAX_MAGNITUDE:
+            raise UserError(f"{self._where(owner, element, attribute)}: expected a magnitude at most "
+                            f"{MAX_MAGNITUDE:,.0f}, found {text!r}")
         return value
 
     def vector(self, element, attribute, owner, default=None):
@@ -136,6 +214,9 @@ class Urdf:
             values = ()
         if len(values) != 3 or not all(math.isfinite(v) for v in values):
             raise UserError(f"{self._where(owner, element, attribute)}: expected 3 finite numbers, found {text!r}")
+        if max(abs(v) for v in values) > MAX_MAGNITUDE:
+            raise UserError(f"{self._where(owner, element, attribute)}: expected magnitudes at most "
+                            f"{MAX_MAGNITUDE:,.0f}, found {text!r}")
         return values
 
     def _required(self, joint, tag):
