@@ -111,6 +111,15 @@ def test_a_broken_urdf_is_one_line_from_validate(tmp_path, label, text, replacem
     assert_one_line(code, err, f"{tmp_path / 'broken.urdf'}: {expected}")
 
 
+def test_a_transmission_naming_a_joint_is_not_a_second_joint(tmp_path):
+    urdf = (SCENARIOS.parent / "robots" / "hexapod.urdf").read_text()
+    transmission = ('<transmission name="t"><joint name="LF_coxa"><hardwareInterface>Effort</hardwareInterface>'
+                    '</joint></transmission>\n</robot>')
+    (tmp_path / "ros.urdf").write_text(urdf.replace("</robot>", transmission))
+    code, out, err = legbot("validate", _scenario_on_urdf(tmp_path, "ros"))
+    assert code == 0, err
+
+
 def test_a_urdf_that_is_a_fifo_is_one_line_not_a_hang(tmp_path):
     os.mkfifo(tmp_path / "fifo.urdf")
     code, out, err = legbot("validate", _scenario_on_urdf(tmp_path, "fifo"))

@@ -97,14 +97,14 @@ class Urdf:
         self.links = self._by_name(root, "link")
         for owner in [*self.links.values(), *self.joints.values()]:
             self._check_geometry(owner)
-        self.mass_kg = sum(self.number(mass, "value", link) for link in root.iter("link")
+        self.mass_kg = sum(self.number(mass, "value", link) for link in self.links.values()
                            for mass in link.iter("mass"))
 
     def _by_name(self, root, tag):
-        """Name -> element of the ``tag`` elements; UserError when two share a name (PyBullet
-        would load both, and legbot would read only the last)."""
+        """Name -> element of the robot's ``tag`` elements (not a <transmission>'s <joint>);
+        UserError when two share a name (legbot would read only the last of them)."""
         elements = {}
-        for element in root.iter(tag):
+        for element in root.findall(tag):
             name = element.get("name")
             if name in elements:
                 raise UserError(f"{self.path}: {tag} {name!r} <{tag} name>: expected each {tag} name once, "
