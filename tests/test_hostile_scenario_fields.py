@@ -93,6 +93,30 @@ def test_cli_refuses_a_sensor_named_like_another_sensors_sub_topic(write_yaml):
     assert_one_line(code, lines, f"{path}:10: sensors.2.name: expected letters, digits")
 
 
+#: (scenario, --set that renames a sensor, the channel it would share with the controller's own readings)
+DERIVED_CHANNELS = [
+    ("hyq/base.yaml", "sensors.1.name=terrain_map", "terrain_map"),
+    ("hyq/base.yaml", "sensors.1.name=heightmap_LF", "heightmap_LF"),
+    ("titan8/base.yaml", "sensors.4.name=camera_obstacle", "camera_obstacle"),
+    ("centauro/base.yaml", "sensors.1.name=centauro_segmented", "centauro_segmented"),
+    ("aquro/tof-base.yaml", "sensors.1.name=ddgng", "ddgng"),
+]
+
+
+@pytest.mark.parametrize("scenario,override,channel", DERIVED_CHANNELS, ids=[c[2] for c in DERIVED_CHANNELS])
+def test_cli_refuses_a_sensor_named_like_a_controllers_derived_channel(scenario, override, channel):
+    code, lines, _ = validate(str(ROOT / "scenarios" / scenario), "--set", override)
+    index = override.split(".")[1]
+    assert_one_line(code, lines, f"sensors.{index}.name: expected a name other than {channel!r}, the channel "
+                                 f"/sensors/{channel} where controller")
+
+
+def test_a_derived_channel_name_is_free_when_the_controller_does_not_derive_it():
+    code, lines, _ = validate(str(ROOT / "scenarios" / "hyq" / "base.yaml"), "--set", "sensors.1.name=terrain_map",
+                              "--set", "controller.params.vision=false")
+    assert code == 0, lines
+
+
 def test_every_shipped_sensor_name_is_valid():
     kits = sorted((ROOT / "robots" / "kits").glob("*.yaml"))
     names = {s["name"] for kit in kits for s in yaml.safe_load(kit.read_text())["sensors"]}

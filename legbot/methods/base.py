@@ -75,7 +75,8 @@ class Controller(abc.ABC):
     constructor raises UserError for a robot or parameters the method cannot work with; it
     must not call PyBullet, so that ``check`` (what `legbot validate` and `legbot run` test
     before building the world) can construct it. Override ``check`` for what only the
-    scenario shows (e.g. a parameter naming a sensor).
+    scenario shows (e.g. a parameter naming a sensor), and ``derived_channels`` when ``step``
+    returns Command.perception readings.
     """
 
     Params = None
@@ -83,19 +84,30 @@ class Controller(abc.ABC):
     read_sensors = None
 
     @classmethod
+    def derived_channels(cls, params, robot):
+        """The sensor names of the Command.perception readings ``step`` may return with
+        ``params`` on ``robot``: each is recorded on /sensors/<name>, so no sensor may have it."""
+        return ()
+
+    @classmethod
     def check(cls, scenario, robot):
         """Problems (one line each) that would stop this controller from running ``scenario``
-        on ``robot`` (a RobotCard): missing sensor kinds, then whatever the constructor refuses."""
+        on ``robot`` (a RobotCard): a sensor named like a derived channel, missing sensor kinds,
+        then whatever the constructor refuses."""
+        channels = set(cls.derived_channels(scenario.controller.params, robot))
+        problems = [f"{scenario.source}: sensors.{s.position}.name: expected a name other than {s.name!r}, the "
+                    f"channel /sensors/{s.name} where controller {scenario.controller.name!r} records what it "
+                    f"derives" for s in scenario.sensors if s.name in channels]
         kinds = {s.type for s in scenario.sensors}
         missing = [k for k in cls.required_sensors if k not in kinds]
         if missing:
-            return [f"{scenario.source}: sensors: controller {scenario.controller.name!r} needs sensors of "
-                    f"type {', '.join(missing)}; add them to the sensors list"]
+            return problems + [f"{scenario.source}: sensors: controller {scenario.controller.name!r} needs sensors "
+                               f"of type {', '.join(missing)}; add them to the sensors list"]
         try:
             cls(scenario.controller.params, robot, ControlContext.of(scenario))
         except UserError as exc:
-            return [f"{scenario.source}: {line}" for line in exc.problems]
-        return []
+            return problems + [f"{scenario.source}: {line}" for line in exc.problems]
+        return problems
 
     def __init__(self, params, robot, context):
         self.params = params

@@ -86,6 +86,7 @@ class CentauroParams:
 
 
 TRAIL_SPACING_M, TRAIL_POINTS = 0.05, 60  # the body's path, kept for looks that move back along it
+SEGMENTED_CHANNEL = "centauro_segmented"  # the sensor name of the segmented cloud it records
 LOOK_WAYPOINT_M = 0.2  # a look moving back follows that path through points this far apart
 
 
@@ -96,6 +97,11 @@ class Centauro(Controller):
     Params = CentauroParams
     required_sensors = ("lidar", "body_pose")
     read_sensors = ("lidar", "body_pose")
+
+    @classmethod
+    def derived_channels(cls, params, robot):
+        """The segmented cloud."""
+        return (SEGMENTED_CHANNEL,)
 
     @classmethod
     def check(cls, scenario, robot):
@@ -329,7 +335,7 @@ class Centauro(Controller):
         if seg.boxes:  # draw the box as planned: the segmented one re-measured from the rays
             k = min(range(len(seg.boxes)), key=lambda i: math.dist(seg.boxes[i].center_xy, box.center_xy))
             seg = dataclasses.replace(seg, boxes=seg.boxes[:k] + (box,) + seg.boxes[k + 1:])
-        self.perception.append(Reading("centauro_segmented", "segmented_cloud", self.t,
+        self.perception.append(Reading(SEGMENTED_CHANNEL, "segmented_cloud", self.t,
                                        {"ground_z": seg.ground_z, "n_points": int(len(seg.points)),
                                         "labels": np.bincount(seg.labels + 2).tolist(), "gaps_m": list(seg.gaps_m),
                                         "planes_z": [p.z for p in seg.planes], "n_boxes": len(seg.boxes)},

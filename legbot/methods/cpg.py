@@ -68,6 +68,7 @@ from legbot.perception.tof_map import TopologicalMap, crop, merge_tof
 from legbot.readings import first_of_kind
 from legbot.robots import UnreachableError
 
+MAP_CHANNEL = "ddgng"  # the sensor name of the DD-GNG map it records with perception on
 GRAVITY = 9.81
 LOADED = 0.05  # fraction of the robot's weight on a paw that counts as support
 
@@ -113,6 +114,11 @@ class Cpg(Controller):
     Params = CpgParams
     required_sensors = ("foot_contact",)
     read_sensors = ("foot_contact", "body_pose", "tof")
+
+    @classmethod
+    def derived_channels(cls, params, robot):
+        """The DD-GNG map, with perception on."""
+        return (MAP_CHANNEL,) if params.perception_hz > 0 else ()
 
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)
@@ -288,7 +294,7 @@ class Cpg(Controller):
             if len(rungs) != self.n_rungs:
                 self.n_rungs = len(rungs)
                 decisions.append({"kind": "ladder_rungs", "rungs": rungs})
-        return [self.map.reading("ddgng", t)]
+        return [self.map.reading(MAP_CHANNEL, t)]
 
     def _redirect(self, leg, pose, t, decisions):
         """Move a swing's landing point to a safe node when the map shows an obstacle there

@@ -98,6 +98,15 @@ class Hyq(Controller):
     read_sensors = ("body_pose", "camera", "joint_state")
 
     @classmethod
+    def derived_channels(cls, params, robot):
+        """With ``vision``: the terrain map and each leg's heightmap."""
+        if not params.vision:
+            return ()
+        from legbot.methods.hyq_footholds import derived_channels
+
+        return derived_channels(robot.leg_names)
+
+    @classmethod
     def check(cls, scenario, robot):
         """Also: with ``vision`` the scenario carries a camera sensor (the RGB-D camera it maps from)."""
         problems = super().check(scenario, robot)

@@ -76,6 +76,19 @@ def yaw_quaternion(yaw):
     return (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
 
 
+TERRAIN_MAP_CHANNEL = "terrain_map"  # the sensor name of the merged map it records now and then
+
+
+def heightmap_channel(leg):
+    """The sensor name of the heightmap recorded at each foothold decision of ``leg``."""
+    return f"heightmap_{leg}"
+
+
+def derived_channels(leg_names):
+    """The sensor names of every Reading FootholdVision returns on a robot of ``leg_names``."""
+    return (TERRAIN_MAP_CHANNEL, *(heightmap_channel(leg) for leg in leg_names))
+
+
 class FootholdVision:
     """Map and per-leg foothold decisions for ``robot`` (a RobotCard)."""
 
@@ -120,7 +133,7 @@ class FootholdVision:
         self.index = MapIndex(self.mapper.update(cloud[keep], base, rotation))
         self.map_version += 1
         if self.map_version % self.map_log_every == 1:
-            return Reading("terrain_map", "terrain_map", camera.t, {"n_points": len(self.mapper.points)},
+            return Reading(TERRAIN_MAP_CHANNEL, "terrain_map", camera.t, {"n_points": len(self.mapper.points)},
                            points=self.mapper.points.astype(np.float32), frame_id="world")
         return None
 
@@ -280,4 +293,4 @@ class FootholdVision:
         corner_w = base[:2] + [c * corner_hf[0] - s * corner_hf[1], s * corner_hf[0] + c * corner_hf[1]]
         grid = GridMap(hm.astype(np.float32), PIXEL_M, (float(corner_w[0]), float(corner_w[1]),
                                                          float(base[2] + foothold_hf[2])), yaw_quaternion(yaw))
-        return Reading(f"heightmap_{leg}", "heightmap", t, {"leg": leg}, grid=grid, frame_id="world")
+        return Reading(heightmap_channel(leg), "heightmap", t, {"leg": leg}, grid=grid, frame_id="world")

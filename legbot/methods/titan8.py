@@ -107,6 +107,11 @@ def camera_estimate(measurement, camera, frame):
             "depth_m": measurement.depth_m, "distance_m": measurement.distance_m}
 
 
+def obstacle_channel(camera):
+    """The sensor name of the obstacle measurement derived from camera sensor ``camera``."""
+    return f"{camera}_obstacle"
+
+
 @CONTROLLERS.register("titan8")
 class Titan8(Controller):
     """Behaviour selection from camera + ultrasonic: A1 default, A2 stride, A3 climb, A4 detour."""
@@ -114,6 +119,11 @@ class Titan8(Controller):
     Params = Titan8Params
     required_sensors = ("camera", "ultrasonic")
     read_sensors = ("camera", "ultrasonic")
+
+    @classmethod
+    def derived_channels(cls, params, robot):
+        """The camera's obstacle measurement."""
+        return (obstacle_channel(params.camera),)
 
     @classmethod
     def check(cls, scenario, robot):
@@ -173,7 +183,7 @@ class Titan8(Controller):
             self.sighting = sighting
         binary = np.repeat(measurement.binary[:, :, None], 3, axis=2)
         estimates = [camera_estimate(measurement, camera, frame)] if measurement.found else []
-        reading = Reading(sensor=f"{self.params.camera}_obstacle", kind="obstacle_measurement", t=frame.t,
+        reading = Reading(sensor=obstacle_channel(self.params.camera), kind="obstacle_measurement", t=frame.t,
                           values=measurement.to_values(), image=binary, frame_id=frame.sensor)
         return [reading], estimates
 
