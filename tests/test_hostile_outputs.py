@@ -225,6 +225,16 @@ REPORT_INPUTS = [
      "cells: expected a cell for method, robot and course ('walk', 'hexapod', 'flat')"),
     ("metrics of text", "benchmark", "cells.json", json.dumps({**TABLE, "cells": [
         {**TABLE["cells"][0], "reason": None, "metrics": "x"}]}), "cells.0.metrics: expected a mapping or null"),
+    ("no methods", "benchmark", "cells.json", json.dumps({**TABLE, "methods": [], "cells": []}),
+     "methods: expected a non-empty list, as a suite has, found []"),
+    ("no courses", "benchmark", "cells.json", json.dumps({**TABLE, "courses": [], "cells": []}),
+     "courses: expected a non-empty list"),
+    ("a method twice", "benchmark", "cells.json", json.dumps({**TABLE, "methods": ["walk", "walk"]}),
+     'methods: expected each name once, found ["walk", "walk"]'),
+    ("a method not a name", "benchmark", "cells.json", json.dumps({**TABLE, "methods": [["walk"]]}),
+     'methods.0: expected a string, found ["walk"]'),
+    ("an unknown baseline", "benchmark", "cells.json", json.dumps({**TABLE, "baseline": "wlak"}),
+     "baseline: expected 'walk' or one of the methods (walk), found \"wlak\""),
 ]
 
 
@@ -242,6 +252,14 @@ def test_a_well_formed_cells_table_loads(tmp_path):
 
     (tmp_path / "cells.json").write_text(json.dumps(TABLE))
     assert load_table(tmp_path / "cells.json") == TABLE
+
+
+def test_a_suite_without_the_baseline_still_loads(tmp_path):
+    from legbot.reports.benchmark import load_table
+
+    table = {**TABLE, "methods": ["tactile"], "cells": [{**TABLE["cells"][0], "method": "tactile"}]}
+    (tmp_path / "cells.json").write_text(json.dumps(table))
+    assert load_table(tmp_path / "cells.json")["baseline"] == "walk"
 
 
 REPORT_OUTS = [

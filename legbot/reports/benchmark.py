@@ -9,6 +9,7 @@ success rate on a course of its paper's obstacle kinds, and where it does not.
 """
 
 import itertools
+import json
 import math
 import os
 import pathlib
@@ -20,6 +21,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from legbot.analysis.benchmark_metrics import COLLISION_KINDS  # noqa: E402
+from legbot.benchmark.methods import BASELINE  # noqa: E402
 from legbot.benchmark.runner import CELLS_FILE  # noqa: E402
 from legbot.errors import UserError  # noqa: E402
 from legbot.reports.inputs import NUMBER, OPTIONAL_NUMBER, check_fields, check_strings, read_json  # noqa: E402
@@ -40,10 +42,19 @@ METRIC_FIELDS = {"n": int, "success_rate": NUMBER, "time_to_goal_s": OPTIONAL_NU
 
 def load_table(source):
     """cells.json at ``source``; UserError naming the file and the entry when it does not have
-    the shape legbot benchmark writes (every method x robot x course cell included)."""
+    the shape legbot benchmark writes (methods, robots and courses each a non-empty list of
+    distinct names, the baseline one of the methods or the catalogue's, every method x robot x
+    course cell included)."""
     table = check_fields(source, "", read_json(source), TABLE_FIELDS)
     for key in ("methods", "robots", "courses"):
-        check_strings(source, key, table[key])
+        names = check_strings(source, key, table[key])
+        if not names:
+            raise UserError(f"{source}: {key}: expected a non-empty list, as a suite has, found []")
+        if len(set(names)) != len(names):
+            raise UserError(f"{source}: {key}: expected each name once, found {json.dumps(names)[:80]}")
+    if table["baseline"] not in (*table["methods"], BASELINE):
+        raise UserError(f"{source}: baseline: expected {BASELINE!r} or one of the methods "
+                        f"({', '.join(table['methods'])[:80]}), found {json.dumps(table['baseline'])[:40]}")
     for method, courses in table["paper_courses"].items():
         check_strings(source, f"paper_courses.{method}", courses)
     for i, cell in enumerate(table["cells"]):
