@@ -107,10 +107,10 @@ def _check_log_path(out):
     if os.path.isdir(out):  # not Path.is_dir: it raises on a name longer than 255 bytes
         raise UserError(f"--out {str(out)!r}: expected a log file, found a directory")
     if os.path.lexists(out):
-        problem = file_problem(out)
-        if problem is not None and not problem.startswith("cannot open"):  # that one the writer names
+        problem = file_problem(out, lookup_errors=False)  # a symlink loop, say: the writer names it
+        if problem is not None:
             raise UserError(f"--out {out}: {problem}")
-        if problem is None and not _starts_as_mcap(out):
+        if not _starts_as_mcap(out):
             raise UserError(f"--out {out}: the file exists and is not an MCAP log; expected a new or log file path "
                             f"(it would be overwritten)")
     _check_writable_dir(out.parent, f"--out {out}")

@@ -142,17 +142,18 @@ def parse_text(text, where, numbered=True):
     return data, builder.lines
 
 
-def file_problem(path):
+def file_problem(path, lookup_errors=True):
     """Why ``path`` cannot be read as a regular file ("file not found", ...), or None if it can.
 
     A directory, FIFO or device would fail or block in read(); a symlink loop or a name longer
-    than the system allows is an OSError, given here as its reason."""
+    than the system allows is an OSError, given here as its reason, or taken for no problem
+    when not ``lookup_errors`` (for a caller whose own open() names it)."""
     try:
         mode = os.stat(path).st_mode
     except FileNotFoundError:
         return "file not found"
     except OSError as exc:
-        return f"cannot open the file ({exc.strerror})"
+        return f"cannot open the file ({exc.strerror})" if lookup_errors else None
     if stat.S_ISDIR(mode):
         return "expected a regular file, found a directory"
     return None if stat.S_ISREG(mode) else "expected a regular file"

@@ -139,6 +139,7 @@ LOG_PATHS = [
     ("a missing directory of /proc", "/proc/x.mcap", "/proc/x.mcap: cannot write the log: No such file or directory"),
     ("a device", "/dev/full", "--out /dev/full: expected a regular file"),
     ("a FIFO (opening it would block)", "fifo.mcap", "fifo.mcap: expected a regular file"),
+    ("a symlink loop", "loop.mcap", "loop.mcap: cannot write the log: Too many levels of symbolic links"),
     ("the scenario itself", "s.yaml", "s.yaml: the file exists and is not an MCAP log"),
     ("empty", "", "--out '.': expected a log file, found a directory"),
     ("a name longer than 255 bytes", "d" * 300 + ".mcap", "cannot write the log: File name too long"),
@@ -151,6 +152,8 @@ def test_a_log_that_cannot_be_written_is_one_line(tmp_path, label, out, expected
     path.write_text(MINIMAL)
     if out == "fifo.mcap":
         os.mkfifo(tmp_path / out)
+    if out == "loop.mcap":
+        os.symlink(out, tmp_path / out)
     code, stdout, err = legbot("run", path, "--quiet", "--out", out if out.startswith("/") or not out else tmp_path / out)
     assert_one_line(code, err, expected)
     assert stdout == ""
