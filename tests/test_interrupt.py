@@ -93,11 +93,12 @@ def test_ctrl_c_ends_a_run_with_a_complete_log_and_exit_130(tmp_path):
 
 
 #: The console script's body, with a line on stderr once the light entry module is in (a SIGINT before
-#: that lands in Python's start-up or the script's own two imports, a few milliseconds legbot cannot guard).
+#: that lands in Python's start-up or the script's own two imports, a few milliseconds legbot cannot guard;
+#: the same holds for the few bytecodes between the line and main's try, so the test waits 10 ms at least).
 ENTRY = "import sys; from legbot.entry import main; sys.stderr.write('up\\n'); sys.stderr.flush(); main()"
 
 
-@pytest.mark.parametrize("delay_s", [0.0, 0.05, 0.15, 0.3])
+@pytest.mark.parametrize("delay_s", [0.01, 0.05, 0.15, 0.3])
 def test_ctrl_c_while_the_cli_loads_is_one_line_and_exit_130(tmp_path, delay_s):
     # At 0 to 0.3 s the CLI is still importing click, yaml, numpy and pybullet; later it is running,
     # which ends with 130 too: whenever the signal lands, there is no traceback.
