@@ -14,6 +14,7 @@ import dataclasses
 import itertools
 import json
 import math
+import os
 import pathlib
 import re
 import tempfile
@@ -304,6 +305,7 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
     from legbot.sweep_backends import StopRequests, run_local
 
     _check_writable(out_dir)
+    check_out_files(out_dir, ["summary.json", "summary.csv"], runs)
     todo = [run for run in runs if not run_is_done(run.log_path)]
     events = _Events(progress, on_finished)
     if progress:
@@ -338,6 +340,28 @@ def _check_writable(out_dir):
         tempfile.TemporaryFile(dir=out_dir).close()
     except OSError as exc:
         raise UserError(f"--out {out_dir}: cannot write files in the directory ({exc.strerror})") from None
+
+
+def run_files(run):
+    """The names of the files a sweep writes and reads back for ``run`` in its output directory."""
+    from legbot.sweep_analysis import analysis_path
+
+    return [run.log_path.name, analysis_path(run.log_path).name]
+
+
+def check_out_files(out_dir, names, runs=()):
+    """A UserError when one of the files ``names`` in ``out_dir`` exists but is not a regular
+    file, or one of the files of ``runs`` (``run_files``) is neither a regular file nor a
+    directory: a FIFO would block the sweep for ever, /dev/zero behind a symlink would be read
+    without end, a directory for the summary would fail after every run. (A directory in place
+    of a run's log fails that run alone, as any log that cannot be written.)"""
+    for name, directory_ok in [(name, False) for name in names] + [(name, True) for run in runs
+                                                                    for name in run_files(run)]:
+        problem = file_problem(out_dir / name)
+        if problem is None or problem == "file not found" or (directory_ok and os.path.isdir(out_dir / name)):
+            continue
+        raise UserError(f"--out {out_dir}: {name}: {problem} (legbot writes this file; move it away or choose "
+                        f"another --out)")
 
 
 def execute(sweep, run, log_path):

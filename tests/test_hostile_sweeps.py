@@ -297,3 +297,42 @@ def test_tampered_benchmark_metrics_are_measured_again(tmp_path, metrics):
     metrics_path(log).write_text(json.dumps({**log_stamp(log), "metrics": metrics}))
     assert load_metrics(log) == measured
     assert json.loads(metrics_path(log).read_text())["metrics"] == measured  # and kept again
+
+
+# fuzz3: a file of --out that legbot writes or reads back but is not a regular file is one line
+# before the first run, not a sweep blocked for ever (a FIFO: SIGTERM does not end it either) or
+# reading /dev/zero without end.
+
+def _fifo(path):
+    os.mkfifo(path)
+
+
+OUT_FILES = [
+    ("summary.json a FIFO", "sweep", "summary.json", _fifo),
+    ("summary.csv a FIFO", "sweep", "summary.csv", _fifo),
+    ("summary.json a directory", "sweep", "summary.json", os.mkdir),
+    ("the log a FIFO", "sweep", "base-seed0.mcap", _fifo),
+    ("the kept analysis a FIFO", "sweep", "base-seed0.analysis.json", _fifo),
+    ("the kept analysis /dev/zero", "sweep", "base-seed0.analysis.json", lambda p: os.symlink("/dev/zero", p)),
+    ("cells.json a FIFO", "benchmark", "cells.json", _fifo),
+    ("the kept metrics a FIFO", "benchmark", "method=walk-robot=hexapod-course=flat-seed1.metrics.json", _fifo),
+]
+
+
+@pytest.mark.parametrize("label,command,name,make", OUT_FILES, ids=[c[0] for c in OUT_FILES])
+def test_an_out_file_that_is_not_a_regular_file_is_one_line_before_the_first_run(tmp_path, base, label, command,
+                                                                                   name, make):
+    path = tmp_path / "in.yaml"
+    if command == "sweep":
+        path.write_text("base: base.yaml\n")
+    else:
+        shutil.copytree(REPO / "scenarios" / "benchmark" / "courses", tmp_path / "courses")
+        path.write_text(SUITE)
+    out = tmp_path / "out"
+    out.mkdir()
+    make(out / name)
+    code, _, err = legbot(command, str(path), "--out", str(out), "--jobs", "1", timeout=60)
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1, err
+    assert lines[0].startswith(f"error: --out {out}: {name}: expected a regular file"), lines
+    assert sorted(p.name for p in out.iterdir()) == [name]
