@@ -15,10 +15,10 @@ MINIMAL = ("name: t\nduration_s: 0.2\nrobot: {name: hexapod}\ngoal: {position: [
            "controller: {name: walk, rate_hz: 120}\nsensors: [{name: pose, type: body_pose, rate_hz: 60}]\n")
 
 
-def legbot(*args):
+def legbot(*args, timeout=120):
     """(exit code, stdout, stderr) of the CLI."""
     done = subprocess.run([sys.executable, "-m", "legbot.cli", *map(str, args)], capture_output=True, text=True,
-                          timeout=120)
+                          timeout=timeout)
     return done.returncode, done.stdout, done.stderr
 
 
@@ -219,7 +219,8 @@ REPORT_INPUTS = [
      "0.relative_error: required field missing"),
     ("a row with a text error", "hexapod", "summary.json", json.dumps([{**ROW, "final_error.dx_m": "abc"}]),
      '0.final_error.dx_m: expected a number, found "abc"'),
-    ("summary a directory", "hexapod", "summary.json", None, "cannot read the file: Is a directory"),
+    ("summary a directory", "hexapod", "summary.json", None,
+     "cannot read the file: expected a regular file, found a directory"),
     ("cells not JSON", "benchmark", "cells.json", "{not json", "expected JSON as legbot writes it"),
     ("cells a list", "benchmark", "cells.json", "[1]", "the file: expected a mapping, found a list"),
     ("cells empty", "benchmark", "cells.json", "{}", "name: required field missing"),
@@ -249,6 +250,19 @@ def test_a_malformed_report_input_is_one_line(tmp_path, label, paper, name, cont
     source.mkdir() if content is None else source.write_text(content)
     code, out, err = legbot("report", paper, source.parent, "--out", tmp_path / "out")
     assert_one_line(code, err, f"{source}: {expected}")
+
+
+#: fuzz3: a summary.json that is a FIFO blocked the report (and train-error-model) for ever, one that
+#: is a symlink to /dev/zero was read without end.
+SPECIAL_SUMMARIES = [("a FIFO", os.mkfifo), ("/dev/zero", lambda path: os.symlink("/dev/zero", path))]
+
+
+@pytest.mark.parametrize("command", [["report", "hexapod"], ["train-error-model"]], ids=["report", "train"])
+@pytest.mark.parametrize("label,make", SPECIAL_SUMMARIES, ids=[c[0] for c in SPECIAL_SUMMARIES])
+def test_a_summary_that_is_not_a_regular_file_is_one_line_not_a_hang(tmp_path, command, label, make):
+    make(tmp_path / "summary.json")
+    code, out, err = legbot(*command, tmp_path, "--out", tmp_path / "out", timeout=30)
+    assert_one_line(code, err, f"{tmp_path / 'summary.json'}: cannot read the file: expected a regular file")
 
 
 def test_a_well_formed_cells_table_loads(tmp_path):

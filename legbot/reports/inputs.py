@@ -5,13 +5,18 @@ from deep inside a table."""
 import json
 
 from legbot.errors import UserError
+from legbot.yamlio import file_problem
 
 NUMBER = (int, float)
 OPTIONAL_NUMBER = (int, float, type(None))
 
 
 def read_json(path):
-    """The parsed JSON of the file at ``path``; UserError naming it when it cannot be read or parsed."""
+    """The parsed JSON of the file at ``path``; UserError naming it when it cannot be read or parsed,
+    or is not a regular file (a FIFO would block, /dev/zero be read without end)."""
+    problem = file_problem(path)
+    if problem is not None:
+        raise UserError(f"{path}: cannot read the file: {problem}")
     try:
         text = path.read_text()
     except (OSError, UnicodeDecodeError) as exc:
