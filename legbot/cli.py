@@ -305,6 +305,21 @@ def report(paper, sweep_dir, out):
     click.echo(str(path))
 
 
+MAX_FOOTHOLD_RENDERINGS = 200_000  # heightmaps train-foothold-classifier renders and keeps; the paper's 7,700
+
+
+def _check_positive(option, value):
+    """A UserError naming ``option`` unless ``value`` >= 1."""
+    if value < 1:
+        raise UserError(f"{option}: expected a positive number, found {value}")
+
+
+def _check_seed(seed):
+    """A UserError unless --seed ``seed`` is an integer 0 <= seed < 2**64, as a scenario's seed."""
+    if not 0 <= seed < 2**64:
+        raise UserError(f"--seed: expected an integer from 0 to 2**64 - 1, found {seed}")
+
+
 @cli.command(name="train-error-model")
 @click.argument("sweep_dir", type=click.Path(file_okay=False, path_type=pathlib.Path))
 @click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
@@ -323,6 +338,8 @@ def train_error_model(sweep_dir, out, epochs, seed):
     """
     from legbot.learning.train import format_report, train_error_model as train
 
+    _check_positive("--epochs", epochs)
+    _check_seed(seed)
     out = out or sweep_dir / "learned"
     trained = train(sweep_dir, out, epochs=epochs, seed=seed)
     text = format_report(trained)
@@ -356,8 +373,16 @@ def train_foothold_classifier(robot, out, n_train, n_holdout, samples, seed):
     from legbot.robots import load_robot
 
     for name, value in (("--patterns", n_train), ("--holdout", n_holdout), ("--samples", samples)):
-        if value < 1:
-            raise UserError(f"{name}: expected a positive number, found {value}")
+        _check_positive(name, value)
+    _check_seed(seed)
+    renderings = (2 * n_train + n_holdout) * samples
+    if renderings > MAX_FOOTHOLD_RENDERINGS:
+        raise UserError(f"--patterns {n_train}, --holdout {n_holdout}, --samples {samples}: {renderings:,} heightmaps "
+                        f"to render ((2 x patterns + holdout) x samples), each kept in memory; expected at most "
+                        f"{MAX_FOOTHOLD_RENDERINGS:,} (the paper: 7,700)")
+    if out is not None and out.suffix != ".npz":
+        raise UserError(f"--out {out}: expected a file name ending in .npz (numpy adds .npz to any other, and the "
+                        f"accuracies are written beside it as {out.with_suffix('.json').name})")
     out = out or WEIGHTS_PATH
     trained = train(load_robot(robot), out, n_train=n_train, n_holdout=n_holdout, samples=samples, seed=seed)
     click.echo(format_report(trained), nl=False)

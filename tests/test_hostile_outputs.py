@@ -373,3 +373,31 @@ def test_a_decision_whose_time_is_not_a_number_is_one_line(tmp_path, monkeypatch
     write_run(tmp_path / "run.mcap")
     code, out, err = legbot("analyze", tmp_path / "run.mcap")
     assert_one_line(code, err, f"{tmp_path / 'run.mcap'}: /controller/decisions: t: expected a finite number")
+
+
+#: fuzz3: training options that gave a traceback (a negative or 65-bit seed), grew memory without
+#: end (a billion patterns), or wrote beside a file that is not a weights file (numpy appends
+#: .npz to any --out, and the accuracies went to --out's name with .json: /etc/passwd.json).
+TRAINING_OPTIONS = [
+    ("foothold seed -1", ["train-foothold-classifier", "--seed", "-1"], "--seed: expected an integer from 0"),
+    ("foothold seed 2**64", ["train-foothold-classifier", "--seed", str(2**64)], "--seed: expected an integer from 0"),
+    ("a billion patterns", ["train-foothold-classifier", "--patterns", "1000000000"],
+     "--patterns 1000000000, --holdout 11, --samples 100: 200,000,001,100 heightmaps to render"),
+    ("a billion samples", ["train-foothold-classifier", "--samples", "1000000000"], "expected at most 200,000"),
+    ("an --out not .npz", ["train-foothold-classifier", "--out", "{tmp}/notes.yaml"],
+     "--out {tmp}/notes.yaml: expected a file name ending in .npz"),
+    ("error model epochs 0", ["train-error-model", "{tmp}", "--epochs", "0"], "--epochs: expected a positive number"),
+    ("error model seed 2**64", ["train-error-model", "{tmp}", "--seed", str(2**64)],
+     "--seed: expected an integer from 0 to 2**64 - 1"),
+]
+
+
+@pytest.mark.parametrize("label,args,expected", TRAINING_OPTIONS, ids=[c[0] for c in TRAINING_OPTIONS])
+def test_a_bad_training_option_is_one_line_at_once(tmp_path, label, args, expected):
+    (tmp_path / "notes.yaml").write_text("mine\n")
+    args = [arg.format(tmp=tmp_path) for arg in args]
+    if args[0] == "train-foothold-classifier" and "--out" not in args:
+        args += ["--out", str(tmp_path / "w.npz")]
+    code, out, err = legbot(*args, timeout=30)
+    assert_one_line(code, err, expected.format(tmp=tmp_path))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.yaml"]
