@@ -95,7 +95,8 @@ class SensorSpec:
                           "/sensors/<name> and /sensors/<name>/<image, depth, ...>")
     type: str = field(doc="sensor type (see `legbot list sensors`)")
     link: str = field("base", doc="robot link the sensor is mounted on")
-    xyz: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount offset in the link frame", unit="m")
+    xyz: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount offset in the link frame, each at most "
+                                                                 "100 m", unit="m", min=-100, max=100)
     rpy_deg: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount rotation roll, pitch, yaw",
                                                 unit="deg")
     rate_hz: float | None = field(None, doc="sampling rate; the physics rate must be a whole multiple of it. "

@@ -51,6 +51,8 @@ BAD_SETS = [
     ("zero timestep", "physics.timestep_s=0", "physics.timestep_s: expected a value > 0"),
     ("subnormal control rate", "controller.rate_hz=5.0e-324", "controller.rate_hz: expected a rate that divides"),
     ("subnormal sensor rate", "sensors.0.rate_hz=5.0e-324", "sensors.0.rate_hz: expected a rate that divides"),
+    # fuzz3: validate passed it and `legbot run` crashed with a traceback (foot targets of nan)
+    ("sensor mounted 1e100 m away", "sensors.0.xyz=[1.0e+100, 0, 0]", "sensors.0.xyz: expected a value <= 100 m"),
 ]
 
 
