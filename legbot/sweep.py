@@ -32,7 +32,8 @@ SWEEP_KEYS = (
      "[wave, tripod]`, set like `--set`) or a *named axis*: any name whose values are each `{name: label, "
      "set: {dotted.path: value, ...}}`, so one grid value sets several fields"),
     ("seeds", "list of integers >= 0, or {count: N, start: S}", "[0]",
-     "each grid point is run once per seed; `{count: 3}` is `[0, 1, 2]`"),
+     "each grid point is run once per seed; `{count: 3}` is `[0, 1, 2]` (the only place to set `seed`: grid and "
+     "set may not)"),
     ("set", "mapping of dotted.path: value", "{}", "fixed overrides applied to every run, before the grid's"),
 )
 KNOWN_KEYS = tuple(key for key, *_ in SWEEP_KEYS)
@@ -158,6 +159,12 @@ def _slug(value):
     return "".join(c if c.isalnum() or c in ".-" else "_" for c in text)
 
 
+def _set_keys(key, values=None):
+    """The dotted paths ``key`` sets: itself, or for a named grid axis (``values``) those of its values' sets."""
+    named = [k for v in values or () if isinstance(v, dict) for k in v["set"]]
+    return named if named else [key]
+
+
 def load_sweep(path):
     """Read and check a sweep file; a UserError naming the field for each mistake."""
     path = pathlib.Path(path)
@@ -206,6 +213,9 @@ def load_sweep(path):
     lines = {(section, key): sourced.locate((section, key)) or str(path)
              for section in ("grid", "set") for key in (data.get(section) or {})}
     for (section, key), where in lines.items():
+        if "seed" in _set_keys(key, data[section][key] if section == "grid" else None):
+            raise UserError(f"{where}: {section}: {key}: sets seed, which every run takes from `seeds` instead; "
+                            f"expected the seeds in seeds: [...]")
         odd = _not_plain(data[section][key])
         if odd:
             raise UserError(f"{where}: {section}: {key}: expected numbers, strings, booleans, null, lists and "

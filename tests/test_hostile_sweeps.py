@@ -98,6 +98,11 @@ def test_exponent_floats_reach_the_run_as_with_set(tmp_path, base):
                                                    "strings, booleans, null, lists and mappings, found a YAML "
                                                    "bytes value"),
     ("grid:\n  d:\n    - {name: a, set: {description: [1, !!binary aGVsbG8=]}}\n", "sweep.yaml:4: grid: d: expected"),
+
+    # fuzz3: `seeds` replaced these without a word: two runs labelled seed=1 and seed=2 both ran seed 0
+    ("grid:\n  seed: [1, 2]\n", "sweep.yaml:3: grid: seed: sets seed, which every run takes from `seeds` instead"),
+    ("set: {seed: 5}\n", "sweep.yaml:2: set: seed: sets seed, which every run takes from `seeds`"),
+    ("grid:\n  s:\n    - {name: a, set: {seed: 1}}\n    - {name: b, set: {seed: 2}}\n", "sweep.yaml:4: grid: s: sets seed"),
 ])
 def test_a_value_json_cannot_hold_is_one_line(tmp_path, base, text, expected):
     path = tmp_path / "sweep.yaml"

@@ -163,7 +163,7 @@ def test_named_axis_sets_several_fields_and_labels_runs(write_yaml, tmp_path):
 
 def test_a_broken_base_scenario_is_reported_once_not_per_run(write_yaml, tmp_path):
     write_yaml("name: b\nrobot: {name: hexapod}\ncontroller: {name: walk}\n", "base.yaml")  # no goal
-    path = write_yaml({"base": "base.yaml", "grid": {"seed": [1, 2]}, "seeds": [0, 1]}, "sweep.yaml")
+    path = write_yaml({"base": "base.yaml", "grid": {"duration_s": [1, 2]}, "seeds": [0, 1]}, "sweep.yaml")
     with pytest.raises(UserError) as caught:
         run_sweep(load_sweep(path), tmp_path / "out")
     assert caught.value.problems == [f"{path}: base: {tmp_path / 'base.yaml'}:1: goal: required field missing; "
