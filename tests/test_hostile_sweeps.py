@@ -232,6 +232,9 @@ def course(name, body):
                                                        "found '../evil'"]),
     (SUITE + "recording: {bogus: 1}\n", {}, ["suite.yaml:8: recording.bogus: unknown key 'bogus'"]),
     (SUITE + "recording: {jpeg_quality: 500}\n", {}, ["suite.yaml:8: recording.jpeg_quality: "]),
+    # fuzz3: a misspelt sensor type capped no sensor, without a word
+    (SUITE + "max_rate_hz: {camra: 2}\n", {}, ["suite.yaml:8: max_rate_hz: unknown sensor type 'camra' (did you "
+                                               "mean 'camera'?); expected one of body_pose, camera"]),
     (SUITE.replace("[flat]", "[tiny]"), {"tiny": course("tiny", "obstacles:\n  - {type: box, at: 0.5, "
                                                                 "size: [1.0e-9, 1.0e-9, 1.0e-9]}\n")},
      ["courses/tiny.yaml: obstacles.0.size: expected a value > 0 m, found 0.0 (as laid out for robot hexapod)"]),

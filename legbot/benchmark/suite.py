@@ -185,8 +185,13 @@ def load_suite(path):
             lines.append(f"{where('robots')}: robot {robot!r} has no sensor kit {kit_path(robot)}")
     if spec.scale == "absolute" and units_m is None:
         lines.append(f"{where('units_m')}: scale absolute needs units_m (metres per course unit)")
+    from legbot.sensors import SENSORS
+
     for kind, rate in spec.max_rate_hz.items():
-        if isinstance(rate, bool) or not isinstance(rate, (int, float)) or rate <= 0:
+        if kind not in SENSORS:
+            lines.append(f"{where('max_rate_hz')}: unknown sensor type {kind!r}{SENSORS.suggestion(str(kind))}; "
+                         f"expected one of {', '.join(SENSORS.names())}")
+        elif isinstance(rate, bool) or not isinstance(rate, (int, float)) or rate <= 0:
             lines.append(f"{where('max_rate_hz')}: {kind}: expected a rate in Hz > 0, found {rate!r}")
     if spec.duration.min_s > spec.duration.max_s:
         lines.append(f"{where('duration')}: expected min_s <= max_s")
