@@ -260,6 +260,16 @@ def test_benchmark_mistakes_name_the_file_and_field(tmp_path, suite, courses, ex
     assert not list((tmp_path / "out").glob("*.mcap"))
 
 
+def test_a_negative_spacing_is_named_as_such(tmp_path):
+    path = tmp_path / "neg.yaml"  # fuzz3: it was "can place up to 4,000 obstacles (spacing min -0.5 ...)"
+    path.write_text(course("neg", "scattered: {start: 0.2, length: 1.0, width: 1.0, spacing: [-0.5, null], "
+                                  "height: [0.32, 0.53], obstacle_length: [0.08, 0.12], "
+                                  "obstacle_width: [0.12, 0.38]}\n"))
+    with pytest.raises(UserError) as caught:
+        load_course(path)
+    assert caught.value.problems == [f"{path}:4: scattered.spacing: expected a min >= 0, found -0.5"]
+
+
 def test_the_shipped_scattered_course_is_within_the_bound():
     from legbot.benchmark.courses import MAX_FIELD_OBSTACLES, max_field_obstacles
 

@@ -191,6 +191,9 @@ def load_course(path):
     f = spec.scattered
     if f is not None and f.spacing[1] is not None and f.spacing[1] <= f.spacing[0]:
         raise UserError(f"{sourced.locate(('scattered', 'spacing'))}: scattered.spacing: expected min < max")
+    if f is not None and f.spacing[0] < 0:
+        raise UserError(f"{sourced.locate(('scattered', 'spacing'))}: scattered.spacing: expected a min >= 0, found "
+                        f"{f.spacing[0]:g}")
     for key in ("height", "obstacle_length", "obstacle_width"):
         low, high = getattr(f, key) if f is not None else (0, 0)
         if low > high:
