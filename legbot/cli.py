@@ -441,8 +441,8 @@ def main():
     try:
         cli.main(standalone_mode=False)
     except UserError as exc:
-        for line in exc.problems:
-            click.echo(f"error: {line}", err=True)
+        for line in exc.problems:  # a file name with a line break in it stays on its line
+            click.echo("error: " + line.replace("\r", "\\r").replace("\n", "\\n"), err=True)
         sys.exit(2)
     except click.exceptions.Abort:
         click.echo("aborted", err=True)

@@ -238,3 +238,11 @@ def test_cli_refuses_unicode_digits_and_undecodable_bytes_in_set(write_yaml):
                                (b"description=\xff", "expected UTF-8 text")):
         code, lines, _ = validate(path, "--set", override)  # argv bytes, as a shell passes them
         assert_one_line(code, lines, expected)
+
+
+@pytest.mark.parametrize("name", ["a\nb.yaml", "a\rb.yaml"], ids=["newline", "carriage return"])
+def test_a_file_name_with_a_line_break_stays_one_error_line(tmp_path, name):
+    path = tmp_path / name  # fuzz3: the line break split the error in two
+    code, lines, _ = validate(str(path))
+    shown = str(path).replace("\r", "\\r").replace("\n", "\\n")
+    assert_one_line(code, lines, f"{shown}: file not found")
