@@ -222,6 +222,8 @@ REPORT_INPUTS = [
     ("summary a directory", "hexapod", "summary.json", None,
      "cannot read the file: expected a regular file, found a directory"),
     ("cells not JSON", "benchmark", "cells.json", "{not json", "expected JSON as legbot writes it"),
+    ("cells a directory (it said: no cells.json)", "benchmark", "cells.json", None,
+     "cannot read the file: expected a regular file, found a directory"),
     ("cells a list", "benchmark", "cells.json", "[1]", "the file: expected a mapping, found a list"),
     ("cells empty", "benchmark", "cells.json", "{}", "name: required field missing"),
     ("a cell without reason", "benchmark", "cells.json",

@@ -274,7 +274,7 @@ def write_report(bench_dir, out):
     """Write ``out``/report.md and its heat maps from ``bench_dir``/cells.json; returns the path."""
     bench_dir, out = pathlib.Path(bench_dir), pathlib.Path(out)
     source = bench_dir / CELLS_FILE
-    if not source.is_file():
+    if not os.path.lexists(source):  # a directory or FIFO there is named by load_table
         raise UserError(f"{bench_dir}: no {CELLS_FILE}; run `legbot benchmark SUITE.yaml --out {bench_dir}` first")
     table = load_table(source)
     out.mkdir(parents=True, exist_ok=True)
