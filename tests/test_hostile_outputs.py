@@ -345,6 +345,18 @@ def test_a_log_path_or_status_that_is_wrong_is_one_line(tmp_path, label, make, e
     assert_one_line(code, err, f"{path}: {expected}")
 
 
+@pytest.mark.parametrize("fill", [b"\x00", b"\xff"], ids=["zeros", "0xff"])
+def test_a_log_damaged_in_the_middle_is_one_warning_line(tmp_path, fill):
+    path = tmp_path / "run.mcap"  # fuzz3: each of the reader's two passes gave its own "incomplete" line
+    write_run(path, chunk_size=2048, n=2000)
+    data = bytearray(path.read_bytes())
+    data[len(data) // 2:len(data) // 2 + 300] = fill * 300
+    path.write_bytes(bytes(data))
+    code, out, err = legbot("analyze", path)
+    lines = err.strip().splitlines()
+    assert code == 0 and len(lines) == 1 and lines[0].startswith(f"warning: {path}: log is incomplete"), lines
+
+
 @pytest.mark.parametrize("overrides", ["{not json", "[" * 100_000, "[1, 2]", '{"seed": 1' + "0" * 5000 + "}"])
 def test_a_log_whose_sweep_overrides_are_not_a_mapping_is_one_line(tmp_path, monkeypatch, overrides):
     import test_analysis

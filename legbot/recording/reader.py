@@ -98,7 +98,7 @@ class LogReader:
         message = (f"log is incomplete (it breaks off near byte {offset}: "
                    f"{type(exc).__name__}; was the run killed?); reading up to the last "
                    f"complete chunk")
-        if message not in self.warnings:
+        if not any(w.startswith("log is incomplete") for w in self.warnings):  # one break, seen by each pass
             self.warnings.append(message)
 
     def _scan(self):
