@@ -233,6 +233,10 @@ def set_path(data, dotted, value, origin):
         path.append(key)
         if last:
             node[key] = value
-        else:
-            node = node[key] if isinstance(node, list) else node.setdefault(key, {})
+            break
+        if isinstance(node, dict) and key not in node and _INDEX.fullmatch(keys[depth + 1]):
+            prefix = ".".join(keys[:depth + 1])
+            raise UserError(f"{origin}: {prefix}: no list here to take item {keys[depth + 1]} of (the file does not "
+                            f"set {prefix}); expected the whole list: --set {prefix}=[...]")
+        node = node[key] if isinstance(node, list) else node.setdefault(key, {})
     return tuple(path)

@@ -204,6 +204,10 @@ OVERRIDES = [
     ("key in a sensor", "sensors.0.0=1",
      "--set sensors.0.0: sensors.0.0: unknown key '0'; expected one of name, type, link, xyz, rpy_deg, rate_hz"),
     ("negative index", "sensors.-1.rate_hz=7", "--set sensors.-1.rate_hz: sensors.0.rate_hz: expected a rate"),
+    # fuzz3: an item of a list the file does not set made a mapping ("expected list of 3 numbers, found a mapping")
+    ("item of an unset list", "sensors.0.xyz.0=1", "--set sensors.0.xyz.0: sensors.0.xyz: no list here to take item 0 "
+                                                 "of (the file does not set sensors.0.xyz); expected the whole list"),
+    ("item of an unset top-level list", "obstacles.0.size=[1, 1, 1]", "--set obstacles.0.size: obstacles: no list here"),
 ]
 
 
