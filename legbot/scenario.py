@@ -30,6 +30,7 @@ TERRAIN_TYPES = ("flat",)
 # physics.timestep_s: 100 kHz to 20 Hz. Below 1e-5 s a run simulates next to nothing per second of
 # wall time (1e-300 s never ends); the upper bound keeps contacts stable.
 TIMESTEP_RANGE_S = (1e-5, 0.05)
+WORLD_HALF_M = 1000.0  # positions and sizes within 1 km of the origin (1e300 m overflowed analyze)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -38,13 +39,16 @@ class Physics:
                                            "take minutes per simulated second)", unit="s", gt=0,
                               min=TIMESTEP_RANGE_S[0], max=TIMESTEP_RANGE_S[1])
     solver_iterations: int = field(50, doc="PyBullet constraint-solver iterations per step", min=1, max=1000)
-    gravity_mps2: float = field(9.81, doc="gravity magnitude, acting along -z", unit="m/s^2", min=0)
+    gravity_mps2: float = field(9.81, doc="gravity magnitude, acting along -z, at most 100 (10 g)", unit="m/s^2",
+                                min=0, max=100)
 
 
 @dataclasses.dataclass(frozen=True)
 class Start:
-    x: float = field(0.0, doc="start position x (forward)", unit="m")
-    y: float = field(0.0, doc="start position y (left)", unit="m")
+    x: float = field(0.0, doc="start position x (forward), within 1 km of the origin", unit="m",
+                     min=-WORLD_HALF_M, max=WORLD_HALF_M)
+    y: float = field(0.0, doc="start position y (left), within 1 km of the origin", unit="m",
+                     min=-WORLD_HALF_M, max=WORLD_HALF_M)
     yaw_deg: float = field(0.0, doc="start heading, counter-clockwise from +x", unit="deg", min=-360, max=360)
 
 
@@ -64,12 +68,14 @@ class Terrain:
 @dataclasses.dataclass(frozen=True)
 class Obstacle:
     type: str = field(doc="shape", choices=OBSTACLE_TYPES)
-    position: tuple[float, float] = field(doc="centre of the footprint [x, y] in the world frame", unit="m")
+    position: tuple[float, float] = field(doc="centre of the footprint [x, y] in the world frame, within 1 km of "
+                                              "the origin", unit="m", min=-WORLD_HALF_M, max=WORLD_HALF_M)
     size: tuple[float, float, float] = field(
-        doc="full extents [length x, width y, height z]; a cylinder needs length == width (its diameter)",
-        unit="m", gt=0)
+        doc="full extents [length x, width y, height z], each at most 1 km; a cylinder needs length == width (its "
+            "diameter)", unit="m", gt=0, max=WORLD_HALF_M)
     yaw_deg: float = field(0.0, doc="rotation about z", unit="deg", min=-360, max=360)
-    z: float | None = field(None, doc="centre height; default: resting on the ground (height / 2)", unit="m")
+    z: float | None = field(None, doc="centre height, within 1 km of the ground; default: resting on the ground "
+                                      "(height / 2)", unit="m", min=-WORLD_HALF_M, max=WORLD_HALF_M)
     mass_kg: float = field(0.0, doc="mass; 0 makes the obstacle fixed", unit="kg", min=0)
     friction: float = field(0.8, doc="lateral friction coefficient", min=0)
     color: tuple[float, float, float, float] = field((0.8, 0.3, 0.2, 1.0), doc="RGBA, each 0..1", min=0, max=1)
@@ -124,8 +130,10 @@ class ControllerSpec:
 
 @dataclasses.dataclass(frozen=True)
 class Goal:
-    position: tuple[float, float] = field(doc="goal [x, y] in the world frame", unit="m")
-    tolerance_m: float = field(0.05, doc="radius within which the goal counts as reached", unit="m", gt=0)
+    position: tuple[float, float] = field(doc="goal [x, y] in the world frame, within 1 km of the origin", unit="m",
+                                          min=-WORLD_HALF_M, max=WORLD_HALF_M)
+    tolerance_m: float = field(0.05, doc="radius within which the goal counts as reached, at most 1 km", unit="m",
+                               gt=0, max=WORLD_HALF_M)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -53,6 +53,17 @@ BAD_SETS = [
     ("subnormal sensor rate", "sensors.0.rate_hz=5.0e-324", "sensors.0.rate_hz: expected a rate that divides"),
     # fuzz3: validate passed it and `legbot run` crashed with a traceback (foot targets of nan)
     ("sensor mounted 1e100 m away", "sensors.0.xyz=[1.0e+100, 0, 0]", "sensors.0.xyz: expected a value <= 100 m"),
+    # fuzz3: these ran, and analyze overflowed on them (a numpy warning in its output)
+    ("start 1e300 m away", "robot.start.x=1.0e+300", "robot.start.x: expected a value <= 1000.0 m"),
+    ("goal 1e300 m away", "goal.position=[0, -1.0e+300]", "goal.position: expected a value >= -1000.0 m"),
+    ("tolerance of 1e300 m", "goal.tolerance_m=1.0e+300", "goal.tolerance_m: expected a value <= 1000.0 m"),
+    ("gravity of 1e300", "physics.gravity_mps2=1.0e+300", "physics.gravity_mps2: expected a value <= 100 m/s^2"),
+    ("obstacle 1e300 m away", "obstacles=[{type: box, position: [1.0e+300, 0], size: [0.1, 0.1, 0.1]}]",
+     "obstacles.0.position: expected a value <= 1000.0 m"),
+    ("obstacle 1e300 m long", "obstacles=[{type: box, position: [1, 0], size: [1.0e+300, 0.1, 0.1]}]",
+     "obstacles.0.size: expected a value <= 1000.0 m"),
+    ("obstacle 1e300 m up", "obstacles=[{type: box, position: [1, 0], size: [0.1, 0.1, 0.1], z: 1.0e+300}]",
+     "obstacles.0.z: expected a value <= 1000.0 m"),
 ]
 
 
