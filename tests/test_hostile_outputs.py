@@ -299,6 +299,16 @@ def test_a_report_that_cannot_be_written_is_one_line(tmp_path, label, out, expec
     assert_one_line(code, err, expected)
 
 
+#: fuzz3 F6: a directory of another paper's logs gave a centauro report of "paper's plans: yes" (exit 0)
+@pytest.mark.parametrize("paper,wanted", [("centauro", "controller centauro"), ("aquro", "robot aquro")])
+def test_a_report_of_another_papers_logs_is_one_line(tmp_path, paper, wanted):
+    (tmp_path / "logs").mkdir()
+    write_run(tmp_path / "logs" / "run.mcap")
+    code, out, err = legbot("report", paper, tmp_path / "logs", "--out", tmp_path / "out")
+    assert_one_line(code, err, f"{tmp_path / 'logs'}: 1 .mcap log, none of {wanted}")
+    assert not (tmp_path / "out" / "report.md").exists()
+
+
 def test_titan8_report_of_only_unreadable_logs_is_exit_2(tmp_path):
     (tmp_path / "a.mcap").write_bytes(bytes(range(256)) * 12)
     code, out, err = legbot("report", "titan8", tmp_path, "--out", tmp_path / "out")

@@ -10,8 +10,8 @@ import numpy as np
 
 from legbot.analysis.analyze import analyze
 from legbot.analysis.gait_plot import draw_gait_diagram
-from legbot.errors import UserError
 from legbot.recording.reader import open_log
+from legbot.reports.inputs import logs_of
 
 matplotlib.use("Agg")
 
@@ -109,9 +109,8 @@ def _run_section(name, analysis, out_dir, log_path, cycles=False):
 def write_report(log_dir, out_dir):
     """Write ``out_dir``/report.md (and PNGs) from the aquro logs in ``log_dir``; returns its path."""
     log_dir, out_dir = pathlib.Path(log_dir), pathlib.Path(out_dir)
-    logs = {p.stem: p for p in sorted(log_dir.glob("*.mcap"))}
-    if not logs:
-        raise UserError(f"{log_dir}: no .mcap logs; run `make reproduce-aquro` first")
+    logs = {p.stem: p for p in logs_of(log_dir, lambda scenario: (scenario.get("robot") or {}).get("name") == "aquro",
+                                       "robot aquro", "run `make reproduce-aquro` first")}
     out_dir.mkdir(parents=True, exist_ok=True)
     runs = {name: analyze(path) for name, path in logs.items()}
     lines = [f"# AQuRo (CPG gaits, DD-GNG attention, affordances, ladder rungs), reproduced\n",

@@ -16,9 +16,9 @@ from legbot.analysis import estimation  # noqa: E402
 from legbot.analysis.analyze import analyze  # noqa: E402
 from legbot.analysis.frames import frame_positions  # noqa: E402
 from legbot.analysis.plans import crossings  # noqa: E402
-from legbot.errors import UserError  # noqa: E402
 from legbot.recording import channels  # noqa: E402
 from legbot.recording.reader import open_log  # noqa: E402
+from legbot.reports.inputs import logs_of  # noqa: E402
 
 # Table 1 of the paper (simulation column), m
 PAPER_TABLE1 = {"depth": {"min": 0.007, "max": 0.053, "avg": 0.026, "std": 0.030},
@@ -130,9 +130,8 @@ def disabled_primitives(log_path):
 def write_report(log_dir, out_dir):
     """Analyse every .mcap of ``log_dir`` and write ``out_dir``/report.md and the PNGs."""
     log_dir, out_dir = pathlib.Path(log_dir), pathlib.Path(out_dir)
-    paths = sorted(log_dir.glob("*.mcap")) if log_dir.is_dir() else []
-    if not paths:
-        raise UserError(f"{log_dir}: no .mcap logs in this directory; run the centauro scenarios first")
+    paths = logs_of(log_dir, lambda scenario: (scenario.get("controller") or {}).get("name") == "centauro",
+                    "controller centauro", "run the centauro scenarios first")
     out_dir.mkdir(parents=True, exist_ok=True)
     rows, errors = [], {"depth": [], "height": [], "center": []}
     for path in paths:

@@ -1,10 +1,11 @@
-"""The JSON files a report is made from (a sweep's summary.json, a benchmark's cells.json): one
-line naming the file and the entry when one is not what legbot wrote, instead of a traceback
-from deep inside a table."""
+"""What a report is made from: the JSON files (a sweep's summary.json, a benchmark's cells.json),
+one line naming the file and the entry when one is not what legbot wrote, instead of a traceback
+from deep inside a table; and the logs of a directory that belong to the report."""
 
 import json
 
 from legbot.errors import UserError
+from legbot.recording.reader import open_log
 from legbot.yamlio import file_problem
 
 NUMBER = (int, float)
@@ -76,3 +77,24 @@ def check_strings(path, where, value):
         if not isinstance(item, str):
             raise UserError(f"{path}: {where}.{i}: expected a string, found {json.dumps(item)[:40]}")
     return value
+
+
+def logs_of(log_dir, wanted, what, hint):
+    """The .mcap logs of directory ``log_dir`` whose scenario (a dict) ``wanted`` accepts, sorted
+    (a log that cannot be read stays in: the report names it); UserError naming the directory,
+    ``what`` the report wants and ``hint`` (how to make such logs) when there is none, so that
+    another paper's logs do not make a report of nothing."""
+    paths = sorted(log_dir.glob("*.mcap")) if log_dir.is_dir() else []
+    kept = [path for path in paths if _accepts(wanted, path)]
+    if not kept:
+        found = (f"{len(paths)} .mcap log{'' if len(paths) == 1 else 's'}, none of {what}" if paths
+                 else "no .mcap logs in this directory")
+        raise UserError(f"{log_dir}: {found}; {hint}")
+    return kept
+
+
+def _accepts(wanted, path):
+    try:
+        return wanted(open_log(path).scenario())
+    except UserError:
+        return True
