@@ -425,3 +425,10 @@ def test_a_bad_training_option_is_one_line_at_once(tmp_path, label, args, expect
     code, out, err = legbot(*args, timeout=30)
     assert_one_line(code, err, expected.format(tmp=tmp_path))
     assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.yaml"]
+
+
+def test_train_error_model_of_only_bad_logs_names_each_once(tmp_path):
+    (tmp_path / "d.mcap").write_bytes(b"")
+    code, out, err = legbot("train-error-model", tmp_path)
+    assert_one_line(code, err, f"{tmp_path}: no usable runs for training ({tmp_path / 'd.mcap'}: the file is empty")
+    assert err.count(str(tmp_path / "d.mcap")) == 1, err

@@ -256,7 +256,8 @@ def train_error_model(sweep_dir, out_dir, epochs=50, lr=1e-3, holdout_fraction=0
         raise UserError(f"need epochs >= 1, batch_size >= 1 and lr > 0, got {epochs}, {batch_size}, {lr}")
     sequences, skipped = dataset.load_sequences(sweep_dir, rate_hz, horizon_s)
     if not sequences:
-        reasons = "; ".join(f"{log}: {why}" for log, why in skipped[:3])
+        # a reason from a UserError names its log already
+        reasons = "; ".join(why if str(why).startswith(str(log)) else f"{log}: {why}" for log, why in skipped[:3])
         raise UserError(f"{sweep_dir}: no usable runs for training ({reasons})")
     train_seeds, heldout_seeds = dataset.split_by_seed([s.seed for s in sequences], holdout_fraction)
     train = [s for s in sequences if s.seed in train_seeds]
