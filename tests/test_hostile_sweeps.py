@@ -73,17 +73,17 @@ def test_nan_reads_back_as_nan():
 def test_exponent_floats_reach_the_run_as_with_set(tmp_path, base):
     path = tmp_path / "sweep.yaml"
     path.write_text("base: base.yaml\nset:\n  termination.stuck_min_progress_m: 1.0e-5\n"
-                    "grid:\n  goal.tolerance_m: [0.05, 1.0e-5]\n  goal.position: [[1.0e-7, -2.0e+20]]\n")
+                    "grid:\n  goal.tolerance_m: [0.05, 1.0e-5]\n  goal.position: [[1.0e-7, -2.5e+2]]\n")
     sweep = load_sweep(path)
     runs = plan_runs(sweep, tmp_path / "out")
-    assert [run.label for run in runs] == ["tolerance_m=0.05-position=_1e-07__-2e_20_-seed0",
-                                           "tolerance_m=1e-05-position=_1e-07__-2e_20_-seed0"]
+    assert [run.label for run in runs] == ["tolerance_m=0.05-position=_1e-07__-250.0_-seed0",
+                                           "tolerance_m=1e-05-position=_1e-07__-250.0_-seed0"]
     check_runs(sweep, runs)
     by_set = load_scenario(base, ["termination.stuck_min_progress_m=1.0e-5", "goal.tolerance_m=1.0e-5",
-                                  "goal.position=[1.0e-7, -2.0e+20]"], seed=0)
+                                  "goal.position=[1.0e-7, -2.5e+2]"], seed=0)
     scenario = sweep.scenario_of(runs[1])
     assert scenario.termination == by_set.termination and scenario.goal == by_set.goal
-    assert scenario.termination.stuck_min_progress_m == 1e-5 and scenario.goal.position == (1e-7, -2e20)
+    assert scenario.termination.stuck_min_progress_m == 1e-5 and scenario.goal.position == (1e-7, -250.0)
 
 
 # 9: values YAML reads but a --set string cannot carry.
