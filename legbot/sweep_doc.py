@@ -90,6 +90,10 @@ Values that would make a run hang or run out of memory are refused the same way:
 | rays one ray sensor casts per read (lidar beams x horizontal steps, ToF zones) | {preflight.MAX_RAYS_PER_READ:,} |
 | obstacles a benchmark course's scattered field can place | {courses.MAX_FIELD_OBSTACLES:,} |
 
+Positions (start, goal, obstacles), obstacle sizes and the goal tolerance stay within
+{scenario.WORLD_HALF_M:g} m of the origin, sensor mounts within 100 m of their link, and gravity is at most
+100 m/s^2: a course is metres long, and values of 1e300 overflowed the analysis.
+
 A sensor `name` is letters, digits, `_` or `-`, at most 64 characters (it names the sensor's
 topics, `/sensors/<name>/...`).
 """
