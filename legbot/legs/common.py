@@ -49,7 +49,7 @@ def reaches(leg, feet_xyz):
 PLAIN_NUMBER = re.compile(r"[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?")
 
 #: The largest magnitude of any URDF number legbot accepts (m, rad, kg, kg m^2, N m, rad/s): beyond a
-#: thousand kilometres, tonnes or radians it is a typo, and PyBullet's float32 geometry loses millimetres.
+#: thousand kilometres, tonnes or radians it is a typo.
 MAX_MAGNITUDE = 1e6
 
 #: How far (a fraction of the trace) a diagonal inertia may break the triangle inequality, such as
@@ -122,7 +122,7 @@ class Urdf:
             mass = inertial.find("mass")
             if mass is None:
                 raise UserError(f"{self._where(owner, inertial)}: expected a <mass> element, found none")
-            self._at_least(mass, "value", owner, "a mass >= 0", 0.0)
+            self._positive(mass, "value", owner, "a mass >= 0", zero_ok=True)
             for inertia in inertial.iter("inertia"):
                 self._check_inertia(inertia, owner)
         for dynamics in owner.iter("dynamics"):
@@ -138,14 +138,14 @@ class Urdf:
                 raise UserError(f"{self._where(owner, shape, 'size')}: expected 3 sizes > 0, "
                                 f"found {shape.get('size')!r}")
             for attribute in SHAPE_DIMENSIONS.get(shape.tag, ()):
-                self._above(shape, attribute, owner, f"a {attribute} > 0", 0.0)
+                self._positive(shape, attribute, owner, f"a {attribute} > 0")
 
     def _check_inertia(self, inertia, owner):
         """UserError unless the diagonal of ``inertia`` is >= 0 and each term at most the sum of
         the other two (within INERTIA_TOLERANCE): what any rigid body's inertia is."""
         for attribute in INERTIA_TERMS:
             self.number(inertia, attribute, owner)
-        diagonal = {attribute: self._at_least(inertia, attribute, owner, f"{attribute} >= 0", 0.0)
+        diagonal = {attribute: self._positive(inertia, attribute, owner, f"{attribute} >= 0", zero_ok=True)
                     for attribute in ("ixx", "iyy", "izz")}
         trace = sum(diagonal.values())
         for attribute, value in diagonal.items():
@@ -158,27 +158,19 @@ class Urdf:
         """UserError when a joint's <limit> has an effort < 0, a velocity <= 0 on a joint that
         moves, or (revolute, prismatic) lower > upper; absent attributes are the card's business."""
         if limit.get("effort") is not None:
-            self._at_least(limit, "effort", joint, "an effort >= 0", 0.0)
+            self._positive(limit, "effort", joint, "an effort >= 0", zero_ok=True)
         if limit.get("velocity") is not None and joint.get("type") in JOINTS_THAT_MOVE:
-            self._above(limit, "velocity", joint, "a velocity > 0", 0.0)
+            self._positive(limit, "velocity", joint, "a velocity > 0")
         if joint.get("type") in ("revolute", "prismatic"):
             lower = self.number(limit, "lower", joint) if limit.get("lower") is not None else 0.0
             if limit.get("upper") is not None and lower > self.number(limit, "upper", joint):
                 raise UserError(f"{self._where(joint, limit, 'lower')}: expected lower <= upper "
                                 f"({limit.get('upper')}), found {limit.get('lower')!r}")
 
-    def _at_least(self, element, attribute, owner, expected, bound):
-        """The number in ``attribute``, which must be >= ``bound`` (``expected`` says so)."""
+    def _positive(self, element, attribute, owner, expected, zero_ok=False):
+        """The number in ``attribute``, which must be > 0 (>= 0 with ``zero_ok``; ``expected`` says so)."""
         value = self.number(element, attribute, owner)
-        if value < bound:
-            raise UserError(f"{self._where(owner, element, attribute)}: expected {expected}, "
-                            f"found {element.get(attribute)!r}")
-        return value
-
-    def _above(self, element, attribute, owner, expected, bound):
-        """The number in ``attribute``, which must be > ``bound`` (``expected`` says so)."""
-        value = self.number(element, attribute, owner)
-        if value <= bound:
+        if value < 0 or (value == 0 and not zero_ok):
             raise UserError(f"{self._where(owner, element, attribute)}: expected {expected}, "
                             f"found {element.get(attribute)!r}")
         return value
