@@ -34,10 +34,11 @@ class Channel:
 
 TF = Channel("/tf", "foxglove.FrameTransforms", PROTOBUF,
              "Moving frames: world -> base link (the body pose) and parent link -> child link of "
-             "every moving joint (m, quaternion x y z w).")
+             "every moving joint (m, quaternion x y z w), and mount link -> sensor name of a LiDAR that "
+             "turns on its mount (roll_rate_deg_s).")
 TF_STATIC = Channel("/tf_static", "foxglove.FrameTransforms", PROTOBUF,
                     "Fixed frames, once at t = 0: parent -> child link of every fixed joint and "
-                    "mount link -> sensor name of every sensor.")
+                    "mount link -> sensor name of every sensor that does not turn on its mount.")
 ROBOT_MODEL = Channel("/robot/model", "foxglove.SceneUpdate", PROTOBUF,
                       "The robot's URDF visuals at t = 0, one frame-locked entity per link "
                       "(id link/<link>, frame_id = link), drawn where /tf puts the link.")

@@ -6,6 +6,7 @@ the mount offset (xyz in m, rpy in rad, PyBullet's convention R = Rz(yaw) Ry(pit
 
 import dataclasses
 import difflib
+import math
 
 import numpy as np
 import pybullet as p
@@ -39,6 +40,17 @@ class Pose:
 def rotation_matrix(quaternion):
     """The (3, 3) rotation matrix of a quaternion (x, y, z, w)."""
     return np.array(p.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
+
+
+def roll_quaternion(angle):
+    """Quaternion (x, y, z, w) of a rotation by ``angle`` (rad) about x."""
+    return (math.sin(angle / 2.0), 0.0, 0.0, math.cos(angle / 2.0))
+
+
+def rolled(pose, angle):
+    """``pose`` turned by ``angle`` (rad) about its own x axis."""
+    quaternion = p.multiplyTransforms((0, 0, 0), pose.quaternion, (0, 0, 0), roll_quaternion(angle))[1]
+    return Pose(pose.position, tuple(quaternion), rotation_matrix(quaternion))
 
 
 def check_link(links, link, where):

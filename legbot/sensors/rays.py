@@ -7,7 +7,9 @@ ray that hits the robot itself is re-cast from ``SELF_HIT_STEP_M`` beyond that h
 step must exceed Bullet's ~1 mm ray margin (a ray starting less than that inside a shape hits
 it again at fraction 0), so a surface within 2 mm behind a robot surface is not seen. Batches hold at most
 16,383 rays (a batch of exactly 16,384 silently returns nothing). A scan is instantaneous: the
-LiDAR's rotation during one revolution is not modelled.
+LiDAR's rotation during one revolution is not modelled. A LiDAR may also turn as a whole about its
+mount's x axis (``roll_rate_deg_s``, as CENTAURO's head turns its Puck): each scan is then cast
+from the sensor frame turned by that rate times the scan's time (legbot.sensors.frames.rolled).
 
 Cost: a ray that crosses one of the robot's mesh collision hulls costs ~10x a ray that does
 not (Bullet's convex ray test), so mount ray sensors clear of the body's hull where possible.
@@ -23,7 +25,7 @@ import pybullet as p
 from legbot.config import field
 from legbot.readings import Reading
 from legbot.sensors.base import Sensor, register
-from legbot.sensors.frames import MountFrame
+from legbot.sensors.frames import MountFrame, rolled
 
 MAX_BATCH = 16_383
 MAX_SELF_HITS = 6
@@ -120,9 +122,10 @@ class _RaySensor(Sensor):
         super().__init__(name, params, mount, world, rng)
         self.frame = MountFrame(world, mount, f"sensors.{name}")
 
-    def _scan(self):
-        """The sensor Pose, noisy ranges (m) and the valid-return mask of every ray."""
-        pose = self.frame.pose()
+    def _scan(self, pose=None):
+        """The sensor Pose (default: the mount frame's now), noisy ranges (m) and the
+        valid-return mask of every ray."""
+        pose = self.frame.pose() if pose is None else pose
         distance = cast(self.world, pose.position, pose.to_world(self.directions),
                         self.params.max_range_m)
         ranges, valid = _noisy_ranges(self.rng, distance, self.params.range_noise_std_m,
@@ -207,19 +210,29 @@ class Lidar(_RaySensor):
         max_range_m: float = field(10.0, doc="farther returns are dropped", unit="m", gt=0.0)
         range_noise_std_m: float = field(0.01, doc="std of Gaussian noise on each range",
                                          unit="m", min=0.0)
+        roll_rate_deg_s: float = field(0.0, doc="the whole scanner turns continuously about the mount's x axis "
+                                       "at this rate, so that over half a turn its fan sweeps a cone around that "
+                                       "axis (CENTAURO's head turns its Puck, paper sec. 4.1); 0: fixed. Its "
+                                       "frame is then on /tf, turned by the rate times the time",
+                                       unit="deg/s", min=-3600.0, max=3600.0)
 
         def __post_init__(self):
             _check_range(self)
 
     def __init__(self, name, params, mount, world, rng):
         super().__init__(name, params, mount, world, rng)
+        self.roll_rate_rad_s = math.radians(params.roll_rate_deg_s)
         self.directions = spin_directions(
             params.n_beams, math.radians(params.vertical_fov_deg),
             math.radians(params.horizontal_fov_deg), math.radians(params.horizontal_resolution_deg))
 
     def read(self, t):
-        """One scan at time ``t`` (s): returns as points in the sensor frame."""
-        pose, ranges, valid = self._scan()
+        """One scan at time ``t`` (s): returns as points in the sensor frame (turned by
+        ``roll_rate_deg_s`` times ``t`` about the mount's x axis)."""
+        pose = self.frame.pose()
+        if self.roll_rate_rad_s:
+            pose = rolled(pose, self.roll_rate_rad_s * t)
+        pose, ranges, valid = self._scan(pose)
         points = (self.directions[valid] * ranges[valid, None]).astype(np.float32)
         values = {"n_rays": len(self.directions), "n_points": len(points), **pose.as_values()}
         return Reading(self.name, self.kind, t, values, points=points)

@@ -261,7 +261,7 @@ def _step_loop(scenario, world, sensors, controller, recorder, progress, started
             if step % pose_every == 0:
                 recorder.pose(t, tuple(position), tuple(orientation))
             if step % tf_every == 0:
-                recorder.transforms(t, frames.moving())
+                recorder.transforms(t, frames.moving(t))
             if control:
                 if timing:  # wall time: only when asked, so default logs stay deterministic
                     began = time.perf_counter()

@@ -3,7 +3,9 @@
 ``world -> <base link>`` (the body pose), then ``parent link -> child link`` for every URDF
 joint: moving joints on /tf at the recording rate, fixed joints once on /tf_static. Every
 sensor gets a frame named after it, ``<mount link> -> <sensor name>`` with its mount offset,
-also on /tf_static: that is the frame_id of its images, depth images and point clouds.
+also on /tf_static: that is the frame_id of its images, depth images and point clouds. A sensor
+that turns on its mount (a LiDAR's ``roll_rate_deg_s``) has that frame on /tf instead, turned as
+the sensor turns it.
 """
 
 import math
@@ -11,6 +13,7 @@ import math
 import pybullet as p
 
 from legbot.recording.messages import WORLD_FRAME
+from legbot.sensors.frames import roll_quaternion
 
 
 def _relative(parent_pose, child_pose):
@@ -36,9 +39,15 @@ class RobotFrames:
             info = p.getJointInfo(world.robot_id, index, physicsClientId=world.client)
             edge = (name_of[info[16]], name_of[index])  # (parent link, child link)
             (self.fixed_joints if info[2] == p.JOINT_FIXED else self.moving_joints).append(edge)
-        self.sensors = [(self.base if s.link == "base" else s.link, s.name, tuple(s.xyz),
-                         p.getQuaternionFromEuler([math.radians(a) for a in s.rpy_deg]))
-                        for s in sensors]
+        self.sensors, self.turning = [], []  # (link, sensor, xyz, quaternion); turning: also the rate rad/s
+        for s in sensors:
+            mount = (self.base if s.link == "base" else s.link, s.name, tuple(s.xyz),
+                     p.getQuaternionFromEuler([math.radians(a) for a in s.rpy_deg]))
+            rate = math.radians(getattr(s.params, "roll_rate_deg_s", 0.0))  # only a LiDAR turns
+            if rate:
+                self.turning.append((*mount, rate))
+            else:
+                self.sensors.append(mount)
 
     def _poses(self, links):
         """Link name -> world (xyz, quaternion) of ``links``, from one p.getLinkStates call (the
@@ -59,8 +68,11 @@ class RobotFrames:
         poses = self._poses({link for edge in self.fixed_joints for link in edge})
         return self._edges(self.fixed_joints, poses) + list(self.sensors)
 
-    def moving(self):
-        """(parent, child, xyz m, quaternion xyzw) of the body in the world and every moving joint."""
+    def moving(self, t):
+        """(parent, child, xyz m, quaternion xyzw) of the body in the world, every moving joint
+        and every sensor turning on its mount, at time ``t`` (s)."""
         poses = self._poses({self.base} | {link for edge in self.moving_joints for link in edge})
         body = (WORLD_FRAME, self.base, tuple(poses[self.base][0]), tuple(poses[self.base][1]))
-        return [body] + self._edges(self.moving_joints, poses)
+        turning = [(link, name, xyz, p.multiplyTransforms((0, 0, 0), quat, (0, 0, 0), roll_quaternion(rate * t))[1])
+                   for link, name, xyz, quat, rate in self.turning]
+        return [body] + self._edges(self.moving_joints, poses) + turning
