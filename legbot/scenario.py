@@ -238,6 +238,11 @@ def _resolve_extends(path, seen=(), via=None):
     return Sourced(deep_merge(base.data, data), lines)
 
 
+def scenario_data(path):
+    """The mapping of scenario file ``path`` with its ``extends`` chain merged (before overrides)."""
+    return _resolve_extends(path).data
+
+
 def parse_override(text):
     """Split a ``dotted.path=value`` override; the value is read as YAML (numbers, lists, ...)."""
     printable = text.encode("utf-8", "backslashreplace").decode("utf-8")  # an undecodable argv byte: \udcff

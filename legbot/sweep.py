@@ -141,6 +141,13 @@ class Sweep:
         """The extra log metadata of one of its runs: the swept values and the sweep file."""
         return {"sweep_overrides": json.dumps(dict(run.point)), "sweep_file": str(self.source)}
 
+    def configuration(self):
+        """What every run shares, as plain data, for legbot.sweep_identity: the base scenario
+        with its extends chain merged, and the fixed overrides."""
+        from legbot.scenario import scenario_data
+
+        return {"base": scenario_data(self.base), "set": [list(pair) for pair in self.fixed]}
+
     after_run = None  # nothing to do after a run beyond its analysis (see legbot.sweep_named)
 
 
@@ -313,9 +320,11 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
     ``metadata_of``); the runs were checked before. ``on_finished(run, error)`` is called in
     this process after each run."""
     from legbot.sweep_backends import StopRequests, run_local
+    from legbot.sweep_identity import IDENTITY_FILE, claim
 
     _check_writable(out_dir)
-    check_out_files(out_dir, ["summary.json", "summary.csv"], runs)
+    check_out_files(out_dir, ["summary.json", "summary.csv", IDENTITY_FILE], runs)
+    claim(out_dir, source, runs)  # before a log is skipped as done or the summary overwritten
     todo = [run for run in runs if not run_is_done(run.log_path)]
     events = _Events(progress, on_finished)
     if progress:

@@ -31,6 +31,10 @@ class NamedScenarios:
         return build_scenario({**json.loads(run.scenario), "seed": run.seed}, source=str(self.source),
                               base_dir=self.source.parent)
 
+    def configuration(self):
+        """What every run shares, for legbot.sweep_identity: nothing, each run carries its scenario."""
+        return {}
+
     def metadata_of(self, run):
         """The extra log metadata of a run: its name's parts and the source file."""
         return {"sweep_overrides": json.dumps(dict(run.point)), "sweep_file": str(self.source)}

@@ -17,6 +17,7 @@ import pathlib
 from legbot.benchmark.logs import keep_metrics, load_metrics, metrics_path, prune
 from legbot.errors import UserError
 from legbot.sweep import SweepInterrupted, check_out_files, run_planned
+from legbot.sweep_identity import IDENTITY_FILE, check_claim
 from legbot.sweep_named import NamedScenarios, check_named, plan_named
 
 CELLS_FILE = "cells.json"
@@ -96,7 +97,8 @@ def run_benchmark(suite, out_dir, jobs=1, progress=None, backend="processes", ad
     runs, reasons = plan_benchmark(suite, out_dir)
     source = NamedScenarios(suite.path.resolve(), after_run=keep_metrics)
     check_named(source, runs)
-    check_out_files(out_dir, [CELLS_FILE] + [metrics_path(run.log_path).name for run in runs], runs)
+    check_out_files(out_dir, [CELLS_FILE, IDENTITY_FILE] + [metrics_path(run.log_path).name for run in runs], runs)
+    check_claim(out_dir, source, runs)  # before pruning: another benchmark's logs are not ours to delete
     by_cell = _by_cell(runs)
     on_finished = None
     if suite.keep_logs == "representative":
