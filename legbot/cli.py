@@ -7,6 +7,7 @@ import sys
 
 import click
 
+from legbot.cli_paths import NonEmptyPath, echo
 from legbot.cli_sweeps import benchmark, sweep
 from legbot.cli_training import train_error_model, train_foothold_classifier
 from legbot.errors import UserError
@@ -31,7 +32,7 @@ def _echo_cost(scenario):
 
     line = cost_line(scenario)
     if line:
-        click.echo(line, err=True)
+        echo(line, err=True)
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -52,8 +53,8 @@ cli.add_command(train_foothold_classifier)
 
 
 @cli.command()
-@click.argument("scenario", type=click.Path(dir_okay=False, path_type=pathlib.Path))
-@click.option("--out", type=click.Path(dir_okay=False, path_type=pathlib.Path),
+@click.argument("scenario", type=NonEmptyPath(dir_okay=False, path_type=pathlib.Path))
+@click.option("--out", type=NonEmptyPath(dir_okay=False, path_type=pathlib.Path),
               help="log file to write (default logs/<scenario>-<seed>-<time>.mcap)")
 @click.option("--seed", type=int, help="replace the scenario's seed")
 @click.option("--set", "overrides", multiple=True, metavar="PATH=VALUE",
@@ -96,9 +97,9 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
         if mirror is not None:
             mirror.close()
     if not quiet:
-        click.echo(f"status {result.status}: {result.reason}; {result.sim_time_s:.1f} s simulated in "
+        echo(f"status {result.status}: {result.reason}; {result.sim_time_s:.1f} s simulated in "
                    f"{result.wall_time_s:.1f} s ({result.real_time_factor:.1f}x real time)", err=True)
-    click.echo(str(result.log_path))
+    echo(result.log_path)
     if result.status == "interrupted":
         sys.exit(130)  # the log is complete; the exit code says the run did not end on its own
 
@@ -158,9 +159,9 @@ def _expand_logs(paths):
 
 
 @cli.command()
-@click.argument("logs", nargs=-1, required=True, type=click.Path(path_type=pathlib.Path))
+@click.argument("logs", nargs=-1, required=True, type=NonEmptyPath(path_type=pathlib.Path))
 @click.option("--json", "as_json", is_flag=True, help="print one JSON object on stdout")
-@click.option("--plot", type=click.Path(dir_okay=False, path_type=pathlib.Path),
+@click.option("--plot", type=NonEmptyPath(dir_okay=False, path_type=pathlib.Path),
               help="write a PNG: xy path with start, goal and obstacles, and yaw over time")
 def analyze(logs, as_json, plot):
     """Compute the metrics of a run from its MCAP log alone.
@@ -188,7 +189,7 @@ def analyze(logs, as_json, plot):
     if len(paths) == 1:
         result = analyze_log(paths[0])
         for warning in result.warnings:
-            click.echo(f"warning: {paths[0]}: {warning}", err=True)
+            echo(f"warning: {paths[0]}: {warning}", err=True)
         click.echo(json.dumps(result.to_json()) if as_json else format_table(result))
     else:
         reports, problems = [], []
@@ -200,7 +201,7 @@ def analyze(logs, as_json, plot):
                 reports.append({"log": str(path), "status": "unreadable", "error": "; ".join(exc.problems)})
                 continue
             for warning in result.warnings:
-                click.echo(f"warning: {path}: {warning}", err=True)
+                echo(f"warning: {path}: {warning}", err=True)
             reports.append(result.to_json())
         groups = group_runs([r for r in reports if "error" not in r])
         if as_json:
@@ -209,16 +210,16 @@ def analyze(logs, as_json, plot):
             click.echo(format_groups(groups))
             for report in reports:
                 if "error" in report:
-                    click.echo(f"unreadable: {report['error']}")
+                    echo(f"unreadable: {report['error']}")
         if problems:
             raise UserError(problems)
     if plot:
         plot_run(paths[0], plot)
-        click.echo(f"plot written to {plot}", err=True)
+        echo(f"plot written to {plot}", err=True)
 
 
 @cli.command()
-@click.argument("scenarios", nargs=-1, required=True, type=click.Path(path_type=pathlib.Path))
+@click.argument("scenarios", nargs=-1, required=True, type=NonEmptyPath(path_type=pathlib.Path))
 @click.option("--set", "overrides", multiple=True, metavar="PATH=VALUE", help="override a field (repeatable)")
 def validate(scenarios, overrides):
     """Check scenario files without running them; one line per problem.
@@ -235,7 +236,7 @@ def validate(scenarios, overrides):
         try:
             loaded = load_scenario(path, overrides)
             check_runnable(loaded)
-            click.echo(f"{path}: ok")
+            echo(f"{path}: ok")
             _echo_cost(loaded)
         except UserError as exc:
             problems.extend(exc.problems)
@@ -268,8 +269,8 @@ def list_(what):
 
 @cli.command()
 @click.argument("paper", type=click.Choice(["hexapod", "titan8", "aquro", "centauro", "hyq", "benchmark"]))
-@click.argument("sweep_dir", type=click.Path(file_okay=False, path_type=pathlib.Path))
-@click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
+@click.argument("sweep_dir", type=NonEmptyPath(file_okay=False, path_type=pathlib.Path))
+@click.option("--out", type=NonEmptyPath(file_okay=False, path_type=pathlib.Path),
               help="report directory (default reports/<paper>)")
 def report(paper, sweep_dir, out):
     """Write a paper's reproduction report (Markdown + PNG) from a sweep directory (hexapod, hyq)
@@ -305,7 +306,7 @@ def report(paper, sweep_dir, out):
         path = write_report(sweep_dir, out)
     except OSError as exc:  # a full disk, or a file of the report that is a directory
         raise UserError(f"{exc.filename or out}: cannot write the report: {exc.strerror or exc}") from None
-    click.echo(str(path))
+    echo(path)
 
 
 @cli.command()
@@ -361,8 +362,8 @@ def main():
     try:
         cli.main(standalone_mode=False)
     except UserError as exc:
-        for line in exc.problems:  # a file name with a line break in it stays on its line
-            click.echo("error: " + line.replace("\r", "\\r").replace("\n", "\\n"), err=True)
+        for line in exc.problems:  # each one line already (legbot.errors.one_line)
+            click.echo("error: " + line, err=True)
         sys.exit(2)
     except click.exceptions.Abort:
         click.echo("aborted", err=True)

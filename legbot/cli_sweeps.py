@@ -7,14 +7,15 @@ import sys
 
 import click
 
+from legbot.cli_paths import NonEmptyPath, echo
 from legbot.errors import UserError
 
 
 @click.command()
-@click.argument("sweep_file", type=click.Path(dir_okay=False, path_type=pathlib.Path))
+@click.argument("sweep_file", type=NonEmptyPath(dir_okay=False, path_type=pathlib.Path))
 @click.option("--jobs", "-j", type=click.IntRange(min=1), default=2, show_default=True,
               help="parallel runs (processes, or the CPUs of a local Ray instance)")
-@click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
+@click.option("--out", type=NonEmptyPath(file_okay=False, path_type=pathlib.Path),
               help="directory for the logs and summary (default sweeps/<sweep file name>); on a Ray "
                    "cluster a path every node sees")
 @click.option("--backend", type=click.Choice(["processes", "ray"]), default="processes", show_default=True,
@@ -46,8 +47,8 @@ def sweep(sweep_file, jobs, out, backend, address):
     failed = sum(1 for row in rows if row.get("error"))
     stopped_runs = sum(1 for row in rows if row.get("status") == "interrupted")
     ending = f"interrupted ({stopped_runs} runs stopped, run it again to finish); " if interrupted else ""
-    click.echo(f"{ending}{len(rows)} runs ({failed} failed); summary in {out / 'summary.csv'}", err=True)
-    click.echo(str(out))
+    echo(f"{ending}{len(rows)} runs ({failed} failed); summary in {out / 'summary.csv'}", err=True)
+    echo(out)
     _exit_for(interrupted, failed)
 
 
@@ -62,7 +63,7 @@ def _with_progress(run):
     from legbot.sweep import SweepInterrupted
     from legbot.sweep_progress import FailurePrinter, SweepProgress
 
-    progress = SweepProgress() if sys.stderr.isatty() else FailurePrinter(lambda line: click.echo(line, err=True))
+    progress = SweepProgress() if sys.stderr.isatty() else FailurePrinter(lambda line: echo(line, err=True))
     try:
         return run(progress), False
     except SweepInterrupted as stopped:
@@ -78,10 +79,10 @@ def _exit_for(interrupted, failed):
 
 
 @click.command()
-@click.argument("suite_file", type=click.Path(dir_okay=False, path_type=pathlib.Path))
+@click.argument("suite_file", type=NonEmptyPath(dir_okay=False, path_type=pathlib.Path))
 @click.option("--jobs", "-j", type=click.IntRange(min=1), default=2, show_default=True,
               help="parallel runs (processes, or the CPUs of a local Ray instance)")
-@click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
+@click.option("--out", type=NonEmptyPath(file_okay=False, path_type=pathlib.Path),
               help="directory for the logs, summary and cells.json (default sweeps/<suite file name>)")
 @click.option("--backend", type=click.Choice(["processes", "ray"]), default="processes", show_default=True,
               help="run each run as a local process or as a Ray task (needs legbot[cluster])")
@@ -113,7 +114,7 @@ def benchmark(suite_file, jobs, out, backend, address):
     cells = json.loads((out / CELLS_FILE).read_text())["cells"]
     reasons = sum(1 for cell in cells if cell["reason"])
     ending = "interrupted (run it again to finish); " if interrupted else ""
-    click.echo(f"{ending}{len(cells)} cells ({reasons} cannot run), {len(rows)} runs ({failed} failed); "
+    echo(f"{ending}{len(cells)} cells ({reasons} cannot run), {len(rows)} runs ({failed} failed); "
                f"metrics in {out / CELLS_FILE}", err=True)
-    click.echo(str(out))
+    echo(out)
     _exit_for(interrupted, failed)

@@ -5,6 +5,7 @@ import pathlib
 
 import click
 
+from legbot.cli_paths import NonEmptyPath
 from legbot.errors import UserError
 
 MAX_FOOTHOLD_RENDERINGS = 200_000  # heightmaps train-foothold-classifier renders and keeps; the paper's 7,700
@@ -23,8 +24,8 @@ def _check_seed(seed):
 
 
 @click.command(name="train-error-model")
-@click.argument("sweep_dir", type=click.Path(file_okay=False, path_type=pathlib.Path))
-@click.option("--out", type=click.Path(file_okay=False, path_type=pathlib.Path),
+@click.argument("sweep_dir", type=NonEmptyPath(file_okay=False, path_type=pathlib.Path))
+@click.option("--out", type=NonEmptyPath(file_okay=False, path_type=pathlib.Path),
               help="where the weights and report go (default SWEEP_DIR/learned)")
 @click.option("--epochs", type=int, default=50, show_default=True, help="training epochs (the paper: 50)")
 @click.option("--seed", type=int, default=0, show_default=True, help="seed of the weights and batch order")
@@ -51,7 +52,7 @@ def train_error_model(sweep_dir, out, epochs, seed):
 
 @click.command(name="train-foothold-classifier")
 @click.option("--robot", default="hyq", show_default=True, help="robot card whose legs get a classifier")
-@click.option("--out", type=click.Path(dir_okay=False, path_type=pathlib.Path),
+@click.option("--out", type=NonEmptyPath(dir_okay=False, path_type=pathlib.Path),
               help="weights file (default: the shipped legbot/perception/foothold_weights.npz)")
 @click.option("--patterns", "n_train", type=int, default=33, show_default=True,
               help="training patterns (the paper: 33)")

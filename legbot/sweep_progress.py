@@ -5,6 +5,8 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.progress import TimeRemainingColumn
 
+from legbot.errors import one_line
+
 
 class SweepProgress:
     """A rich progress display on stderr, refreshed from the sweep's own thread (no refresh
@@ -37,7 +39,8 @@ class SweepProgress:
         self.running -= 1
         if error:
             self.failed += 1
-            self._progress.console.print(f"{run.log_path.name}: failed: {error}", markup=False, highlight=False)
+            self._progress.console.print(one_line(f"{run.log_path.name}: failed: {error}"), markup=False,
+                                         highlight=False)
         self._progress.advance(self._task)
         self._update()
 

@@ -4,6 +4,8 @@ import math
 
 import numpy as np
 
+from legbot.errors import one_line
+
 # The per-run numbers that are summarised, as (label, getter on Analysis.to_json()).
 METRICS = (
     ("relative_error", lambda r: r["relative_error"]),
@@ -60,7 +62,7 @@ def format_groups(summary):
     for entry in summary:
         label = ", ".join(f"{k}={v}" for k, v in entry["group"].items()) or "all runs"
         statuses = ", ".join(f"{s} {n}" for s, n in entry["statuses"].items())
-        lines.append(f"{label}  ({entry['runs']} runs: {statuses})")
+        lines.append(one_line(f"{label}  ({entry['runs']} runs: {statuses})"))  # values from the logs
         lines.append(f"  {'metric':16s} {'mean':>10s} {'std':>10s} {'min':>10s} {'max':>10s}")
         for name, s in entry["metrics"].items():
             lines.append(f"  {name:16s} " + " ".join(f"{_cell(s[k], '10.4f')}" for k in ("mean", "std", "min", "max")))

@@ -21,7 +21,7 @@ from legbot.analysis.estimation import summarise as summarise_estimates
 from legbot.analysis.legged import legged_metrics
 from legbot.analysis.collisions import count_collisions
 from legbot.analysis.velocity_profile import velocity_profile
-from legbot.errors import UserError
+from legbot.errors import UserError, one_line
 from legbot.recording import channels
 from legbot.recording.reader import open_log, shared_readers
 
@@ -297,7 +297,7 @@ def format_table(analysis):
                                           f"{q['mean_abs_error_m']:.3f} m, worst {q['worst_error_m']:+.3f} m{at} "
                                           f"(t {q['worst_t_s']:.1f} s; {q['n']} estimates)"))
     width = max(len(name) for name, _ in rows)
-    lines = [f"{name:<{width}}  {value}" for name, value in rows]
+    lines = [f"{name:<{width}}  {one_line(value)}" for name, value in rows]  # a log path with a newline, say
     if a.decisions:
         lines += ["", "decision timeline (t, kind, action/primitive, reason):",
                   *timeline.format_timeline(timeline.collapse(a.decisions))]
