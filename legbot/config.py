@@ -12,6 +12,14 @@ import math
 import types
 import typing
 
+# The longest run legbot allows (a scenario's duration_s), about 28 h of simulated time; the shipped
+# scenarios run at most 600 s. A period or time limit past it never ends, and a rate below
+# MIN_RATE_HZ (one sample per longest run: 1e-300 Hz was accepted) samples nothing.
+MAX_DURATION_S = 100_000.0
+MIN_RATE_HZ = 1 / MAX_DURATION_S
+RATE_LIMIT_DOC = f"at least {MIN_RATE_HZ:g} Hz (one per {MAX_DURATION_S:,.0f} s, the longest run)"
+PERIOD_LIMIT_DOC = f"at most {MAX_DURATION_S:,.0f} s (the longest run)"
+
 
 def field(default=dataclasses.MISSING, *, doc, unit=None, factory=None, **limits):
     """A dataclass field with documentation, a unit and validation limits."""

@@ -12,7 +12,7 @@ import re
 import yaml
 
 from legbot import config
-from legbot.config import field
+from legbot.config import MAX_DURATION_S, MIN_RATE_HZ, PERIOD_LIMIT_DOC, RATE_LIMIT_DOC, field
 from legbot.errors import UserError
 from legbot.terrain.obstacle_field import ObstacleField, generate as generate_obstacle_field
 from legbot.yamlio import Sourced, deep_merge, file_problem, load_yaml, parse_value, set_path
@@ -80,8 +80,8 @@ class Obstacle:
     friction: float = field(0.8, doc="lateral friction coefficient", min=0)
     color: tuple[float, float, float, float] = field((0.8, 0.3, 0.2, 1.0), doc="RGBA, each 0..1", min=0, max=1)
     appear_at_s: float | None = field(None, doc="a sudden obstacle: absent until this simulated time, then in "
-                                             "place (and in /scene from then on); null: there from the start",
-                                      unit="s", min=0)
+                                             f"place (and in /scene from then on), {PERIOD_LIMIT_DOC}; null: there "
+                                             "from the start", unit="s", min=0, max=MAX_DURATION_S)
 
     def __post_init__(self):
         if self.type == "cylinder" and self.size and self.size[0] != self.size[1]:
@@ -105,10 +105,10 @@ class SensorSpec:
                                                                  "100 m", unit="m", min=-100, max=100)
     rpy_deg: tuple[float, float, float] = field((0.0, 0.0, 0.0), doc="mount rotation roll, pitch, yaw",
                                                 unit="deg")
-    rate_hz: float | None = field(None, doc="sampling rate; the physics rate must be a whole multiple of it. "
-                                            "Default: the real device's rate (see each type below), lowered "
-                                            "to the nearest rate that divides the physics rate", unit="Hz", gt=0,
-                                  shown_default="the device's")
+    rate_hz: float | None = field(None, doc=f"sampling rate, {RATE_LIMIT_DOC}; the physics rate must be a whole "
+                                            "multiple of it. Default: the real device's rate (see each type below), "
+                                            "lowered to the nearest rate that divides the physics rate", unit="Hz",
+                                  min=MIN_RATE_HZ, shown_default="the device's")
     enabled: bool = field(True, doc="false: the sensor is neither simulated nor logged, but keeps its place in the "
                                     "list, so every other sensor's noise stays the same (each sensor's noise is "
                                     "seeded by the scenario seed and its position in the list)")
@@ -122,8 +122,8 @@ SENSOR_COMMON_KEYS = tuple(f.name for f in dataclasses.fields(SensorSpec) if f.n
 @dataclasses.dataclass(frozen=True)
 class ControllerSpec:
     name: str = field(doc="registered controller (see `legbot list controllers`)")
-    rate_hz: float = field(120.0, doc="control rate; the physics rate must be a whole multiple of it",
-                           unit="Hz", gt=0)
+    rate_hz: float = field(120.0, doc=f"control rate, {RATE_LIMIT_DOC}; the physics rate must be a whole "
+                                      "multiple of it", unit="Hz", min=MIN_RATE_HZ)
     params: dict = field(doc="controller parameters (see the controller's table in docs/scenario.md)",
                          factory=dict)
 
@@ -145,16 +145,18 @@ class Termination:
     min_height_fraction: float = field(0.35, doc="a fall: body height below this fraction of the robot's "
                                                  "standing height", min=0, max=1)
     stuck: bool = field(True, doc="end the run (status stuck) when the body stops making progress")
-    stuck_window_s: float = field(20.0, doc="time window for the stuck test", unit="s", gt=0)
+    stuck_window_s: float = field(20.0, doc=f"time window for the stuck test, {PERIOD_LIMIT_DOC}", unit="s", gt=0,
+                                  max=MAX_DURATION_S)
     stuck_min_progress_m: float = field(0.005, doc="stuck: less horizontal displacement than this over the "
                                                    "window", unit="m", min=0)
 
 
 @dataclasses.dataclass(frozen=True)
 class Recording:
-    transforms_rate_hz: float = field(30.0, doc="rate of /tf (all robot links)", unit="Hz", gt=0)
-    pose_rate_hz: float = field(60.0, doc="rate of /robot/pose (ground-truth body pose used by analyze)",
-                                unit="Hz", gt=0)
+    transforms_rate_hz: float = field(30.0, doc=f"rate of /tf (all robot links), {RATE_LIMIT_DOC}", unit="Hz",
+                                      min=MIN_RATE_HZ)
+    pose_rate_hz: float = field(60.0, doc=f"rate of /robot/pose (ground-truth body pose used by analyze), "
+                                          f"{RATE_LIMIT_DOC}", unit="Hz", min=MIN_RATE_HZ)
     chunk_size_bytes: int = field(65536, doc="MCAP chunk size; smaller loses less on a crash", unit="B",
                                   min=1024)
     jpeg_quality: int = field(90, doc="JPEG quality of camera images", min=1, max=100)
@@ -170,7 +172,8 @@ class Scenario:
     controller: ControllerSpec | None = field(None, doc="which method drives the robot", required=True)
     seed: int = field(0, doc="seed of every random draw: sensor noise and the generated obstacle field "
                              "(see \"The seed\" below)", min=0)
-    duration_s: float = field(60.0, doc="time limit (status timeout when reached)", unit="s", gt=0)
+    duration_s: float = field(60.0, doc=f"time limit (status timeout when reached), {PERIOD_LIMIT_DOC}", unit="s",
+                              gt=0, max=MAX_DURATION_S)
     description: str = field("", doc="free text")
     physics: Physics = field(doc="physics settings", factory=Physics)
     terrain: Terrain = field(doc="ground", factory=Terrain)
@@ -275,11 +278,10 @@ def _usable_timestep(physics):
 
 
 def _rate_check(problems, path, rate_hz, timestep_s):
-    if rate_hz is None or timestep_s is None or rate_hz <= 0:
+    if rate_hz is None or timestep_s is None or rate_hz < MIN_RATE_HZ:
         return  # the invalid value has its own problem line
-    per_step = rate_hz * timestep_s  # samples per physics step; 0.0 for a rate like 5e-324 Hz
-    steps = 1.0 / per_step if per_step > 0 else math.inf
-    if not math.isfinite(steps) or steps < 1 - 1e-9 or abs(steps - round(steps)) > 1e-6:
+    steps = 1.0 / (rate_hz * timestep_s)  # physics steps per sample
+    if steps < 1 - 1e-9 or abs(steps - round(steps)) > 1e-6:
         physics_hz = 1.0 / timestep_s
         whole = [physics_hz / k for k in range(1, 25) if abs(physics_hz / k - round(physics_hz / k)) < 1e-9]
         examples = ", ".join(f"{d:g}" for d in whole[:8]) or f"{physics_hz:g}"

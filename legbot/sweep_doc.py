@@ -1,7 +1,7 @@
 """The sweep file reference page (docs/sweep.md), generated from legbot.sweep.SWEEP_KEYS and the
 YAML limits in legbot.yamlio, as docs/scenario.md is from the scenario classes."""
 
-from legbot import preflight, scenario, sweep, yamlio
+from legbot import config, preflight, scenario, sweep, yamlio
 from legbot.benchmark import courses
 from legbot.terrain import obstacle_field
 
@@ -86,6 +86,8 @@ Values that would make a run hang or run out of memory are refused the same way:
 | limit | value |
 |---|---|
 | `physics.timestep_s` | {scenario.TIMESTEP_RANGE_S[0]:g} to {scenario.TIMESTEP_RANGE_S[1]:g} s |
+| `duration_s` and the periods and times of a run (`stuck_window_s`, `appear_at_s`, a controller's `period_s`, `swing_s`, `ramp_s`, ...) | {config.PERIOD_LIMIT_DOC} |
+| every rate (`rate_hz`, `recording.*_rate_hz`, a controller's `frequency_hz`, `perception_hz` unless 0) | {config.RATE_LIMIT_DOC} |
 | `obstacle_field.attempts` | {obstacle_field.MAX_ATTEMPTS:,} |
 | rays one ray sensor casts per read (lidar beams x horizontal steps, ToF zones) | {preflight.MAX_RAYS_PER_READ:,} |
 | obstacles a benchmark course's scattered field can place | {courses.MAX_FIELD_OBSTACLES:,} |

@@ -49,8 +49,8 @@ BAD_SETS = [
     ("tiny timestep", "physics.timestep_s=1.0e-300", "physics.timestep_s: expected a value >= 1e-05 s"),
     ("subnormal timestep", "physics.timestep_s=5.0e-324", "physics.timestep_s: expected a value >= 1e-05 s"),
     ("zero timestep", "physics.timestep_s=0", "physics.timestep_s: expected a value > 0"),
-    ("subnormal control rate", "controller.rate_hz=5.0e-324", "controller.rate_hz: expected a rate that divides"),
-    ("subnormal sensor rate", "sensors.0.rate_hz=5.0e-324", "sensors.0.rate_hz: expected a rate that divides"),
+    ("subnormal control rate", "controller.rate_hz=5.0e-324", "controller.rate_hz: expected a value >= 1e-05 Hz"),
+    ("subnormal sensor rate", "sensors.0.rate_hz=5.0e-324", "sensors.0.rate_hz: expected a value >= 1e-05 Hz"),
     # fuzz3: validate passed it and `legbot run` crashed with a traceback (foot targets of nan)
     ("sensor mounted 1e100 m away", "sensors.0.xyz=[1.0e+100, 0, 0]", "sensors.0.xyz: expected a value <= 100 m"),
     # fuzz3: these ran, and analyze overflowed on them (a numpy warning in its output)
@@ -261,3 +261,38 @@ def test_a_file_name_with_a_line_break_stays_one_error_line(tmp_path, name):
     code, lines, _ = validate(str(path))
     shown = str(path).replace("\r", "\\r").replace("\n", "\\n")
     assert_one_line(code, lines, f"{shown}: file not found")
+
+
+# A rate below one sample per longest run (1e-300 Hz passed the divides-the-physics-rate check, its
+# period of 1e300 s being a whole number of steps) and a period or time limit past the longest run.
+ABSURD_TIMES = [
+    ("sensors.0.rate_hz=1.0e-300", "sensors.0.rate_hz: expected a value >= 1e-05 Hz, found 1e-300"),
+    ("controller.rate_hz=5.0e-324", "controller.rate_hz: expected a value >= 1e-05 Hz, found 5e-324"),
+    ("recording.pose_rate_hz=1.0e-9", "recording.pose_rate_hz: expected a value >= 1e-05 Hz"),
+    ("recording.transforms_rate_hz=1.0e-9", "recording.transforms_rate_hz: expected a value >= 1e-05 Hz"),
+    ("duration_s=1.0e+300", "duration_s: expected a value <= 100000.0 s, found 1e+300"),
+    ("termination.stuck_window_s=1.0e+12", "termination.stuck_window_s: expected a value <= 100000.0 s"),
+    ("obstacles=[{type: box, position: [1, 0], size: [0.1, 0.1, 0.1], appear_at_s: 1.0e+200}]",
+     "obstacles.0.appear_at_s: expected a value <= 100000.0 s"),
+    ("controller.params.period_s=1.0e+300", "controller.params.period_s: expected a value <= 100000.0 s"),
+    ("controller={name: hyq, params: {frequency_hz: 1.0e-300}}",
+     "controller.params.frequency_hz: expected a value >= 1e-05 Hz"),
+    ("controller={name: cpg, params: {perception_hz: 1.0e-300}}",
+     "controller.params: perception_hz: expected 0 (off) or a rate at least 1e-05 Hz"),
+]
+
+
+@pytest.mark.parametrize("override, expected", ABSURD_TIMES, ids=[o.split("=")[0] for o, _ in ABSURD_TIMES])
+def test_an_absurd_rate_or_period_is_refused_by_the_schema(write_yaml, override, expected):
+    code, lines, _ = validate(str(write_yaml(OK)), "--set", override)
+    assert_one_line(code, lines, expected)
+
+
+def test_the_bounds_of_rates_and_periods_are_accepted_and_documented(write_yaml):
+    path = write_yaml(OK)
+    loaded = load_scenario(path, ["duration_s=100000", "recording.pose_rate_hz=1.0e-05",
+                                  "recording.transforms_rate_hz=1.0e-05"])
+    assert loaded.duration_s == 100_000 and loaded.recording.pose_rate_hz == 1e-05
+    doc = (ROOT / "docs" / "scenario.md").read_text()
+    assert "| `sensors.rate_hz` | number | Hz | the device's | sampling rate, at least 1e-05 Hz" in doc
+    assert "| `duration_s` | number | s | 60 | time limit (status timeout when reached), at most 100,000 s" in doc

@@ -14,7 +14,7 @@ import pathlib
 import re
 
 from legbot import config
-from legbot.config import field
+from legbot.config import MAX_DURATION_S, PERIOD_LIMIT_DOC, field
 from legbot.errors import UserError
 from legbot.scenario import NAME_PATTERN, Recording
 from legbot.yamlio import load_yaml
@@ -30,8 +30,8 @@ class Duration:
 
     factor: float = field(3.0, doc="time limit as a multiple of the time the goal takes at the nominal speed",
                           gt=0)
-    min_s: float = field(20.0, doc="shortest time limit", unit="s", gt=0)
-    max_s: float = field(600.0, doc="longest time limit", unit="s", gt=0)
+    min_s: float = field(20.0, doc=f"shortest time limit, {PERIOD_LIMIT_DOC}", unit="s", gt=0, max=MAX_DURATION_S)
+    max_s: float = field(600.0, doc=f"longest time limit, {PERIOD_LIMIT_DOC}", unit="s", gt=0, max=MAX_DURATION_S)
 
 
 @dataclasses.dataclass(frozen=True)

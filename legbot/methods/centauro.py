@@ -31,7 +31,7 @@ import time
 
 import numpy as np
 
-from legbot.config import field
+from legbot.config import MAX_DURATION_S, PERIOD_LIMIT_DOC, field
 from legbot.errors import UserError
 from legbot.locomotion import wheeled_motion as motion
 from legbot.methods.base import CONTROLLERS, Command, Controller
@@ -53,7 +53,8 @@ class CentauroParams:
     pose: str = field("pose", doc="name of the body_pose sensor, standing in for the paper's SLAM (default: "
                       "the first body_pose sensor)")
     disabled_primitives: tuple[str, ...] = field((), doc="primitives the planner may not use, e.g. [StepOver]")
-    scan_s: float = field(1.0, doc="standing scan before each plan", unit="s", gt=0)
+    scan_s: float = field(1.0, doc=f"standing scan before each plan, {PERIOD_LIMIT_DOC}", unit="s", gt=0,
+                          max=MAX_DURATION_S)
     map_scans: int = field(30, doc="the latest scans kept in the merged map", min=1)
     map_keyframes: int = field(40, doc="older scans kept in the map, one per map_keyframe_m of the LiDAR's path "
                                "(the views on the way: a box near the robot was seen from farther back)", min=0)

@@ -3,7 +3,7 @@ the speed stimulus S_STIM they describe (the AQuRo paper, Table 6 and sec. 3).""
 
 import dataclasses
 
-from legbot.config import field
+from legbot.config import MAX_DURATION_S, MIN_RATE_HZ, PERIOD_LIMIT_DOC, RATE_LIMIT_DOC, field
 
 
 @dataclasses.dataclass(frozen=True)
@@ -32,7 +32,8 @@ class CpgParams:
     step_length_m: float = field(0.08, doc="stride: the foot lands this far ahead of where stance ends",
                                  unit="m", gt=0, max=0.2)
     step_height_m: float = field(0.04, doc="swing lift of the foot", unit="m", gt=0, max=0.1)
-    swing_s: float = field(1.2, doc="longest swing duration, sways included", unit="s", gt=0)
+    swing_s: float = field(1.2, doc=f"longest swing duration, sways included, {PERIOD_LIMIT_DOC}", unit="s", gt=0,
+                           max=MAX_DURATION_S)
     swing_fraction: float = field(0.4, doc="a swing takes at most this fraction of the leg's last cycle",
                                   gt=0, max=0.9)
     sway_m: float = field(0.1, doc="static balance: before a foot lifts, every foot shifts so that the body moves "
@@ -43,11 +44,13 @@ class CpgParams:
                                     unit="m", min=0)
     # 0.1 s: the shift follows the default 0.48 s sway ramp to 79 % by lift-off (0.2 s: 62 %, and the
     # pace, whose shift is half the track, then rocks its stance paws off the ground)
-    sway_tau_s: float = field(0.1, doc="time constant of the balance shift's low-pass", unit="s", gt=0)
+    sway_tau_s: float = field(0.1, doc=f"time constant of the balance shift's low-pass, {PERIOD_LIMIT_DOC}", unit="s",
+                              gt=0, max=MAX_DURATION_S)
     sway_fraction: float = field(0.4, doc="part of a swing at its start spent swaying before the foot lifts "
                                           "(and at its end swaying back after it lands)", min=0, max=0.45)
     contact_sensor: str = field("", doc="name of the foot_contact sensor; empty: the first one")
-    perception_hz: float = field(0.0, doc="DD-GNG map updates per second from the tof sensors (merged); 0: off",
+    perception_hz: float = field(0.0, doc=f"DD-GNG map updates per second from the tof sensors (merged), "
+                                          f"{RATE_LIMIT_DOC}; 0: off",
                                  unit="Hz", min=0)
     redirect_clearance_m: float = field(0.04, doc="a swing lands at least this far (x-y) from unsafe nodes",
                                         unit="m", gt=0)
@@ -57,13 +60,18 @@ class CpgParams:
                                                    "point do not redirect its swing", unit="m", min=0)
     max_redirect_m: float = field(0.08, doc="farthest a swing's landing point may move", unit="m", gt=0)
     redirect_swing_s: float = field(0.15, doc="after a redirect the rest of the lift takes at least this long (the "
-                                              "swing slows down)", unit="s", gt=0)
+                                              f"swing slows down), {PERIOD_LIMIT_DOC}", unit="s", gt=0,
+                                    max=MAX_DURATION_S)
     redirect_lift_m: float = field(0.02, doc="after a redirect the foot keeps this far above the obstacle's highest "
                                              "node until it is over its new landing point", unit="m", min=0)
     stop_at_goal: bool = field(True, doc="stop stepping at the goal (from the body_pose sensor, if any) and "
                                          "finish once every paw is down")
     goal_stop_fraction: float = field(0.5, doc="stop once closer to the goal than this fraction of its tolerance "
                                                "(the swings under way still carry the body on)", gt=0, max=1)
+
+    def __post_init__(self):
+        if 0 < self.perception_hz < MIN_RATE_HZ:
+            raise ValueError(f"perception_hz: expected 0 (off) or a rate {RATE_LIMIT_DOC}, found {self.perception_hz!r}")
 
 
 def stimulus(params, cpg_step):

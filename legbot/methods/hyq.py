@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from legbot.config import field
+from legbot.config import MAX_DURATION_S, MIN_RATE_HZ, PERIOD_LIMIT_DOC, RATE_LIMIT_DOC, field
 from legbot.locomotion.elliptic_trot import EllipticTrot
 from legbot.locomotion.gaits import GAITS
 from legbot.methods.base import CONTROLLERS, Command, Controller
@@ -27,15 +27,16 @@ class HyqParams:
     """Parameters of the hyq controller."""
 
     velocity_mps: float = field(0.25, doc="commanded forward velocity", unit="m/s", gt=0, max=0.8)
-    frequency_hz: float = field(1.7, doc="step frequency f_s (sec. VII-A)", unit="Hz", gt=0)
+    frequency_hz: float = field(1.7, doc=f"step frequency f_s (sec. VII-A), {RATE_LIMIT_DOC}", unit="Hz",
+                                min=MIN_RATE_HZ)
     step_height_m: float = field(0.12, doc="swing height of the ellipse (sec. VII-A)", unit="m", gt=0, max=0.2)
     max_step_height_m: float = field(0.2, doc="highest swing apex above the origin that vision may raise a step to "
                                               "when the map shows terrain under the foot's path", unit="m", gt=0,
                                      max=0.3)
     vision: bool = field(False, doc="map the terrain with a camera sensor and correct the footholds (false: the "
                                    "blind trot)")
-    ramp_s: float = field(1.5, doc="time over which the commanded velocity and the step height ramp up from zero",
-                          unit="s", min=0)
+    ramp_s: float = field(1.5, doc="time over which the commanded velocity and the step height ramp up from zero, "
+                                   f"{PERIOD_LIMIT_DOC}", unit="s", min=0, max=MAX_DURATION_S)
     heading_gain: float = field(0.5, doc="body turn per stance per rad of heading error (keeps the robot on "
                                          "the start line when collisions and corrections turn or push it aside; "
                                          "0: none)", min=0)
