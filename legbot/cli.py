@@ -10,7 +10,7 @@ import click
 from legbot.cli_paths import NonEmptyPath, echo
 from legbot.cli_sweeps import benchmark, sweep
 from legbot.cli_training import train_error_model, train_foothold_classifier
-from legbot.errors import UserError
+from legbot.errors import UserError, one_line
 from legbot.yamlio import file_problem
 
 SCENARIOS_DIR = pathlib.Path(__file__).resolve().parents[1] / "scenarios"
@@ -364,6 +364,13 @@ def main():
     except UserError as exc:
         for line in exc.problems:  # each one line already (legbot.errors.one_line)
             click.echo("error: " + line, err=True)
+        sys.exit(2)
+    except click.UsageError as exc:  # an unknown option, a missing argument, a value click refuses
+        if isinstance(exc, click.exceptions.NoArgsIsHelpError):
+            exc.show()
+            sys.exit(exc.exit_code)
+        hint = f" (see `{exc.ctx.command_path} --help`)" if exc.ctx is not None else ""
+        click.echo("error: " + one_line(exc.format_message()) + hint, err=True)
         sys.exit(2)
     except click.exceptions.Abort:
         click.echo("aborted", err=True)

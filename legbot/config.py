@@ -9,6 +9,7 @@ at the first one.
 import dataclasses
 import difflib
 import math
+import re
 import types
 import typing
 
@@ -77,6 +78,22 @@ def _describe(value):
     return text if len(text) <= 80 else f"{text[:77]}..."
 
 
+# a number YAML 1.1 reads as text: an exponent without a '.' in the mantissa or without a sign (1e-5, 1.5e3)
+_TEXT_EXPONENT = re.compile(r"[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)[eE][-+]?[0-9]+")
+
+
+def _exponent_hint(value):
+    """For text like '1e-5', how to write it so that YAML reads a number; else ""."""
+    if not isinstance(value, str) or not _TEXT_EXPONENT.fullmatch(value):
+        return ""
+    number = float(value)
+    if not math.isfinite(number):
+        return ""
+    text = repr(number)
+    written = text.replace("e", ".0e", 1) if "e" in text and "." not in text else text
+    return f" (YAML reads {value} as text; write {written})"
+
+
 def convert(tp, value, path, problems):
     """Convert ``value`` to type ``tp``; on failure record a problem and return None."""
     origin = typing.get_origin(tp)
@@ -106,7 +123,7 @@ def convert(tp, value, path, problems):
         return dict(value)
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            problems.add(path, f"expected a number, found {_describe(value)}")
+            problems.add(path, f"expected a number, found {_describe(value)}{_exponent_hint(value)}")
             return None
         if abs(value) > 1e300 or (isinstance(value, float) and not math.isfinite(value)):  # .nan, .inf, 10**400
             problems.add(path, f"expected a finite number, found {_describe(value)}")

@@ -86,3 +86,19 @@ def test_every_message_of_a_run_shows_such_a_path_on_one_line(tmp_path, name):
                  ["run", str(scenario), "--out", str(scenario)]):
         code, _, err = legbot(*args)
         assert code == 2 and len(err.splitlines()) == 1 and shown_dir in err, (args, err)
+
+
+@pytest.mark.parametrize("args, expected", [
+    (["run"], "Missing argument 'SCENARIO'."),
+    (["run", "s.yaml", "--bogus"], "No such option '--bogus'"),
+    (["sweep", "s.yaml", "--jobs", "0"], "Invalid value for '--jobs' / '-j': 0 is not in the range x>=1."),
+    (["report", "hexapod", "s.yaml"], "Invalid value for 'SWEEP_DIR': Directory 's.yaml' is a file."),
+    (["list", "robotz"], "'robotz' is not one of"),
+    (["runn"], "No such command 'runn'"),
+])
+def test_a_usage_mistake_is_one_line_with_where_to_look(tmp_path, args, expected):
+    (tmp_path / "s.yaml").write_text(SCENARIO)
+    code, _, err = legbot(*args, cwd=tmp_path)
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1, err
+    assert lines[0].startswith("error: ") and expected in lines[0] and "--help`)" in lines[0], lines

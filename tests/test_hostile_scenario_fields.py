@@ -296,3 +296,10 @@ def test_the_bounds_of_rates_and_periods_are_accepted_and_documented(write_yaml)
     doc = (ROOT / "docs" / "scenario.md").read_text()
     assert "| `sensors.rate_hz` | number | Hz | the device's | sampling rate, at least 1e-05 Hz" in doc
     assert "| `duration_s` | number | s | 60 | time limit (status timeout when reached), at most 100,000 s" in doc
+
+
+@pytest.mark.parametrize("text, written", [("1e-300", "1.0e-300"), ("1.5e3", "1500.0"), ("-2E+5", "-200000.0")])
+def test_an_exponent_yaml_reads_as_text_says_how_to_write_it(write_yaml, text, written):
+    code, lines, _ = validate(str(write_yaml(OK)), "--set", f"duration_s={text}")
+    assert_one_line(code, lines, f"duration_s: expected a number, found '{text}' (YAML reads {text} as text; "
+                                 f"write {written})")
