@@ -7,6 +7,7 @@ at the first one.
 """
 
 import dataclasses
+import datetime
 import difflib
 import math
 import re
@@ -74,6 +75,9 @@ def _describe(value):
         return f"a list of {len(value)}"
     if value is None:
         return "null"
+    if isinstance(value, (datetime.date, bytes)):  # what YAML reads from 2020-01-01 or !!binary
+        shown = value.isoformat() if isinstance(value, datetime.date) else f"{len(value)} bytes"
+        return f"a YAML {'date' if isinstance(value, datetime.date) else 'binary'} value ({shown}; quote text)"
     text = repr(value)
     return text if len(text) <= 80 else f"{text[:77]}..."
 

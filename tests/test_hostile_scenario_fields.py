@@ -275,6 +275,8 @@ ABSURD_TIMES = [
     ("obstacles=[{type: box, position: [1, 0], size: [0.1, 0.1, 0.1], appear_at_s: 1.0e+200}]",
      "obstacles.0.appear_at_s: expected a value <= 100000.0 s"),
     ("controller.params.period_s=1.0e+300", "controller.params.period_s: expected a value <= 100000.0 s"),
+    # fuzz: a gait period of 1e-300 s passed validate and crashed the run with a traceback
+    ("controller.params.period_s=1.0e-300", "controller.params.period_s: expected a value >= 0.1 s"),
     ("controller={name: hyq, params: {frequency_hz: 1.0e-300}}",
      "controller.params.frequency_hz: expected a value >= 1e-05 Hz"),
     ("controller={name: cpg, params: {perception_hz: 1.0e-300}}",
@@ -303,3 +305,13 @@ def test_an_exponent_yaml_reads_as_text_says_how_to_write_it(write_yaml, text, w
     code, lines, _ = validate(str(write_yaml(OK)), "--set", f"duration_s={text}")
     assert_one_line(code, lines, f"duration_s: expected a number, found '{text}' (YAML reads {text} as text; "
                                  f"write {written})")
+
+
+@pytest.mark.parametrize("override, expected", [
+    ("robot.name=2020-01-01", "robot.name: expected a string, found a YAML date value (2020-01-01; quote text)"),
+    ("duration_s=2020-01-01 10:00:00", "duration_s: expected a number, found a YAML date value (2020-01-01T10:00:00"),
+    ("description=!!binary aGVsbG8=", "description: expected a string, found a YAML binary value (5 bytes"),
+])
+def test_a_yaml_date_or_binary_value_is_named_as_such(write_yaml, override, expected):
+    code, lines, _ = validate(str(write_yaml(OK)), "--set", override)
+    assert_one_line(code, lines, expected)  # fuzz: it showed Python's datetime.date(2020, 1, 1)

@@ -30,7 +30,10 @@ class WalkParams:
     step_length_m: float = field(0.04, doc="stroke l of a foot relative to the body per step (eqs 2-3)",
                                  unit="m", gt=0, max=0.1)
     step_height_m: float = field(0.03, doc="swing height h (eq 4)", unit="m", gt=0, max=0.12)
-    period_s: float = field(2.0, doc=f"gait cycle period T, {PERIOD_LIMIT_DOC}", unit="s", gt=0, max=MAX_DURATION_S)
+    # at least 0.1 s: a faster cycle swings the feet past their joint limits (1e-300 s asked for
+    # a foot target 4e299 m away, a crash in the run's first step)
+    period_s: float = field(2.0, doc=f"gait cycle period T, at least 0.1 s (ten cycles a second) and "
+                                     f"{PERIOD_LIMIT_DOC}", unit="s", min=0.1, max=MAX_DURATION_S)
     feedback: bool = field(True, doc="steer to the goal from the body_pose sensor and stop inside it")
     turn_gain: float = field(1.0, doc="body turn per stroke per rad of heading error (feedback only)", min=0)
     max_turn_deg: float = field(10.0, doc="largest body turn per stroke (feedback only)", unit="deg", min=0)
