@@ -105,7 +105,7 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
 
 
 def _check_log_path(out):
-    """A UserError when --out ``out`` names a directory (click lets "" through as "."), a FIFO
+    """A UserError when --out ``out`` names a directory, a FIFO
     or device (opening a FIFO blocks), an existing file that is not an MCAP log (the scenario
     itself, say: it would be overwritten), or one that cannot be created or written."""
     if os.path.isdir(out):  # not Path.is_dir: it raises on a name longer than 255 bytes

@@ -142,7 +142,7 @@ LOG_PATHS = [
     ("a FIFO (opening it would block)", "fifo.mcap", "fifo.mcap: expected a regular file"),
     ("a symlink loop", "loop.mcap", "loop.mcap: cannot write the log: Too many levels of symbolic links"),
     ("the scenario itself", "s.yaml", "s.yaml: the file exists and is not an MCAP log"),
-    ("empty", "", "--out '.': expected a log file, found a directory"),
+    ("empty", "", "--out: expected a path, found an empty string"),
     ("a name longer than 255 bytes", "d" * 300 + ".mcap", "cannot write the log: File name too long"),
 ]
 
