@@ -7,10 +7,20 @@ at the first one.
 """
 
 import dataclasses
+import datetime
 import difflib
 import math
+import re
 import types
 import typing
+
+# The longest run legbot allows (a scenario's duration_s), about 28 h of simulated time; the shipped
+# scenarios run at most 600 s. A period or time limit past it never ends, and a rate below
+# MIN_RATE_HZ (one sample per longest run: 1e-300 Hz was accepted) samples nothing.
+MAX_DURATION_S = 100_000.0
+MIN_RATE_HZ = 1 / MAX_DURATION_S
+RATE_LIMIT_DOC = f"at least {MIN_RATE_HZ:g} Hz (one per {MAX_DURATION_S:,.0f} s, the longest run)"
+PERIOD_LIMIT_DOC = f"at most {MAX_DURATION_S:,.0f} s (the longest run)"
 
 
 def field(default=dataclasses.MISSING, *, doc, unit=None, factory=None, **limits):
@@ -65,8 +75,27 @@ def _describe(value):
         return f"a list of {len(value)}"
     if value is None:
         return "null"
+    if isinstance(value, (datetime.date, bytes)):  # what YAML reads from 2020-01-01 or !!binary
+        shown = value.isoformat() if isinstance(value, datetime.date) else f"{len(value)} bytes"
+        return f"a YAML {'date' if isinstance(value, datetime.date) else 'binary'} value ({shown}; quote text)"
     text = repr(value)
     return text if len(text) <= 80 else f"{text[:77]}..."
+
+
+# a number YAML 1.1 reads as text: an exponent without a '.' in the mantissa or without a sign (1e-5, 1.5e3)
+_TEXT_EXPONENT = re.compile(r"[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)[eE][-+]?[0-9]+")
+
+
+def _exponent_hint(value):
+    """For text like '1e-5', how to write it so that YAML reads a number; else ""."""
+    if not isinstance(value, str) or not _TEXT_EXPONENT.fullmatch(value):
+        return ""
+    number = float(value)
+    if not math.isfinite(number):
+        return ""
+    text = repr(number)
+    written = text.replace("e", ".0e", 1) if "e" in text and "." not in text else text
+    return f" (YAML reads {value} as text; write {written})"
 
 
 def convert(tp, value, path, problems):
@@ -98,7 +127,7 @@ def convert(tp, value, path, problems):
         return dict(value)
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            problems.add(path, f"expected a number, found {_describe(value)}")
+            problems.add(path, f"expected a number, found {_describe(value)}{_exponent_hint(value)}")
             return None
         if abs(value) > 1e300 or (isinstance(value, float) and not math.isfinite(value)):  # .nan, .inf, 10**400
             problems.add(path, f"expected a finite number, found {_describe(value)}")
