@@ -71,6 +71,8 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
     the log is written as without it.
 
     Ctrl-C or SIGTERM ends the run with status "interrupted", a complete log and exit code 130.
+    A run that fails inside (the controller or the simulation raises) prints one line and exits
+    with code 1; its log is complete and ends with status "error".
 
     \b
     Example:
@@ -78,11 +80,12 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
       legbot run scenarios/demo.yaml --live --live-port 8765
     """
     from legbot.scenario import load_scenario
-    from legbot.sim.loop import run_scenario
+    from legbot.sim.loop import default_log_path, run_scenario
 
     loaded = load_scenario(scenario, overrides, seed)
     if out is not None:
         _check_log_path(out)
+    out = out or default_log_path(loaded)  # named here, so that a crash can say where its log is
     if not quiet:
         _echo_cost(loaded)
     mirror = None
@@ -93,6 +96,14 @@ def run(scenario, out, seed, overrides, quiet, live, live_port):
         click.echo(f"live: {mirror.url} (Foxglove: Open connection, Foxglove WebSocket)", err=True)
     try:
         result = _run_with_progress(run_scenario, loaded, out, mirror, show=not quiet and sys.stderr.isatty())
+    except UserError:
+        raise
+    except Exception as exc:  # the controller or the simulation failed mid-run: the log is closed first
+        if os.environ.get("LEGBOT_TRACEBACK"):
+            raise
+        echo(f"error: the run stopped with {exc.__class__.__name__}: {exc}; its log {out} ends with status "
+             f"error (LEGBOT_TRACEBACK=1 shows where)", err=True)
+        sys.exit(1)
     finally:
         if mirror is not None:
             mirror.close()

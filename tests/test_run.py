@@ -122,3 +122,29 @@ def test_killed_run_still_analyses_as_incomplete(tmp_path):
     assert report["complete"] is False
     assert report["path_length_m"] > 0
     assert "incomplete" in done.stderr
+
+
+def test_a_run_that_crashes_is_one_line_and_a_log_with_status_error(tmp_path, monkeypatch, capsys):
+    from legbot import cli
+    from legbot.methods.base import CONTROLLERS
+
+    walk = CONTROLLERS.get("walk")
+
+    def crash(self, t, readings):
+        if t > 0.1:
+            raise RuntimeError("foot target out of reach")
+        return original(self, t, readings)
+
+    original = walk.step
+    monkeypatch.setattr(walk, "step", crash)
+    log_path = tmp_path / "crash.mcap"
+    monkeypatch.setattr(sys, "argv", ["legbot", "run", str(SCENARIOS / "demo.yaml"), "--set", "duration_s=1",
+                                      "--quiet", "--out", str(log_path)])
+    with pytest.raises(SystemExit) as ended:
+        cli.main()
+    assert ended.value.code == 1
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert lines == [f"error: the run stopped with RuntimeError: foot target out of reach; its log {log_path} ends "
+                     "with status error (LEGBOT_TRACEBACK=1 shows where)"]
+    result = analyze(log_path)
+    assert result.complete and result.status == "error"
