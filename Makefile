@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro reproduce-centauro-sweep reproduce-hyq reproduce-benchmark \
+.PHONY: demo test bench system-deps docs clean reproduce-hexapod reproduce-hexapod-quick reproduce-titan8 reproduce-aquro reproduce-centauro reproduce-centauro-sweep reproduce-centauro-random reproduce-hyq reproduce-benchmark \
 	sensitivity-hexapod calibrate-hexapod calibrate-hexapod-combinations calibrate-hexapod-compliance validate-hexapod
 
 $(STAMP): pyproject.toml
@@ -114,6 +114,11 @@ reproduce-centauro: $(STAMP) system-deps
 reproduce-centauro-sweep: $(STAMP) system-deps
 	$(BIN)/legbot sweep scenarios/centauro/sweep.yaml --out logs/centauro-sweep
 	$(BIN)/legbot report centauro logs/centauro-sweep --out reports/centauro-sweep
+
+# 14 boxes of sizes and poses no shipped scenario uses (docs/results/centauro/random-boxes.md).
+reproduce-centauro-random: $(STAMP) system-deps
+	$(BIN)/legbot sweep scenarios/centauro/sweep-random.yaml --out logs/centauro-random
+	$(BIN)/legbot report centauro logs/centauro-random --out reports/centauro-random
 
 # The HyQ paper (sec. VII): pallet, four bars and a single bar, with vision and blind, 3 seeds
 # each, then the report. The foothold classifier ships in the repository; regenerate it with

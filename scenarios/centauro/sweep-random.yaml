@@ -2,8 +2,8 @@
 # sizes and poses that no shipped scenario uses"), run in PyBullet: 14 boxes drawn once with
 # Python's random.Random(2026), depth 0.08-1.6 m, width 0.5-1.3 m, height 0.06-0.26 m, yaw
 # +-12 deg, centre 2 m + depth/2 ahead and +-0.1 m across; the goal 1.6 m past the far face.
-# `legbot sweep scenarios/centauro/sweep-random.yaml --out logs/centauro-random` then
-# `legbot report centauro logs/centauro-random` (docs/results/centauro/random-boxes.md).
+# `make reproduce-centauro-random` runs
+# them and the report (docs/results/centauro/random-boxes.md).
 base: base.yaml
 grid:
   box:
