@@ -302,15 +302,16 @@ def _least_tucked(planner, box, geometry, params, height, start_q, rejected):
     while front < len(tucks) and rear < len(tucks):
         build = functools.partial(planner, box, geometry, params, height, tucks[front], tucks[rear])
         plan = geometry.prefetch(build)  # the plan's leg searches run together
-        failure = None if plan is None else first_failure(plan, geometry, params, start_q)
-        if plan is not None and failure is None:
+        if plan is None:  # the searches and the reach do not depend on the tucks: no tuck has a plan
+            return None, rejected
+        failure = first_failure(plan, geometry, params, start_q)
+        if failure is None:
             shortened = f"{tucks[front]:.2f} m"
             if front != rear:
                 shortened += f" while the front pair steps, {tucks[rear]:.2f} m while the rear pair does"
             plan.reason += f"; pelvis {height:.3f} m up, support polygon shortened by {shortened}"
             return plan, rejected
-        rejected = rejected if plan is None else plan
-        leg = None if failure is None else failure.unsupported
+        rejected, leg = plan, failure.unsupported
         front += leg is None or leg in geometry.front
         rear += leg is None or leg in geometry.rear
     return None, rejected
