@@ -11,7 +11,6 @@ speed along its heading); a lifted wheel does not turn. The support margin is th
 (m) of the estimated centre of mass inside the support polygon of the grounded wheels.
 """
 
-import itertools
 import math
 
 import numpy as np
@@ -338,20 +337,20 @@ def polyline_points(polys, spacing_m=0.01):
     if isinstance(polys, np.ndarray):
         flat = polys.reshape(-1, 3).astype(float)
         last = np.arange(1, len(polys) + 1) * polys.shape[1] - 1  # each one's last corner in ``flat``
-    else:
-        flat = np.array([corner for poly in polys for corner in poly], float).reshape(-1, 3)
-        last = np.array(list(itertools.accumulate(len(poly) for poly in polys))) - 1
-    a = flat  # segment k runs from corner k to corner k + 1; a polyline's last corner is a segment of one point
-    delta = np.zeros_like(flat)
-    delta[:-1] = flat[1:] - flat[:-1]
+    else:  # a polyline given as an array is taken as it is (numpy builds an array of array rows slowly)
+        parts = [poly if isinstance(poly, np.ndarray) else np.array(poly, float) for poly in polys]
+        flat = np.concatenate(parts).reshape(-1, 3).astype(float, copy=False)
+        last = np.cumsum([len(part) for part in parts]) - 1
+    delta = np.zeros_like(flat)  # segment k runs from corner k to corner k + 1; a polyline's last corner is a
+    delta[:-1] = flat[1:] - flat[:-1]  # segment of one point
     length = np.sqrt(delta[:, 0] * delta[:, 0] + delta[:, 1] * delta[:, 1] + delta[:, 2] * delta[:, 2])  # as d.dot(d)
     steps = np.maximum(1, np.ceil(length / spacing_m).astype(int))
     steps[last] = 1
     delta[last] = 0.0
     ends = np.cumsum(steps)
-    segment = np.repeat(np.arange(len(steps)), steps)
-    k = np.arange(ends[-1]) - (ends - steps)[segment]
-    points = a[segment] + delta[segment] * k[:, None] / steps[segment][:, None]
+    k = np.arange(ends[-1]) - np.repeat(ends - steps, steps)  # the step within its segment
+    points = (np.repeat(flat, steps, axis=0) + np.repeat(delta, steps, axis=0) * k[:, None]
+              / np.repeat(steps, steps)[:, None])
     ends = ends[last]
     points[ends - 1] = flat[last]  # the corner itself, untouched by the arithmetic
     return points, ends
