@@ -94,12 +94,13 @@ class Geometry:
         lengths = np.array(lengths)
         starts = np.cumsum(lengths) - lengths
         which = np.repeat(np.array([slot[name] for name, _, _ in paths]), lengths)
-        begins, rows = {}, []  # most paths of a round start from the same angles
+        begins, rows = {}, []  # most paths of a round start from the same angles: each is built once
         for (name, _, q), s in zip(paths, starts.tolist()):
-            if q is None or id(q) not in begins:
-                begins[id(q)] = start_angles(self._legs[name], points[s:s + 1], q)
-            rows.append(begins[id(q)])
-        near = np.array(rows)
+            key = ("first", s) if q is None else id(q)
+            if key not in begins:
+                begins[key] = len(begins), start_angles(self._legs[name], points[s:s + 1], q)
+            rows.append(begins[key][0])
+        near = np.array([angles for _, angles in begins.values()])[rows]
         local = np.arange(len(points)) - np.repeat(starts, lengths)
         q, valid = branches(legs, which, points)
         unreached = np.flatnonzero(~valid.any(axis=0))
@@ -342,24 +343,27 @@ def roll_prefixes(card_leg, hip_yaws, directions):
     if not any(lengths):
         return [0] * len(lengths)
     # each roll's last yaw repeated up to the longest (the extremes stay), an empty roll all zeros
-    sizes = np.array(lengths)
-    flat = np.concatenate([*hip_yaws, np.zeros(1)])  # a last zero: where an empty roll at the end points
-    index = (np.cumsum(sizes) - sizes)[:, None] + np.minimum(np.arange(max(lengths)), np.maximum(sizes - 1, 0)[:, None])
-    padded = np.where(sizes[:, None] > 0, flat[index], 0.0)
-    steps = np.remainder(np.diff(padded, axis=1) + math.pi, math.tau) - math.pi  # the hip yaw turns continuously
-    unwrapped = padded[:, :1] + np.concatenate([np.zeros((len(padded), 1)), np.cumsum(steps, axis=1)], axis=1)
+    padded = np.zeros((len(lengths), max(lengths)))
+    for row, yaws, n in zip(padded, hip_yaws, lengths):
+        if n:
+            row[:n] = yaws
+            row[n:] = yaws[-1]
+    steps = np.remainder(padded[:, 1:] - padded[:, :-1] + math.pi, math.tau) - math.pi  # the yaw turns continuously
+    unwrapped = np.empty(padded.shape)
+    unwrapped[:, 0] = 0.0
+    np.cumsum(steps, axis=1, out=unwrapped[:, 1:])
+    unwrapped += padded[:, :1]
     low = np.minimum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
     high = np.maximum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
     limit = card_leg.limits[4]
-    fits = np.zeros(padded.shape, bool)
-    for turn in (0.0, math.pi):  # along the direction or against it
-        option = np.array([math.remainder(direction + turn, math.tau) for direction in directions])
-        start = option - unwrapped[:, 0]
-        start = (start - math.tau * np.round(start / math.tau))[:, None]
-        fits |= np.minimum(start - high - limit.lower, limit.upper - (start - low)) >= 0
+    # the start steering along each direction (turn 0) or against it (turn pi), both turns at once
+    start = np.array([[math.remainder(direction + turn, math.tau) for direction in directions] for turn in (0.0, math.pi)])
+    start -= unwrapped[:, 0]
+    start = (start - math.tau * np.rint(start / math.tau))[:, :, None]  # np.round's rounding, half to even
+    fits = (np.minimum(start - high - limit.lower, limit.upper - (start - low)) >= 0).any(axis=0)
     fits[:, 0] &= np.array(lengths) > 0
     counts = np.where(fits.all(axis=1), fits.shape[1], fits.argmin(axis=1))
-    return [int(min(c, n)) for c, n in zip(counts, lengths)]
+    return [int(min(c, n)) for c, n in zip(counts.tolist(), lengths)]
 
 
 @functools.lru_cache(maxsize=None)
