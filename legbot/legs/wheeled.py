@@ -306,10 +306,13 @@ def _chase(q, valid, starts, lengths, nears, max_jump):
     path's first point: nearest ``nears[k]``), stopping where none is valid or the nearest moves
     a joint more than ``max_jump``. Vectorised on the assumption that a path stays on the branch
     it enters; point by point only from where it changes branch."""
-    n, rows = q.shape[2], np.arange(q.shape[2])
+    n = q.shape[2]
+    flat = q.reshape(4, -1)  # joint angles of branch b at point i in column b n + i (taken: faster than q[:, b, i])
     entry, entry_ok = _nearest(q[:, :, starts], valid[:, starts], nears.T, max_jump)
     label = np.repeat(entry, lengths)
-    taken, ok = _nearest(q, valid, q[:, label, rows - 1], max_jump)
+    before = label * n + np.arange(-1, n - 1)  # the point before on the same branch (point 0: the last, unused)
+    before[0] += n
+    taken, ok = _nearest(q, valid, flat.take(before, axis=1), max_jump)
     stay = (taken == label) & ok
     stay[starts] = entry_ok
     broken = np.append(np.flatnonzero(~stay), n)
@@ -328,7 +331,7 @@ def _chase(q, valid, starts, lengths, nears, max_jump):
             label[i] = b[0]
             i += 1
         reached[k] = i - starts[k]
-    return Tracks(q[:, label, rows].T, starts, lengths, reached)
+    return Tracks(flat.take(label * n + np.arange(n), axis=1).T, starts, lengths, reached)
 
 
 def _nearest(q, valid, previous, max_jump):
@@ -336,11 +339,12 @@ def _nearest(q, valid, previous, max_jump):
     ``previous`` (4, N), and whether it exists and moves no joint more than ``max_jump`` (NaN
     angles: never)."""
     difference = q - previous[:, None, :]
-    distance = difference[0] ** 2 + difference[1] ** 2 + difference[2] ** 2 + difference[3] ** 2
+    square = difference * difference
+    distance = square[0] + square[1] + square[2] + square[3]  # the squared distance, summed in joint order
     distance[~valid] = np.inf
     best = distance.argmin(axis=0)
     cols = np.arange(q.shape[2])
-    jump = np.abs(difference[:, best, cols]).max(axis=0)
+    jump = np.abs(difference).max(axis=0)[best, cols]  # the largest joint move to the best branch
     return best, (jump <= max_jump) & valid[best, cols]
 
 
