@@ -337,10 +337,13 @@ def polyline_points(polys, spacing_m=0.01):
     if isinstance(polys, np.ndarray):
         flat = polys.reshape(-1, 3).astype(float)
         last = np.arange(1, len(polys) + 1) * polys.shape[1] - 1  # each one's last corner in ``flat``
-    else:  # a polyline given as an array is taken as it is (numpy builds an array of array rows slowly)
-        parts = [poly if isinstance(poly, np.ndarray) else np.array(poly, float) for poly in polys]
+    elif any(isinstance(poly, np.ndarray) for poly in polys):  # arrays as they are (numpy builds an array of
+        parts = [poly if isinstance(poly, np.ndarray) else np.array(poly, float) for poly in polys]  # rows slowly)
         flat = np.concatenate(parts).reshape(-1, 3).astype(float, copy=False)
         last = np.cumsum([len(part) for part in parts]) - 1
+    else:  # sequences of corners: all in one array
+        flat = np.array([corner for poly in polys for corner in poly], float).reshape(-1, 3)
+        last = np.cumsum([len(poly) for poly in polys]) - 1
     delta = np.zeros_like(flat)  # segment k runs from corner k to corner k + 1; a polyline's last corner is a
     delta[:-1] = flat[1:] - flat[:-1]  # segment of one point
     length = np.sqrt(delta[:, 0] * delta[:, 0] + delta[:, 1] * delta[:, 1] + delta[:, 2] * delta[:, 2])  # as d.dot(d)

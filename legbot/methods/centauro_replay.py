@@ -15,7 +15,7 @@ from typing import NamedTuple
 import numpy as np
 
 from legbot.legs.wheeled import track_paths
-from legbot.locomotion.wheeled_motion import polylines, swing_margin
+from legbot.locomotion.wheeled_motion import polyline_points, polylines, swing_margin
 
 
 class Failure(NamedTuple):
@@ -148,26 +148,30 @@ def _lift_margins(stance, lifts, spacing_m=0.05):
     length = np.sqrt(edge[:, :, 0] * edge[:, :, 0] + edge[:, :, 1] * edge[:, :, 1])  # as np.linalg.norm
 
     def margin(com, lift):
-        """support_margin of each centre of mass ``com`` (P, 2) over the polygon of lift ``lift`` (P,)."""
-        out = np.full(len(com), math.inf)
-        for e in range(edge.shape[1]):
-            cross = edge[lift, e, 0] * (com[:, 1] - a[lift, e, 1]) - edge[lift, e, 1] * (com[:, 0] - a[lift, e, 0])
-            out = np.minimum(out, cross / length[lift, e])
-        return out
+        """support_margin of each centre of mass ``com`` (P, 2) over the polygon of lift ``lift`` (P,),
+        all edges at once."""
+        corner, side = a[lift], edge[lift]  # (P, edges, 2)
+        cross = side[:, :, 0] * (com[:, 1:] - corner[:, :, 1]) - side[:, :, 1] * (com[:, :1] - corner[:, :, 0])
+        return (cross / length[lift]).min(axis=1)
 
     feet = np.array([[feet[n][:2] for n in names] for _, _, feet in lifts], float)  # (L, legs, 2)
     lifted = np.array([names.index(action.leg) for _, action, _ in lifts])
-    paths = polylines([[feet_[action.leg], *action.path] for _, action, feet_ in lifts], spacing_m)
-    lift = np.repeat(np.arange(len(lifts)), [len(path) for path in paths])
-    points = np.concatenate(paths)[:, :2]
+    points, ends = polyline_points([[feet_[action.leg], *action.path] for _, action, feet_ in lifts], spacing_m)
+    starts = np.concatenate([[0], ends[:-1]])
+    lift = np.repeat(np.arange(len(lifts)), ends - starts)
+    hips = np.array([stance.legs[name].hip_xyz[:2] for name in names], float)
+    masses = np.array([[stance.leg_mass[name]] for name in names], float)
+    at_rest = masses * (hips + feet) / 2  # (L, legs, 2): each leg's moment of Stance.com_xy at the lift
+    moved = at_rest[lift]  # (P, legs, 2): and with the lifted wheel at each point of the swing
+    swung = lifted[lift]
+    moved[np.arange(len(points)), swung] = masses[swung] * (hips[swung] + points[:, :2]) / 2
     still, moving = np.zeros((len(lifts), 2)), np.zeros((len(points), 2))
-    for j, name in enumerate(names):  # Stance.com_xy: at the lift, and with the lifted wheel at each point
-        hip, mass = np.asarray(stance.legs[name].hip_xyz[:2]), stance.leg_mass[name]
-        still += mass * (hip + feet[:, j]) / 2
-        moving += mass * (hip + np.where((lifted[lift] == j)[:, None], points, feet[lift, j])) / 2
+    for j in range(len(names)):  # summed leg by leg, as Stance.com_xy
+        still += at_rest[:, j]
+        moving += moved[:, j]
     at_lift = margin(still / stance.total_mass, np.arange(len(lifts)))
     along = margin(moving / stance.total_mass, lift)
-    return at_lift.tolist(), np.minimum.reduceat(along, np.flatnonzero(np.diff(lift, prepend=-1))).tolist()
+    return at_lift.tolist(), np.minimum.reduceat(along, starts).tolist()
 
 
 def _leg_failures(moves, geometry, start_q):
