@@ -186,13 +186,13 @@ def _leg_failures(moves, geometry, start_q):
     paths = {n: [next(points) for _ in leg_moves] for n, leg_moves in legs.items()}
     tracks = track_paths([(geometry.card.leg(n), np.concatenate(paths[n]), start_q[n]) for n in legs])
     for k, (name, leg_moves) in enumerate(legs.items()):
-        yaws, offset = tracks.q[tracks.starts[k]:tracks.starts[k] + tracks.reached[k], 0], 0
+        yaws, offset = tracks.q[tracks.starts[k]:tracks.starts[k] + tracks.reached[k], 0].tolist(), 0  # floats: faster
         for (place, _, _, roll, _), points in zip(leg_moves, paths[name]):
             if offset + len(points) > len(yaws):
                 yield Failure(place, f"leg {name} cannot follow {_span(points)}")
                 break
             delta = points[-1] - points[0]
-            if roll and geometry.card.leg(name).roll_heading(list(yaws[offset:offset + len(points)]),
+            if roll and geometry.card.leg(name).roll_heading(yaws[offset:offset + len(points)],
                                                               math.atan2(delta[1], delta[0])) is None:
                 yield Failure(place, f"leg {name}: no steering rolls {_span(points)}")
             offset += len(points)
