@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from legbot.errors import UserError
-from legbot.legs.wheeled import JUMP_RAD, track_paths
+from legbot.legs.wheeled import JUMP_RAD, branches, track_paths
 from legbot.locomotion.wheeled_motion import Stance, polylines, support_margin, support_margins, swing_margin, \
     swing_points
 from legbot.methods import centauro_plan as cp
@@ -243,3 +243,21 @@ def test_polylines_margins_and_swing_margin_match_their_point_by_point_forms():
         margins.append(stance.margin(stance.grounded - {"FL"}))
     stance.feet["FL"] = np.asarray(path[0])
     assert swing_margin(stance, "FL", path) == min(margins) and not math.isnan(min(margins))
+
+
+def test_reach_scans_equal_the_full_grid_scan_and_a_boxs_own_are_forgotten():
+    geometry = cp.Geometry(load_robot("centauro"))
+    geometry.precompute(PARAMS)
+    xs = np.arange(-1.0, 1.0, 0.005)
+    for leg in geometry.card.legs:  # the scan skips only x where no IK branch exists: it finds what the full grid does
+        for y in (-0.45, -0.2, 0.0, 0.17, 0.325, 0.5):
+            for z in (-0.95, -0.85, -0.74, -0.6, -0.4):
+                points = np.column_stack([xs, np.full(len(xs), y), np.full(len(xs), z)])
+                reached = xs[branches([leg], np.zeros(len(xs), int), points)[1].any(axis=0)]
+                expected = (float(reached.min()), float(reached.max())) if len(reached) else (math.nan, math.nan)
+                geometry.forget()
+                got = geometry.reach_x(leg.name, y, z)
+                assert got == expected or math.isnan(got[0]) and math.isnan(expected[0])
+    scanned = len(geometry._reach)
+    geometry.forget()  # the robot's own scans stay, a box's wheel y is scanned again in the next plan
+    assert len(geometry._reach) == 2 * len(PARAMS.body_heights_m) < scanned

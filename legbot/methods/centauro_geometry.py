@@ -47,14 +47,16 @@ class Geometry:
         self.stance = Stance(card)  # its centre-of-mass model checks each lift's support margin
         # the legs and the home stance never change: their IK at home is the start of every branch search
         self.home_q = {leg.name: leg.ik((*self.home[leg.name], -self.height), heading=None) for leg in card.legs}
-        self._reach = {}
+        self._reach, self._robot_reach, self._heights = {}, {}, ()
         self._branch = {}
         self._memo, self._keys = {}, {}
         self._collecting, self._doomed = None, False
 
     def forget(self):
-        """Drop what the last plan remembered (the reach scans of ``precompute`` stay)."""
+        """Drop what the last plan remembered (the reach scans of ``precompute`` stay: they depend on
+        the robot alone; those at a box's own wheel y do not)."""
         self._branch, self._memo, self._keys = {}, {}, {}
+        self._reach = dict(self._robot_reach)
 
     def run(self, searches):
         """The results of the search generators ``searches``, run side by side (``together``),
@@ -215,22 +217,54 @@ class Geometry:
         return [whole for _, whole in followed]
 
     def precompute(self, params):
-        """Scan the ground-level reach of both leg pairs at every stepping height once, so that
-        planning itself only looks it up."""
-        for height in params.body_heights_m:
-            self.reach_x(self.front[0], params.step_half_track_m, -height)
-            self.reach_x(self.rear[0], params.step_half_track_m, -height)
+        """Scan the ground-level reach of both leg pairs at every stepping height at the stepping
+        wheel y once (``forget`` keeps it), so that planning itself only looks it up, and note the
+        heights for the scans at another y (``reach_x``)."""
+        self._heights = tuple(-height for height in params.body_heights_m)
+        pairs = (self.front[0], self.rear[0])
+        self._scan([(name, params.step_half_track_m, z) for z in self._heights for name in pairs])
+        self._robot_reach = dict(self._reach)
 
-    def reach_x(self, name, y, z, step=0.005):
+    def reach_x(self, name, y, z):
         """(min, max) body x (m) that leg ``name`` reaches at (y, z) (some IK solution within the
-        limits), scanning in ``step`` (remembered per leg, y and z)."""
+        limits), scanned at 5 mm steps (remembered per leg, y and z). A y not scanned yet is
+        scanned for both leg pairs at every stepping height of ``precompute`` at once (a plan
+        asks for them all)."""
         key = (name, round(y, 4), round(z, 4))
         if key not in self._reach:
-            xs = np.arange(-1.0, 1.0, step)
-            points = np.column_stack([xs, np.full(len(xs), y), np.full(len(xs), z)])
-            reached = xs[branches([self.card.leg(name)], np.zeros(len(xs), int), points)[1].any(axis=0)]
-            self._reach[key] = (float(reached.min()), float(reached.max())) if len(reached) else (math.nan, math.nan)
+            legs = (name, self.front[0], self.rear[0])
+            self._scan([(leg, y, height) for leg in legs for height in (z, *self._heights)])
         return self._reach[key]
+
+    def _scan(self, items):
+        """Scan the reach (``reach_x``) at each (leg, y, z) of ``items`` not scanned yet, all in one
+        IK evaluation: of the x grid -1 ... 1 m only where the ankle can be within thigh + shank of
+        the hip pitch, 1 cm to spare (no IK branch exists elsewhere: the scan finds the same)."""
+        todo = {}
+        for name, y, z in items:
+            key = (name, round(y, 4), round(z, 4))
+            if key not in self._reach:
+                todo.setdefault(key, (name, y, z))
+        if not todo:
+            return
+        xs, legs, parts = np.arange(-1.0, 1.0, 0.005), {}, []
+        for name, y, z in todo.values():
+            leg = self._legs[name]
+            (hx, hy, hz), (ox, _, oz), (thigh, shank, lower) = leg.hip_xyz, leg.pitch_offset, leg.lengths
+            ankle = z - hz - oz + lower  # the ankle's height over the hip pitch (as WheeledLeg.ik)
+            forward = abs(ox) + math.sqrt(max(0.0, (thigh + shank) ** 2 - ankle * ankle))  # farthest in the leg plane
+            half = math.sqrt(max(0.0, forward * forward + leg.lateral_m ** 2 - (y - hy) ** 2)) + 0.01
+            near = xs[(xs >= hx - half) & (xs <= hx + half)]
+            parts.append((legs.setdefault(name, len(legs)), near, np.column_stack(
+                [near, np.full(len(near), y), np.full(len(near), z)])))
+        points = np.concatenate([part[2] for part in parts])
+        which = np.repeat([part[0] for part in parts], [len(part[1]) for part in parts])
+        reached = branches([self._legs[name] for name in legs], which, points)[1].any(axis=0)
+        start = 0
+        for key, (_, near, _) in zip(todo, parts):
+            found = near[reached[start:start + len(near)]]
+            start += len(near)
+            self._reach[key] = (float(found.min()), float(found.max())) if len(found) else (math.nan, math.nan)
 
 
 def together(searches):
@@ -357,7 +391,8 @@ def roll_prefixes(card_leg, hip_yaws, directions):
     high = np.maximum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
     limit = card_leg.limits[4]
     # the start steering along each direction (turn 0) or against it (turn pi), both turns at once
-    start = np.array([[math.remainder(direction + turn, math.tau) for direction in directions] for turn in (0.0, math.pi)])
+    start = np.array([[math.remainder(direction + turn, math.tau) for direction in directions]
+                      for turn in (0.0, math.pi)])
     start -= unwrapped[:, 0]
     start = (start - math.tau * np.rint(start / math.tau))[:, :, None]  # np.round's rounding, half to even
     fits = (np.minimum(start - high - limit.lower, limit.upper - (start - low)) >= 0).any(axis=0)
