@@ -88,7 +88,8 @@ class Geometry:
         if drawn:
             flat, ends = polyline_points([p.corners for _, p, _ in paths[len(given):]], spacing_m=0.02)
             parts.append(flat)
-            lengths += np.diff(ends, prepend=0).tolist()
+            ends = ends.tolist()
+            lengths += [b - a for a, b in zip([0, *ends], ends)]
         names = list(dict.fromkeys(name for name, _, _ in paths))
         legs = [self._legs[name] for name in names]
         slot = {name: k for k, name in enumerate(names)}
@@ -109,15 +110,18 @@ class Geometry:
         path_of = np.repeat(np.arange(len(paths)), lengths)
         cap = lengths.copy()  # the first point no branch reaches, per path: the leg stops there or before
         hit = path_of[unreached]  # ascending
-        first = np.flatnonzero(np.diff(hit, prepend=-1))
+        first = np.ones(len(hit), bool)  # the first of each path's
+        first[1:] = hit[1:] != hit[:-1]
         cap[hit[first]] = local[unreached[first]]
         cap[len(given):][cap[len(given):] < lengths[len(given):]] = 0  # a Polyline: only whether it is followed
-        keep = np.flatnonzero(local < np.repeat(cap, lengths))
         angles = [np.empty((0, 4))] * len(paths)
         going = np.flatnonzero(cap > 0)
         if len(going):
+            if len(unreached):  # only the points up to each path's cap
+                keep = np.flatnonzero(local < np.repeat(cap, lengths))
+                q, valid = q[:, :, keep], valid[:, keep]
             offsets = np.cumsum(cap[going]) - cap[going]
-            tracks = track_branches(q[:, :, keep], valid[:, keep], offsets, cap[going], near[going])
+            tracks = track_branches(q, valid, offsets, cap[going], near[going])
             for k, s, n in zip(going.tolist(), offsets.tolist(), tracks.reached.tolist()):
                 angles[k] = tracks.q[s:s + n]
         answers = [None] * len(paths)
@@ -193,7 +197,7 @@ class Geometry:
         """Search: the joint angles of each (leg, point) of ``items`` (body frame) on the IK
         branch of the leg's home stance (reached from home straight up or down, then across at
         2 cm steps), or None; remembered per point."""
-        keys = [(name, *(round(float(v), 4) for v in point)) for name, point in items]
+        keys = [self._point_key(name, point) for name, point in items]
         missing = {}
         for key, (name, point) in zip(keys, items):
             if key not in self._branch:
@@ -205,6 +209,16 @@ class Geometry:
             for key, (q, whole) in zip(missing, followed):
                 self._branch[key] = q[-1] if whole else None
         return [self._branch[key] for key in keys]
+
+    def _point_key(self, name, point):
+        """(leg ``name``, ``point`` rounded to 0.1 mm), remembered for this plan per point tuple (the
+        searches ask for the same few points again and again)."""
+        key = self._keys.get((name, point)) if isinstance(point, tuple) else None
+        if key is None:
+            key = (name, *(round(float(v), 4) for v in point))
+            if isinstance(point, tuple):
+                self._keys[name, point] = key
+        return key
 
     def follow_search(self, name, start, paths):
         """Search: per point sequence of ``paths`` (each beginning at the point ``start``), whether
