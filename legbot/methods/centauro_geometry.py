@@ -32,8 +32,9 @@ class Polyline(typing.NamedTuple):
 
 class Geometry:
     """What the planner needs of a wheeled robot card: front/rear leg pairs (left first), the
-    standing height, the wheel radius, the IK-checked reach of each leg and the searches of
-    this module, remembered per plan (``forget``)."""
+    side of each leg (``sides``: +1 left, -1 right), the standing height, the wheel radius, the
+    IK-checked reach of each leg and the searches of this module, remembered per plan
+    (``forget``)."""
 
     def __init__(self, card):
         self.card = card
@@ -43,6 +44,7 @@ class Geometry:
         self.height = card.standing_height_m
         self.radius = card.legs[0].wheel_radius_m
         self.home = {leg.name: tuple(leg.neutral_foot_xyz[:2]) for leg in card.legs}
+        self.sides = {name: math.copysign(1.0, xy[1]) for name, xy in self.home.items()}  # side_y: asked often
         self._legs = {leg.name: leg for leg in card.legs}
         self.stance = Stance(card)  # its centre-of-mass model checks each lift's support margin
         # the legs and the home stance never change: their IK at home is the start of every branch search
@@ -313,7 +315,7 @@ def together(searches):
 
 def side_y(geometry, name):
     """+1 for a left leg, -1 for a right one."""
-    return math.copysign(1.0, geometry.home[name][1])
+    return geometry.sides[name]
 
 
 def first_in_order(search, count, options):

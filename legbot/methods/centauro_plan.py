@@ -115,10 +115,6 @@ class Plan:
     depth_m: float
 
 
-def _side(name, geometry):
-    return side_y(geometry, name)
-
-
 def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, side_z, y, geometry, slack_m):
     """Reshape + step for each leg of ``pair``: the partner rolls under the pelvis, the leg
     steps from x ``x_from`` to ``x_to``, y +-``y``, height ``z_from`` to ``z_to`` (swing_path),
@@ -127,15 +123,15 @@ def _pair_steps(plan, pair, primitive, x_from, z_from, x_to, z_to, apex_z, side_
         path = geometry.memo(swing_path, leg, float(x_from), float(z_from), float(x_to), float(z_to), float(y),
                              float(apex_z), float(side_z), float(slack_m))
         partner_x, partner_z = (x_from, z_from) if k == 0 else (x_to, z_to)
-        under = geometry.memo(reshape_target, partner, float(partner_x), float(_side(partner, geometry) * y),
+        under = geometry.memo(reshape_target, partner, float(partner_x), float(geometry.sides[partner] * y),
                               float(partner_z), float(slack_m), 1.0 if k == 0 else -1.0)
         if path is None or under is None:
             return False  # a swing, or the partner's stance, is out of reach
         plan.primitives += ["Reshape", primitive]
         plan.actions += [Action("reshape", "Reshape", leg=partner, target=under),
-                         Action("step", primitive, leg=leg, target=(x_to, _side(leg, geometry) * y, z_to),
+                         Action("step", primitive, leg=leg, target=(x_to, geometry.sides[leg] * y, z_to),
                                 apex_z=apex_z, path=path),
-                         Action("reshape", None, leg=partner, target=(partner_x, _side(partner, geometry) * y))]
+                         Action("reshape", None, leg=partner, target=(partner_x, geometry.sides[partner] * y))]
     return True
 
 
@@ -148,15 +144,15 @@ def _stance(plan, geometry, front_x, rear_x, y, height):
     plan.actions.append(Action("height", None, u=height))
     feet = {}
     for name in geometry.front:
-        feet[name] = (front_x, _side(name, geometry) * y)
+        feet[name] = (front_x, geometry.sides[name] * y)
     for name in geometry.rear:
-        feet[name] = (rear_x, _side(name, geometry) * y)
+        feet[name] = (rear_x, geometry.sides[name] * y)
     plan.actions.append(Action("stance", None, feet=feet))
 
 
 def _pair_stance(plan, geometry, pair, x, y):
     """Roll the wheels of ``pair`` to body x ``x``, y +-``y``."""
-    plan.actions.append(Action("stance", None, feet={n: (x, _side(n, geometry) * y) for n in pair}))
+    plan.actions.append(Action("stance", None, feet={n: (x, geometry.sides[n] * y) for n in pair}))
 
 
 def _home(plan, geometry, params, d, rear_x, y):
