@@ -30,6 +30,14 @@ class Polyline(typing.NamedTuple):
     corners: object
 
 
+class Roll(typing.NamedTuple):
+    """A grounded wheel's roll given by its points (n, 3) (body frame, m) and its direction (rad):
+    Geometry.follow answers how many of its leading points it rolls along (``roll_prefixes``)."""
+
+    points: object
+    direction: float
+
+
 class Geometry:
     """What the planner needs of a wheeled robot card: front/rear leg pairs (left first), the
     side of each leg (``sides``: +1 left, -1 right), the standing height, the wheel radius, the
@@ -72,20 +80,22 @@ class Geometry:
             return done.value
 
     def follow(self, paths):
-        """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, or a Polyline:
-        its points at 2 cm steps, all built in one ``polyline_points`` call), the joint angles (n, 4)
-        along the part of the points the leg follows (legbot.legs.wheeled.track_branches) and
-        whether that is all of them (of a Polyline that is not followed to its end, no angles:
-        its searches ask only whether it is). One vectorised IK evaluation of all points, then
-        each path followed up to its first point that no IK branch reaches (the leg stops there
-        or before); a Polyline with such a point is not followed at all. The paths are packed
-        once."""
+        """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, a Roll, or a
+        Polyline: its points at 2 cm steps, all built in one ``polyline_points`` call), the joint
+        angles (n, 4) along the part of the points the leg follows
+        (legbot.legs.wheeled.track_branches) and whether that is all of them (of a Polyline that
+        is not followed to its end, no angles: its searches ask only whether it is; of a Roll,
+        instead of the angles, how many of its leading points the wheel rolls along, all rolls in
+        one ``roll_prefixes`` call). One vectorised IK evaluation of all points, then each path
+        followed up to its first point that no IK branch reaches (the leg stops there or before);
+        a Polyline with such a point is not followed at all. The paths are packed once."""
         if not paths:
             return []
         given = [k for k, (_, p, _) in enumerate(paths) if not isinstance(p, Polyline)]
         drawn = [k for k, (_, p, _) in enumerate(paths) if isinstance(p, Polyline)]
         order, paths = given + drawn, [paths[k] for k in given + drawn]  # the given points first, then the drawn
-        parts = [np.asarray(p, float).reshape(-1, 3) for _, p, _ in paths[:len(given)]]
+        parts = [np.asarray(p.points if isinstance(p, Roll) else p, float).reshape(-1, 3) for _, p, _ in
+                 paths[:len(given)]]
         lengths = [len(p) for p in parts]
         if drawn:
             flat, ends = polyline_points([p.corners for _, p, _ in paths[len(given):]], spacing_m=0.02)
@@ -126,10 +136,14 @@ class Geometry:
             tracks = track_branches(q, valid, offsets, cap[going], near[going])
             for k, s, n in zip(going.tolist(), offsets.tolist(), tracks.reached.tolist()):
                 angles[k] = tracks.q[s:s + n]
-        answers = [None] * len(paths)
-        for k, q, n in zip(order, angles, lengths.tolist()):
-            answers[k] = (q, len(q) == n)
-        return answers
+        answers = [(q, len(q) == n) for q, n in zip(angles, lengths.tolist())]
+        rolls = [k for k, (_, p, _) in enumerate(paths[:len(given)]) if isinstance(p, Roll)]
+        if rolls:  # of a Roll, how far its wheel rolls instead of the angles: all rolls of the round in one call
+            counts = roll_prefixes([self._legs[paths[k][0]] for k in rolls], [angles[k][:, 0] for k in rolls],
+                                   [paths[k][1].direction for k in rolls])
+            for k, count in zip(rolls, counts):
+                answers[k] = (count, answers[k][1])
+        return [answer for _, answer in sorted(zip(order, answers), key=lambda pair: pair[0])]
 
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
@@ -385,10 +399,11 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
     return None if hit is None else candidates[hit]
 
 
-def roll_prefixes(card_leg, hip_yaws, directions):
+def roll_prefixes(card_legs, hip_yaws, directions):
     """Per roll, how many of its leading points keep one steering within the ankle-yaw limits
     from its first point to each (WheeledLeg.roll_heading of every prefix): ``hip_yaws`` (rad)
-    along each roll, each rolling along ``directions[k]`` (rad) or its reverse."""
+    along each roll, of the leg ``card_legs[k]``, rolling along ``directions[k]`` (rad) or its
+    reverse."""
     lengths = [len(yaws) for yaws in hip_yaws]
     if not any(lengths):
         return [0] * len(lengths)
@@ -405,13 +420,13 @@ def roll_prefixes(card_leg, hip_yaws, directions):
     unwrapped += padded[:, :1]
     low = np.minimum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
     high = np.maximum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
-    limit = card_leg.limits[4]
+    lower, upper = np.array([(leg.limits[4].lower, leg.limits[4].upper) for leg in card_legs]).T[:, :, None]
     # the start steering along each direction (turn 0) or against it (turn pi), both turns at once
     start = np.array([[math.remainder(direction + turn, math.tau) for direction in directions]
                       for turn in (0.0, math.pi)])
     start -= unwrapped[:, 0]
     start = (start - math.tau * np.rint(start / math.tau))[:, :, None]  # np.round's rounding, half to even
-    fits = (np.minimum(start - high - limit.lower, limit.upper - (start - low)) >= 0).any(axis=0)
+    fits = (np.minimum(start - high - lower, upper - (start - low)) >= 0).any(axis=0)
     fits[:, 0] &= np.array(lengths) > 0
     counts = np.where(fits.all(axis=1), fits.shape[1], fits.argmin(axis=1))
     return [int(min(c, n)) for c, n in zip(counts.tolist(), lengths)]
@@ -452,14 +467,12 @@ def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     (start,) = yield from geometry.branch_search([(leg, (x, y, z))])
     if start is None:
         return None
-    card_leg = geometry.card.leg(leg)
     dxs = [dx for dx in _shifts(free_m) if toward * dx <= slack_m + 1e-9]
     rolls = _rolls(x, y, z, dxs)
     best = None
     for chunk in (range(0, 1), range(1, len(dxs))):  # the straight roll first: it may reach under the pelvis
-        followed = yield [(leg, rolls[k], start) for k in chunk]
-        counts = roll_prefixes(card_leg, [q[:, 0] for q, _ in followed], [math.atan2(-y, dxs[k]) for k in chunk])
-        for k, count in zip(chunk, counts):
+        followed = yield [(leg, Roll(rolls[k], math.atan2(-y, dxs[k])), start) for k in chunk]
+        for k, (count, _) in zip(chunk, followed):
             if count and (best is None or abs(rolls[k][count - 1][1]) < abs(best[1]) - 1e-9):
                 best = rolls[k][count - 1]
             if best is not None and abs(best[1]) < 1e-9:
