@@ -143,7 +143,10 @@ class Geometry:
                                    [paths[k][1].direction for k in rolls])
             for k, count in zip(rolls, counts):
                 answers[k] = (count, answers[k][1])
-        return [answer for _, answer in sorted(zip(order, answers), key=lambda pair: pair[0])]
+        ordered = [None] * len(paths)  # in the order asked
+        for k, answer in zip(order, answers):
+            ordered[k] = answer
+        return ordered
 
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
