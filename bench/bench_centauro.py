@@ -3,6 +3,12 @@ from the robot standing 1.4 m before obstacle A, as the controller sees it when 
 paper segments at 10 Hz: target <= 50 ms) and the primitive planner for obstacles A-D
 (target <= 5 ms; DriveAround's A* is timed apart, the paper's ROS planner is not in its 1 ms).
 
+Every plan starts cold (plan_crossing calls Geometry.forget): what it remembers of one plan,
+the reach scans at a box's own wheel y included (C's 0.325 m), is worked out again in the next.
+Only what depends on the robot alone is computed once beforehand, as the controller does at
+start-up: Geometry.precompute scans the reach of both leg pairs at the stepping wheel y at every
+stepping pelvis height (~1.6 ms CPU, not in the planning times).
+
 Usage: python bench/bench_centauro.py [--repeat N]
 """
 
