@@ -141,10 +141,10 @@ def _lift_margins(stance, lifts, spacing_m=0.05):
             swings.append(swing_margin(stance, action.leg, [feet[action.leg], *action.path], spacing_m))
         return margins, swings
     polygon = np.array([[feet[n][:2] for n in o] for o, (_, _, feet) in zip(others, lifts)], float)  # (L, K, 2)
-    centre = polygon.mean(axis=1)
+    centre = polygon.sum(axis=1) / polygon.shape[1]  # np.mean's arithmetic, without its overhead
     turn = np.argsort(np.arctan2(polygon[:, :, 1] - centre[:, None, 1], polygon[:, :, 0] - centre[:, None, 0]), axis=1)
-    a = np.take_along_axis(polygon, turn[:, :, None], axis=1)  # counter-clockwise, as wheeled_motion._around
-    edge = np.roll(a, -1, axis=1) - a
+    a = polygon[np.arange(len(lifts))[:, None], turn]  # counter-clockwise, as wheeled_motion._around
+    edge = a[:, (np.arange(a.shape[1]) + 1) % a.shape[1]] - a  # to the next corner (np.roll)
     length = np.sqrt(edge[:, :, 0] * edge[:, :, 0] + edge[:, :, 1] * edge[:, :, 1])  # as np.linalg.norm
 
     def margin(com, lift):
