@@ -337,8 +337,9 @@ def polyline_points(polys, spacing_m=0.01):
     if isinstance(polys, np.ndarray):
         flat = polys.reshape(-1, 3).astype(float)
         last = np.arange(1, len(polys) + 1) * polys.shape[1] - 1  # each one's last corner in ``flat``
-    elif any(isinstance(poly, np.ndarray) for poly in polys):  # arrays as they are (numpy builds an array of
-        parts = [poly if isinstance(poly, np.ndarray) else np.array(poly, float) for poly in polys]  # rows slowly)
+    elif any(isinstance(poly, np.ndarray) for poly in polys):
+        # a polyline given as an array is taken as it is: numpy builds an array of array rows slowly
+        parts = [poly if isinstance(poly, np.ndarray) else np.array(poly, float) for poly in polys]
         flat = np.concatenate(parts).reshape(-1, 3).astype(float, copy=False)
         last = np.cumsum([len(part) for part in parts]) - 1
     else:  # sequences of corners: all in one array

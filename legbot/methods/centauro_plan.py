@@ -19,7 +19,7 @@ import functools
 from legbot.config import field
 from legbot.errors import UserError
 # Geometry (what the planner needs of the robot card) is part of the planner's API: the controller builds one
-from legbot.methods.centauro_geometry import Geometry, reshape_target, side_y, swing_path  # noqa: F401
+from legbot.methods.centauro_geometry import Geometry, reshape_target, swing_path  # noqa: F401
 from legbot.methods.centauro_replay import first_failure, unexecutable
 
 PRIMITIVES = ("Drive", "StepOver", "StepOn", "StepDown", "Reshape", "DriveAround")
