@@ -389,17 +389,20 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
 
     yield from geometry.branch_search([(leg, (x_from, side, z_from)), (leg, (x_to, side, z_to))])  # once for all lines
     ups, overs = yield from together([corners(x_from, z_from, 1.0), corners(x_to, z_to, -1.0)])
-    candidates = []
-    for over in overs:  # the highest set-down corner first, then the highest lift corner
-        for up in ups:
-            path = [up]
-            if min(up[2], over[2]) < apex_z - 1e-9:
-                path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
-            candidates.append(tuple(path + [over, (float(x_to), side, float(z_to))]))
+
+    def candidate(k):
+        """The waypoints of swing ``k``: the highest set-down corner first, then the highest lift
+        corner (built only when asked: mostly the first is followed)."""
+        up, over = ups[k % len(ups)], overs[k // len(ups)]
+        path = [up]
+        if min(up[2], over[2]) < apex_z - 1e-9:
+            path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
+        return tuple(path + [over, (float(x_to), side, float(z_to))])
+
     hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, (x_from, side, z_from), paths),
-                                    len(candidates), lambda ks: (
-        [Polyline(((x_from, side, z_from), *candidates[k])) for k in ks]))
-    return None if hit is None else candidates[hit]
+                                    len(ups) * len(overs), lambda ks: (
+        [Polyline(((x_from, side, z_from), *candidate(k))) for k in ks]))
+    return None if hit is None else candidate(hit)
 
 
 def roll_prefixes(card_legs, hip_yaws, directions):
