@@ -30,10 +30,19 @@ class Polyline(typing.NamedTuple):
     corners: object
 
 
+class Roll(typing.NamedTuple):
+    """A grounded wheel's roll given by its points (n, 3) (body frame, m) and its direction (rad):
+    Geometry.follow answers how many of its leading points it rolls along (``roll_prefixes``)."""
+
+    points: object
+    direction: float
+
+
 class Geometry:
     """What the planner needs of a wheeled robot card: front/rear leg pairs (left first), the
-    standing height, the wheel radius, the IK-checked reach of each leg and the searches of
-    this module, remembered per plan (``forget``)."""
+    side of each leg (``sides``: +1 left, -1 right), the standing height, the wheel radius, the
+    IK-checked reach of each leg and the searches of this module, remembered per plan
+    (``forget``)."""
 
     def __init__(self, card):
         self.card = card
@@ -43,18 +52,21 @@ class Geometry:
         self.height = card.standing_height_m
         self.radius = card.legs[0].wheel_radius_m
         self.home = {leg.name: tuple(leg.neutral_foot_xyz[:2]) for leg in card.legs}
+        self.sides = {name: math.copysign(1.0, xy[1]) for name, xy in self.home.items()}  # side_y: asked often
         self._legs = {leg.name: leg for leg in card.legs}
         self.stance = Stance(card)  # its centre-of-mass model checks each lift's support margin
         # the legs and the home stance never change: their IK at home is the start of every branch search
         self.home_q = {leg.name: leg.ik((*self.home[leg.name], -self.height), heading=None) for leg in card.legs}
-        self._reach = {}
+        self._reach, self._robot_reach, self._heights = {}, {}, ()
         self._branch = {}
         self._memo, self._keys = {}, {}
         self._collecting, self._doomed = None, False
 
     def forget(self):
-        """Drop what the last plan remembered (the reach scans of ``precompute`` stay)."""
+        """Drop what the last plan remembered (the reach scans of ``precompute`` stay: they depend on
+        the robot alone; those at a box's own wheel y do not)."""
         self._branch, self._memo, self._keys = {}, {}, {}
+        self._reach = dict(self._robot_reach)
 
     def run(self, searches):
         """The results of the search generators ``searches``, run side by side (``together``),
@@ -68,25 +80,28 @@ class Geometry:
             return done.value
 
     def follow(self, paths):
-        """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, or a Polyline:
-        its points at 2 cm steps, all built in one ``polyline_points`` call), the joint angles (n, 4)
-        along the part of the points the leg follows (legbot.legs.wheeled.track_branches) and
-        whether that is all of them (of a Polyline that is not followed to its end, no angles:
-        its searches ask only whether it is). One vectorised IK evaluation of all points, then
-        each path followed up to its first point that no IK branch reaches (the leg stops there
-        or before); a Polyline with such a point is not followed at all. The paths are packed
-        once."""
+        """Per (leg, points, start angles) of ``paths`` (points: an (n, 3) array, a Roll, or a
+        Polyline: its points at 2 cm steps, all built in one ``polyline_points`` call), the joint
+        angles (n, 4) along the part of the points the leg follows
+        (legbot.legs.wheeled.track_branches) and whether that is all of them (of a Polyline that
+        is not followed to its end, no angles: its searches ask only whether it is; of a Roll,
+        instead of the angles, how many of its leading points the wheel rolls along, all rolls in
+        one ``roll_prefixes`` call). One vectorised IK evaluation of all points, then each path
+        followed up to its first point that no IK branch reaches (the leg stops there or before);
+        a Polyline with such a point is not followed at all. The paths are packed once."""
         if not paths:
             return []
         given = [k for k, (_, p, _) in enumerate(paths) if not isinstance(p, Polyline)]
         drawn = [k for k, (_, p, _) in enumerate(paths) if isinstance(p, Polyline)]
         order, paths = given + drawn, [paths[k] for k in given + drawn]  # the given points first, then the drawn
-        parts = [np.asarray(p, float).reshape(-1, 3) for _, p, _ in paths[:len(given)]]
+        parts = [np.asarray(p.points if isinstance(p, Roll) else p, float).reshape(-1, 3) for _, p, _ in
+                 paths[:len(given)]]
         lengths = [len(p) for p in parts]
         if drawn:
             flat, ends = polyline_points([p.corners for _, p, _ in paths[len(given):]], spacing_m=0.02)
             parts.append(flat)
-            lengths += np.diff(ends, prepend=0).tolist()
+            ends = ends.tolist()
+            lengths += [b - a for a, b in zip([0, *ends], ends)]
         names = list(dict.fromkeys(name for name, _, _ in paths))
         legs = [self._legs[name] for name in names]
         slot = {name: k for k, name in enumerate(names)}
@@ -94,33 +109,44 @@ class Geometry:
         lengths = np.array(lengths)
         starts = np.cumsum(lengths) - lengths
         which = np.repeat(np.array([slot[name] for name, _, _ in paths]), lengths)
-        begins, rows = {}, []  # most paths of a round start from the same angles
+        begins, rows = {}, []  # most paths of a round start from the same angles: each is built once
         for (name, _, q), s in zip(paths, starts.tolist()):
-            if q is None or id(q) not in begins:
-                begins[id(q)] = start_angles(self._legs[name], points[s:s + 1], q)
-            rows.append(begins[id(q)])
-        near = np.array(rows)
+            key = ("first", s) if q is None else id(q)
+            if key not in begins:
+                begins[key] = len(begins), start_angles(self._legs[name], points[s:s + 1], q)
+            rows.append(begins[key][0])
+        near = np.array([angles for _, angles in begins.values()])[rows]
         local = np.arange(len(points)) - np.repeat(starts, lengths)
         q, valid = branches(legs, which, points)
         unreached = np.flatnonzero(~valid.any(axis=0))
         path_of = np.repeat(np.arange(len(paths)), lengths)
         cap = lengths.copy()  # the first point no branch reaches, per path: the leg stops there or before
         hit = path_of[unreached]  # ascending
-        first = np.flatnonzero(np.diff(hit, prepend=-1))
+        first = np.ones(len(hit), bool)  # the first of each path's
+        first[1:] = hit[1:] != hit[:-1]
         cap[hit[first]] = local[unreached[first]]
         cap[len(given):][cap[len(given):] < lengths[len(given):]] = 0  # a Polyline: only whether it is followed
-        keep = np.flatnonzero(local < np.repeat(cap, lengths))
         angles = [np.empty((0, 4))] * len(paths)
         going = np.flatnonzero(cap > 0)
         if len(going):
+            if len(unreached):  # only the points up to each path's cap
+                keep = np.flatnonzero(local < np.repeat(cap, lengths))
+                q, valid = q[:, :, keep], valid[:, keep]
             offsets = np.cumsum(cap[going]) - cap[going]
-            tracks = track_branches(q[:, :, keep], valid[:, keep], offsets, cap[going], near[going])
+            tracks = track_branches(q, valid, offsets, cap[going], near[going])
             for k, s, n in zip(going.tolist(), offsets.tolist(), tracks.reached.tolist()):
                 angles[k] = tracks.q[s:s + n]
-        answers = [None] * len(paths)
-        for k, q, n in zip(order, angles, lengths.tolist()):
-            answers[k] = (q, len(q) == n)
-        return answers
+        answers = [(q, len(q) == n) for q, n in zip(angles, lengths.tolist())]
+        rolls = [k for k, (_, p, _) in enumerate(paths[:len(given)]) if isinstance(p, Roll)]
+        if rolls:  # of a Roll, how far its wheel rolls instead of the angles: all rolls of the round in one call
+            counts = roll_prefixes([self._legs[paths[k][0]] for k in rolls], [angles[k][:, 0] for k in rolls],
+                                   [paths[k][1].direction for k in rolls])
+            for k, count in zip(rolls, counts):
+                answers[k] = (count, answers[k][1])
+        ordered = [None] * len(paths)  # in the order asked
+        for k, answer in zip(order, answers):
+            ordered[k] = answer
+        return ordered
 
     def memo(self, search, *args):
         """``search(self, *args)`` run (``run``) and remembered for this plan; while ``prefetch``
@@ -190,7 +216,7 @@ class Geometry:
         """Search: the joint angles of each (leg, point) of ``items`` (body frame) on the IK
         branch of the leg's home stance (reached from home straight up or down, then across at
         2 cm steps), or None; remembered per point."""
-        keys = [(name, *(round(float(v), 4) for v in point)) for name, point in items]
+        keys = [self._point_key(name, point) for name, point in items]
         missing = {}
         for key, (name, point) in zip(keys, items):
             if key not in self._branch:
@@ -203,6 +229,16 @@ class Geometry:
                 self._branch[key] = q[-1] if whole else None
         return [self._branch[key] for key in keys]
 
+    def _point_key(self, name, point):
+        """(leg ``name``, ``point`` rounded to 0.1 mm), remembered for this plan per point tuple (the
+        searches ask for the same few points again and again)."""
+        key = self._keys.get((name, point)) if isinstance(point, tuple) else None
+        if key is None:
+            key = (name, *(round(float(v), 4) for v in point))
+            if isinstance(point, tuple):
+                self._keys[name, point] = key
+        return key
+
     def follow_search(self, name, start, paths):
         """Search: per point sequence of ``paths`` (each beginning at the point ``start``), whether
         leg ``name`` follows it on one joint configuration from the home branch at ``start``
@@ -214,22 +250,54 @@ class Geometry:
         return [whole for _, whole in followed]
 
     def precompute(self, params):
-        """Scan the ground-level reach of both leg pairs at every stepping height once, so that
-        planning itself only looks it up."""
-        for height in params.body_heights_m:
-            self.reach_x(self.front[0], params.step_half_track_m, -height)
-            self.reach_x(self.rear[0], params.step_half_track_m, -height)
+        """Scan the ground-level reach of both leg pairs at every stepping height at the stepping
+        wheel y once (``forget`` keeps it), so that planning itself only looks it up, and note the
+        heights for the scans at another y (``reach_x``)."""
+        self._heights = tuple(-height for height in params.body_heights_m)
+        pairs = (self.front[0], self.rear[0])
+        self._scan([(name, params.step_half_track_m, z) for z in self._heights for name in pairs])
+        self._robot_reach = dict(self._reach)
 
-    def reach_x(self, name, y, z, step=0.005):
+    def reach_x(self, name, y, z):
         """(min, max) body x (m) that leg ``name`` reaches at (y, z) (some IK solution within the
-        limits), scanning in ``step`` (remembered per leg, y and z)."""
+        limits), scanned at 5 mm steps (remembered per leg, y and z). A y not scanned yet is
+        scanned for both leg pairs at every stepping height of ``precompute`` at once (a plan
+        asks for them all)."""
         key = (name, round(y, 4), round(z, 4))
         if key not in self._reach:
-            xs = np.arange(-1.0, 1.0, step)
-            points = np.column_stack([xs, np.full(len(xs), y), np.full(len(xs), z)])
-            reached = xs[branches([self.card.leg(name)], np.zeros(len(xs), int), points)[1].any(axis=0)]
-            self._reach[key] = (float(reached.min()), float(reached.max())) if len(reached) else (math.nan, math.nan)
+            legs = (name, self.front[0], self.rear[0])
+            self._scan([(leg, y, height) for leg in legs for height in (z, *self._heights)])
         return self._reach[key]
+
+    def _scan(self, items):
+        """Scan the reach (``reach_x``) at each (leg, y, z) of ``items`` not scanned yet, all in one
+        IK evaluation: of the x grid -1 ... 1 m only where the ankle can be within thigh + shank of
+        the hip pitch, 1 cm to spare (no IK branch exists elsewhere: the scan finds the same)."""
+        todo = {}
+        for name, y, z in items:
+            key = (name, round(y, 4), round(z, 4))
+            if key not in self._reach:
+                todo.setdefault(key, (name, y, z))
+        if not todo:
+            return
+        xs, legs, parts = np.arange(-1.0, 1.0, 0.005), {}, []
+        for name, y, z in todo.values():
+            leg = self._legs[name]
+            (hx, hy, hz), (ox, _, oz), (thigh, shank, lower) = leg.hip_xyz, leg.pitch_offset, leg.lengths
+            ankle = z - hz - oz + lower  # the ankle's height over the hip pitch (as WheeledLeg.ik)
+            forward = abs(ox) + math.sqrt(max(0.0, (thigh + shank) ** 2 - ankle * ankle))  # farthest in the leg plane
+            half = math.sqrt(max(0.0, forward * forward + leg.lateral_m ** 2 - (y - hy) ** 2)) + 0.01
+            near = xs[(xs >= hx - half) & (xs <= hx + half)]
+            parts.append((legs.setdefault(name, len(legs)), near, np.column_stack(
+                [near, np.full(len(near), y), np.full(len(near), z)])))
+        points = np.concatenate([part[2] for part in parts])
+        which = np.repeat([part[0] for part in parts], [len(part[1]) for part in parts])
+        reached = branches([self._legs[name] for name in legs], which, points)[1].any(axis=0)
+        start = 0
+        for key, (_, near, _) in zip(todo, parts):
+            found = near[reached[start:start + len(near)]]
+            start += len(near)
+            self._reach[key] = (float(found.min()), float(found.max())) if len(found) else (math.nan, math.nan)
 
 
 def together(searches):
@@ -264,7 +332,7 @@ def together(searches):
 
 def side_y(geometry, name):
     """+1 for a left leg, -1 for a right one."""
-    return math.copysign(1.0, geometry.home[name][1])
+    return geometry.sides[name]
 
 
 def first_in_order(search, count, options):
@@ -321,45 +389,53 @@ def swing_path(geometry, leg, x_from, z_from, x_to, z_to, y, apex_z, side_z, sla
 
     yield from geometry.branch_search([(leg, (x_from, side, z_from)), (leg, (x_to, side, z_to))])  # once for all lines
     ups, overs = yield from together([corners(x_from, z_from, 1.0), corners(x_to, z_to, -1.0)])
-    candidates = []
-    for over in overs:  # the highest set-down corner first, then the highest lift corner
-        for up in ups:
-            path = [up]
-            if min(up[2], over[2]) < apex_z - 1e-9:
-                path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
-            candidates.append(tuple(path + [over, (float(x_to), side, float(z_to))]))
+
+    def candidate(k):
+        """The waypoints of swing ``k``: the highest set-down corner first, then the highest lift
+        corner (built only when asked: mostly the first is followed)."""
+        up, over = ups[k % len(ups)], overs[k // len(ups)]
+        path = [up]
+        if min(up[2], over[2]) < apex_z - 1e-9:
+            path.append(((up[0] + over[0]) / 2, side, float(apex_z)))
+        return tuple(path + [over, (float(x_to), side, float(z_to))])
+
     hit = yield from first_in_order(lambda paths: geometry.follow_search(leg, (x_from, side, z_from), paths),
-                                    len(candidates), lambda ks: (
-        [Polyline(((x_from, side, z_from), *candidates[k])) for k in ks]))
-    return None if hit is None else candidates[hit]
+                                    len(ups) * len(overs), lambda ks: (
+        [Polyline(((x_from, side, z_from), *candidate(k))) for k in ks]))
+    return None if hit is None else candidate(hit)
 
 
-def roll_prefixes(card_leg, hip_yaws, directions):
+def roll_prefixes(card_legs, hip_yaws, directions):
     """Per roll, how many of its leading points keep one steering within the ankle-yaw limits
     from its first point to each (WheeledLeg.roll_heading of every prefix): ``hip_yaws`` (rad)
-    along each roll, each rolling along ``directions[k]`` (rad) or its reverse."""
+    along each roll, of the leg ``card_legs[k]``, rolling along ``directions[k]`` (rad) or its
+    reverse."""
     lengths = [len(yaws) for yaws in hip_yaws]
     if not any(lengths):
         return [0] * len(lengths)
     # each roll's last yaw repeated up to the longest (the extremes stay), an empty roll all zeros
-    sizes = np.array(lengths)
-    flat = np.concatenate([*hip_yaws, np.zeros(1)])  # a last zero: where an empty roll at the end points
-    index = (np.cumsum(sizes) - sizes)[:, None] + np.minimum(np.arange(max(lengths)), np.maximum(sizes - 1, 0)[:, None])
-    padded = np.where(sizes[:, None] > 0, flat[index], 0.0)
-    steps = np.remainder(np.diff(padded, axis=1) + math.pi, math.tau) - math.pi  # the hip yaw turns continuously
-    unwrapped = padded[:, :1] + np.concatenate([np.zeros((len(padded), 1)), np.cumsum(steps, axis=1)], axis=1)
+    padded = np.zeros((len(lengths), max(lengths)))
+    for row, yaws, n in zip(padded, hip_yaws, lengths):
+        if n:
+            row[:n] = yaws
+            row[n:] = yaws[-1]
+    steps = np.remainder(padded[:, 1:] - padded[:, :-1] + math.pi, math.tau) - math.pi  # the yaw turns continuously
+    unwrapped = np.empty(padded.shape)
+    unwrapped[:, 0] = 0.0
+    np.cumsum(steps, axis=1, out=unwrapped[:, 1:])
+    unwrapped += padded[:, :1]
     low = np.minimum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
     high = np.maximum.accumulate(unwrapped, axis=1) - unwrapped[:, :1]
-    limit = card_leg.limits[4]
-    fits = np.zeros(padded.shape, bool)
-    for turn in (0.0, math.pi):  # along the direction or against it
-        option = np.array([math.remainder(direction + turn, math.tau) for direction in directions])
-        start = option - unwrapped[:, 0]
-        start = (start - math.tau * np.round(start / math.tau))[:, None]
-        fits |= np.minimum(start - high - limit.lower, limit.upper - (start - low)) >= 0
+    lower, upper = np.array([(leg.limits[4].lower, leg.limits[4].upper) for leg in card_legs]).T[:, :, None]
+    # the start steering along each direction (turn 0) or against it (turn pi), both turns at once
+    start = np.array([[math.remainder(direction + turn, math.tau) for direction in directions]
+                      for turn in (0.0, math.pi)])
+    start -= unwrapped[:, 0]
+    start = (start - math.tau * np.rint(start / math.tau))[:, :, None]  # np.round's rounding, half to even
+    fits = (np.minimum(start - high - lower, upper - (start - low)) >= 0).any(axis=0)
     fits[:, 0] &= np.array(lengths) > 0
     counts = np.where(fits.all(axis=1), fits.shape[1], fits.argmin(axis=1))
-    return [int(min(c, n)) for c, n in zip(counts, lengths)]
+    return [int(min(c, n)) for c, n in zip(counts.tolist(), lengths)]
 
 
 @functools.lru_cache(maxsize=None)
@@ -397,14 +473,12 @@ def reshape_target(geometry, leg, x, y, z, slack_m, toward=1.0, free_m=0.08):
     (start,) = yield from geometry.branch_search([(leg, (x, y, z))])
     if start is None:
         return None
-    card_leg = geometry.card.leg(leg)
     dxs = [dx for dx in _shifts(free_m) if toward * dx <= slack_m + 1e-9]
     rolls = _rolls(x, y, z, dxs)
     best = None
     for chunk in (range(0, 1), range(1, len(dxs))):  # the straight roll first: it may reach under the pelvis
-        followed = yield [(leg, rolls[k], start) for k in chunk]
-        counts = roll_prefixes(card_leg, [q[:, 0] for q, _ in followed], [math.atan2(-y, dxs[k]) for k in chunk])
-        for k, count in zip(chunk, counts):
+        followed = yield [(leg, Roll(rolls[k], math.atan2(-y, dxs[k])), start) for k in chunk]
+        for k, (count, _) in zip(chunk, followed):
             if count and (best is None or abs(rolls[k][count - 1][1]) < abs(best[1]) - 1e-9):
                 best = rolls[k][count - 1]
             if best is not None and abs(best[1]) < 1e-9:
