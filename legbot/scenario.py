@@ -172,7 +172,8 @@ class Scenario:
     controller: ControllerSpec | None = field(None, doc="which method drives the robot", required=True)
     seed: int = field(0, doc="seed of every random draw: sensor noise and the generated obstacle field "
                              "(see \"The seed\" below)", min=0)
-    duration_s: float = field(60.0, doc=f"time limit (status timeout when reached), {PERIOD_LIMIT_DOC}", unit="s",
+    duration_s: float = field(60.0, doc=f"time limit (status timeout when reached), {PERIOD_LIMIT_DOC}, and at "
+                              "least one physics step", unit="s",
                               gt=0, max=MAX_DURATION_S)
     description: str = field("", doc="free text")
     physics: Physics = field(doc="physics settings", factory=Physics)
@@ -413,6 +414,9 @@ def build_scenario(data, source="<scenario>", locate=None, base_dir=None, genera
             problems.add(("name",), f"expected letters, digits, '.', '_', '+' or '-' (at most 100; the log file "
                                     f"is named after it), found {scenario.name[:60]!r}")
         _check_robot(scenario.robot, problems, pathlib.Path(base_dir or "."))
+        if dt is not None and scenario.duration_s is not None and 0 < scenario.duration_s < dt:
+            problems.add(("duration_s",), f"expected at least one physics step ({dt:g} s), found "
+                                          f"{scenario.duration_s:g} s (the run would record nothing)")
         if controller is not None:
             _rate_check(problems, ("controller", "rate_hz"), controller.rate_hz, dt)
         for spec in sensors:

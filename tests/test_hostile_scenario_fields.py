@@ -271,6 +271,7 @@ ABSURD_TIMES = [
     ("recording.pose_rate_hz=1.0e-9", "recording.pose_rate_hz: expected a value >= 1e-05 Hz"),
     ("recording.transforms_rate_hz=1.0e-9", "recording.transforms_rate_hz: expected a value >= 1e-05 Hz"),
     ("duration_s=1.0e+300", "duration_s: expected a value <= 100000.0 s, found 1e+300"),
+    ("duration_s=1.0e-300", "duration_s: expected at least one physics step (0.00416667 s), found 1e-300 s"),
     ("termination.stuck_window_s=1.0e+12", "termination.stuck_window_s: expected a value <= 100000.0 s"),
     ("obstacles=[{type: box, position: [1, 0], size: [0.1, 0.1, 0.1], appear_at_s: 1.0e+200}]",
      "obstacles.0.appear_at_s: expected a value <= 100000.0 s"),
