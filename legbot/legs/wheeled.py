@@ -239,6 +239,31 @@ def branches(legs, which, points):
     return q.reshape(4, 4, n), valid.reshape(4, n)
 
 
+def reach_ranges(items, step=0.005):
+    """Per (leg, y, z) of ``items`` (body frame, m), the (min, max) x that the leg reaches there
+    (some IK branch of ``branches`` within the limits), scanned at ``step`` over -1 ... 1 m, NaNs
+    when none; all in one IK evaluation, of the grid only where the ankle can be within thigh +
+    shank of the hip pitch, 1 cm to spare (no IK branch exists elsewhere: the scan finds the same)."""
+    xs, legs, parts = np.arange(-1.0, 1.0, step), {}, []
+    for leg, y, z in items:
+        (hx, hy, hz), (ox, _, oz), (thigh, shank, lower) = leg.hip_xyz, leg.pitch_offset, leg.lengths
+        ankle = z - hz - oz + lower  # the ankle's height over the hip pitch (as WheeledLeg.ik)
+        forward = abs(ox) + math.sqrt(max(0.0, (thigh + shank) ** 2 - ankle * ankle))  # farthest in the leg plane
+        half = math.sqrt(max(0.0, forward * forward + leg.lateral_m ** 2 - (y - hy) ** 2)) + 0.01
+        near = xs[(xs >= hx - half) & (xs <= hx + half)]
+        parts.append((legs.setdefault(id(leg), (len(legs), leg))[0], near,
+                      np.column_stack([near, np.full(len(near), y), np.full(len(near), z)])))
+    points = np.concatenate([part[2] for part in parts])
+    which = np.repeat([part[0] for part in parts], [len(part[1]) for part in parts])
+    reached = branches([leg for _, leg in legs.values()], which, points)[1].any(axis=0)
+    ranges, start = [], 0
+    for _, near, _ in parts:
+        found = near[reached[start:start + len(near)]]
+        start += len(near)
+        ranges.append((float(found.min()), float(found.max())) if len(found) else (math.nan, math.nan))
+    return ranges
+
+
 @dataclasses.dataclass
 class Tracks:
     """What ``track_paths`` found: per path how many of its points the leg followed

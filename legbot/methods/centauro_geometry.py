@@ -18,7 +18,7 @@ import typing
 
 import numpy as np
 
-from legbot.legs.wheeled import branches, start_angles, track_branches
+from legbot.legs.wheeled import branches, reach_ranges, start_angles, track_branches
 from legbot.locomotion.wheeled_motion import Stance, polyline_points
 
 PENDING = object()  # what a search not yet run returns while Geometry.prefetch collects the searches
@@ -271,8 +271,7 @@ class Geometry:
 
     def _scan(self, items):
         """Scan the reach (``reach_x``) at each (leg, y, z) of ``items`` not scanned yet, all in one
-        IK evaluation: of the x grid -1 ... 1 m only where the ankle can be within thigh + shank of
-        the hip pitch, 1 cm to spare (no IK branch exists elsewhere: the scan finds the same)."""
+        IK evaluation (legbot.legs.wheeled.reach_ranges)."""
         todo = {}
         for name, y, z in items:
             key = (name, round(y, 4), round(z, 4))
@@ -280,24 +279,8 @@ class Geometry:
                 todo.setdefault(key, (name, y, z))
         if not todo:
             return
-        xs, legs, parts = np.arange(-1.0, 1.0, 0.005), {}, []
-        for name, y, z in todo.values():
-            leg = self._legs[name]
-            (hx, hy, hz), (ox, _, oz), (thigh, shank, lower) = leg.hip_xyz, leg.pitch_offset, leg.lengths
-            ankle = z - hz - oz + lower  # the ankle's height over the hip pitch (as WheeledLeg.ik)
-            forward = abs(ox) + math.sqrt(max(0.0, (thigh + shank) ** 2 - ankle * ankle))  # farthest in the leg plane
-            half = math.sqrt(max(0.0, forward * forward + leg.lateral_m ** 2 - (y - hy) ** 2)) + 0.01
-            near = xs[(xs >= hx - half) & (xs <= hx + half)]
-            parts.append((legs.setdefault(name, len(legs)), near, np.column_stack(
-                [near, np.full(len(near), y), np.full(len(near), z)])))
-        points = np.concatenate([part[2] for part in parts])
-        which = np.repeat([part[0] for part in parts], [len(part[1]) for part in parts])
-        reached = branches([self._legs[name] for name in legs], which, points)[1].any(axis=0)
-        start = 0
-        for key, (_, near, _) in zip(todo, parts):
-            found = near[reached[start:start + len(near)]]
-            start += len(near)
-            self._reach[key] = (float(found.min()), float(found.max())) if len(found) else (math.nan, math.nan)
+        ranges = reach_ranges([(self._legs[name], y, z) for name, y, z in todo.values()])
+        self._reach.update(zip(todo, ranges))
 
 
 def together(searches):
