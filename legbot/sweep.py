@@ -436,10 +436,14 @@ def summary_rows(runs, errors):
 def write_summary(rows, out_dir):
     """Write summary.json and summary.csv (columns: union of every row's keys) into out_dir."""
     out_dir = pathlib.Path(out_dir)
-    (out_dir / "summary.json").write_text(json.dumps(rows, indent=1, default=str))
     columns = list(dict.fromkeys(key for row in rows for key in row))
-    with open(out_dir / "summary.csv", "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=columns)
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({k: (json.dumps(v) if isinstance(v, (list, dict)) else v) for k, v in row.items()})
+    try:
+        (out_dir / "summary.json").write_text(json.dumps(rows, indent=1, default=str))
+        with open(out_dir / "summary.csv", "w", newline="") as handle:
+            writer = csv.DictWriter(handle, fieldnames=columns)
+            writer.writeheader()
+            for row in rows:
+                writer.writerow({k: (json.dumps(v) if isinstance(v, (list, dict)) else v) for k, v in row.items()})
+    except OSError as exc:  # a read-only summary, or a directory in its place: the logs stay
+        raise UserError(f"{exc.filename}: cannot write the sweep's summary ({exc.strerror or exc}); the run "
+                        f"logs are in {out_dir}") from None

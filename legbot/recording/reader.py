@@ -112,7 +112,11 @@ class LogReader:
             raise UserError(f"{self.path}: expected a regular file (an MCAP log)")
         if info.st_size == 0:
             raise UserError(f"{self.path}: the file is empty; expected an MCAP log")
-        with open(self.path, "rb") as stream:
+        try:
+            stream = open(self.path, "rb")
+        except OSError as exc:  # no read permission
+            raise UserError(f"{self.path}: cannot open the log: {exc.strerror or exc}") from None
+        with stream:
             try:
                 next(StreamReader(stream).records)
             except (InvalidMagic, EndOfFile, struct.error, StopIteration):
