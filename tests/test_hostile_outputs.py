@@ -254,6 +254,29 @@ def test_a_malformed_report_input_is_one_line(tmp_path, label, paper, name, cont
     assert_one_line(code, err, f"{source}: {expected}")
 
 
+#: a wall_seconds file (make writes it) of anything but whole seconds was a ValueError traceback
+@pytest.mark.parametrize("wall", ["1e3", "abc", "-5", "\u0661\u0662", ""], ids=["float", "text", "negative", "arabic digits",
+                                                                         "empty"])
+@pytest.mark.parametrize("paper,name,content", [("hexapod", "summary.json", json.dumps([ROW])),
+                                                ("benchmark", "cells.json", json.dumps(TABLE))],
+                         ids=["hexapod", "benchmark"])
+def test_a_wall_time_that_is_not_whole_seconds_is_one_line(tmp_path, paper, name, content, wall):
+    (tmp_path / "in").mkdir()
+    (tmp_path / "in" / name).write_text(content)
+    (tmp_path / "in" / "wall_seconds").write_text(wall + "\n")
+    code, out, err = legbot("report", paper, tmp_path / "in", "--out", tmp_path / "out")
+    assert_one_line(code, err, f"{tmp_path / 'in' / 'wall_seconds'}: expected the sweep's wall time as whole seconds")
+
+
+def test_a_wall_time_in_whole_seconds_is_reported(tmp_path):
+    (tmp_path / "in").mkdir()
+    (tmp_path / "in" / "cells.json").write_text(json.dumps(TABLE))
+    (tmp_path / "in" / "wall_seconds").write_text("2400\n")
+    code, out, err = legbot("report", "benchmark", tmp_path / "in", "--out", tmp_path / "out")
+    assert code == 0, err
+    assert "; 2400 s wall time." in (tmp_path / "out" / "report.md").read_text()
+
+
 #: fuzz3: a summary.json that is a FIFO blocked the report (and train-error-model) for ever, one that
 #: is a symlink to /dev/zero was read without end.
 SPECIAL_SUMMARIES = [("a FIFO", os.mkfifo), ("/dev/zero", lambda path: os.symlink("/dev/zero", path))]

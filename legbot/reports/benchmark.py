@@ -24,7 +24,7 @@ from legbot.analysis.benchmark_metrics import COLLISION_KINDS  # noqa: E402
 from legbot.benchmark.methods import BASELINE  # noqa: E402
 from legbot.benchmark.runner import CELLS_FILE  # noqa: E402
 from legbot.errors import UserError  # noqa: E402
-from legbot.reports.inputs import NUMBER, OPTIONAL_NUMBER, check_fields, check_strings, read_json  # noqa: E402
+from legbot.reports.inputs import NUMBER, OPTIONAL_NUMBER, check_fields, check_strings, read_json, read_wall_seconds  # noqa: E402
 
 
 #: What the report reads of cells.json (legbot.benchmark.runner.cell_table): the table, each
@@ -282,8 +282,8 @@ def write_report(bench_dir, out):
     failed = sum(len(c.get("failed") or []) for c in table["cells"])
     reasons = sum(1 for c in table["cells"] if c["reason"])
     pending = sum(c.get("pending") or 0 for c in table["cells"])
-    wall = bench_dir / "wall_seconds"
-    wall_text = f"{int(wall.read_text())} s wall time" if wall.is_file() else "wall time not recorded"
+    wall = read_wall_seconds(bench_dir)
+    wall_text = f"{wall} s wall time" if wall is not None else "wall time not recorded"
     lines = [f"# Benchmark: {table['name']}", "",
              f"Suite `{table['suite']}`: {len(table['methods'])} methods x {len(table['robots'])} robots x "
              f"{len(table['courses'])} courses = {len(table['cells'])} cells ({reasons} cannot run), seeds "

@@ -8,7 +8,7 @@ import numpy as np
 from legbot.analysis import paper_values as paper
 from legbot.analysis.aggregate import stats
 from legbot.errors import UserError
-from legbot.reports.inputs import NUMBER, OPTIONAL_NUMBER, check_fields, check_list, read_json
+from legbot.reports.inputs import NUMBER, OPTIONAL_NUMBER, check_fields, check_list, read_json, read_wall_seconds
 
 GAIT, DENSITY, HEIGHT, DISTANCE, ENABLED = ("controller.params.gait", "obstacle_field.density", "height",
                                             "distance", "controller.params.enabled")
@@ -117,7 +117,8 @@ def plot_quadrants(rows, path):
         ax.set_title(f"{gait} gait: end positions relative to the goal")
         ax.set_xlabel("dx along the start heading (cm)")
         ax.set_aspect("equal", adjustable="box")
-        ax.legend(loc="upper left")
+        if ax.get_legend_handles_labels()[0]:  # a sweep without this gait's runs has nothing to label
+            ax.legend(loc="upper left")
     axes[0].set_ylabel("dy to the left (cm)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -174,6 +175,8 @@ def write_report(sweep_dir, out_dir):
     sweep_dir, out_dir = pathlib.Path(sweep_dir), pathlib.Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     all_rows = load_rows(sweep_dir)
+    wall = read_wall_seconds(sweep_dir)  # every input checked before a plot is written
+    wall_text = f"{wall} s wall time for the sweep on this machine" if wall is not None else "wall time not recorded"
     rows = _usable(all_rows)
     method, blind, ratio = relative_errors(rows)
     wins, compared = wave_wins(rows)
@@ -183,9 +186,6 @@ def write_report(sweep_dir, out_dir):
     for row in all_rows:
         key = "error" if row.get("error") else row.get("status", "?")
         statuses[key] = statuses.get(key, 0) + 1
-    wall = sweep_dir / "wall_seconds"
-    wall_text = f"{int(wall.read_text())} s wall time for the sweep on this machine" if wall.exists() else \
-        "wall time not recorded"
     ratio_text = f"{ratio:.2f}" if ratio is not None else "-"
     text = f"""# Tactile hexapod paper, reproduced
 

@@ -31,6 +31,21 @@ def read_json(path):
         raise UserError(f"{path}: expected JSON as legbot writes it, found a value it cannot read ({reason})") from None
 
 
+def read_wall_seconds(run_dir):
+    """The sweep wall time (whole seconds) that make wrote into ``run_dir``/wall_seconds, or None
+    when the file is absent; UserError naming it when it is not one whole number of seconds."""
+    path = run_dir / "wall_seconds"
+    if not path.is_file():
+        return None
+    try:
+        text = path.read_text().strip()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UserError(f"{path}: cannot read the file: {getattr(exc, 'strerror', None) or exc}") from None
+    if not text.isascii() or not text.isdigit() or len(text) > 12:
+        raise UserError(f"{path}: expected the sweep's wall time as whole seconds (e.g. 2400), found {text[:40]!r}")
+    return int(text)
+
+
 NAMES = {dict: "a mapping", list: "a list", str: "a string", type(None): "null", bool: "true or false",
          int: "an integer", float: "a number"}
 
