@@ -10,7 +10,7 @@ import pytest
 from legbot.config import field
 from legbot.locomotion.actions import (C1, ActionParams, ActionPlanner, MovementVector, ObstacleBox, PlanError, a1,
                                        cycles_needed)
-from legbot.locomotion.crawl import CRAWL_ORDER, CrawlState, plan_cycle, stability_margin
+from legbot.locomotion.crawl import CRAWL_ORDER, plan_cycle, stability_margin
 from legbot.locomotion.crawl_executor import CrawlExecutor
 from legbot.methods.base import CONTROLLERS, Command, Controller
 from legbot.recording.reader import open_log

@@ -1,8 +1,6 @@
 """Robot cards: loading, broken-card messages, leg IK/FK and the URDFs themselves."""
 
 import itertools
-import math
-import pathlib
 import shutil
 import subprocess
 

@@ -131,7 +131,7 @@ def train_foothold_classifier(robot, out_path, n_train=33, n_holdout=11, samples
 
 def format_report(report):
     """The training report as text (Markdown)."""
-    lines = [f"# Foothold classifier (hyq paper sec. V)", "",
+    lines = ["# Foothold classifier (hyq paper sec. V)", "",
              f"{report.n_train_patterns} training patterns x {report.samples} samples, each labelled at its own centre; "
              f"held out: a new instance of every training pattern x {report.samples} samples, and "
              f"{report.n_holdout_patterns} new patterns x {report.samples} samples "

@@ -10,7 +10,6 @@ legbot predicts one longitudinal error for the body (legbot.learning.dataset def
 inputs and the target), not one per leg as the paper states.
 """
 
-import torch
 from torch import nn
 
 EMBEDDING = 64

@@ -41,8 +41,6 @@ from legbot.robots import UnreachableError
 
 # Leg order of one unit cycle (sec. 4: "4th leg, 2nd leg, 3rd leg and 1st leg").
 CRAWL_ORDER = ("RH", "RF", "LH", "LF")
-# Legs that lift before the first half body shift of a cycle (the others lift after it).
-FIRST_PAIR = ("RH", "RF")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -21,12 +21,6 @@ from legbot.sensors.frames import rotation_matrix
 STILL_M, STILL_RAD = 0.02, math.radians(1.0)  # a sensor that moved less than this is still at the same view
 
 
-def scan_to_world(reading):
-    """The points of a LiDAR reading (sensor frame) in the world frame, (N, 3) float64."""
-    rotation = rotation_matrix(reading.values["orientation"])
-    return reading.points.astype(np.float64) @ rotation.T + np.asarray(reading.values["position"])
-
-
 class CloudMap:
     """World-frame points of the last ``max_scans`` LiDAR scans, at most ``scans_per_view``
     (None: all) of them from one sensor pose, and up to ``keyframes`` older scans taken
@@ -56,7 +50,7 @@ class CloudMap:
             self.view = (position, rotation, 1)
         if len(self.scans) - self.n_keyframes >= self.max_scans:
             self._retire_oldest_recent()
-        self.scans.append(reading.points.astype(np.float64) @ rotation.T + position)  # scan_to_world
+        self.scans.append(reading.points.astype(np.float64) @ rotation.T + position)  # the scan in the world frame
         self.origins.append(position)
         return True
 

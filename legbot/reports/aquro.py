@@ -113,7 +113,7 @@ def write_report(log_dir, out_dir):
                                        "robot aquro", "run `make reproduce-aquro` first")}
     out_dir.mkdir(parents=True, exist_ok=True)
     runs = {name: analyze(path) for name, path in logs.items()}
-    lines = [f"# AQuRo (CPG gaits, DD-GNG attention, affordances, ladder rungs), reproduced\n",
+    lines = ["# AQuRo (CPG gaits, DD-GNG attention, affordances, ladder rungs), reproduced\n",
              f"Logs: `{log_dir}`. Everything below is computed from the logs (`legbot analyze`).\n"]
     lines.append(f"## Gaits along the S_STIM ramp\n\nPaper: {PAPER['ramp']}.\n")
     lines += [_run_section(n, runs[n], out_dir, logs[n], cycles=True) for n in runs

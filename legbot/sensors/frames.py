@@ -23,10 +23,6 @@ class Pose:
     quaternion: tuple
     rotation: np.ndarray
 
-    def to_frame(self, vectors):
-        """World-frame direction vectors (..., 3) expressed in this frame."""
-        return np.asarray(vectors) @ self.rotation
-
     def to_world(self, vectors):
         """Direction vectors (..., 3) of this frame expressed in the world frame."""
         return np.asarray(vectors) @ self.rotation.T

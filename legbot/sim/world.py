@@ -44,10 +44,6 @@ class World:
                                physicsClientId=self.client)
         return state[4], state[5]
 
-    def is_robot(self, body_id):
-        """True when ``body_id`` is the robot itself."""
-        return body_id == self.robot_id
-
     def _once_per_step(self, name, query):
         """``query()``, asked of PyBullet once per ``step`` while the loop sets it."""
         if self.step is None:

@@ -90,11 +90,3 @@ def generate(spec, start_xy, start_yaw, seed):
                           "size": [round(s, 5) for s in size], "yaw_deg": round(math.degrees(start_yaw), 5),
                           "mass_kg": spec.obstacle_mass_kg, "friction": spec.obstacle_friction})
     return obstacles
-
-
-def nearest_neighbour_distances(xy):
-    """Each point's distance (m) to its nearest other point, for an (N, 2) array."""
-    xy = np.asarray(xy, dtype=float)
-    distances = np.linalg.norm(xy[:, None, :] - xy[None, :, :], axis=2)
-    np.fill_diagonal(distances, np.inf)
-    return distances.min(axis=1)
