@@ -12,9 +12,8 @@ UserError in a constructor that does not call PyBullet).
 
 import math
 import pathlib
-import xml.etree.ElementTree as ET
-
 from legbot.errors import UserError
+from legbot.legs.urdf_file import read_urdf
 from legbot.robots import load_robot
 
 #: Throughput of this kind of machine (2 cores; PLATFORM-FACTS.md): PyBullet rayTestBatch and
@@ -30,16 +29,9 @@ SLOW_WALL_S_PER_SIM_S = 0.5
 MAX_RAYS_PER_READ = 1024 * 1024
 
 
-def _urdf(urdf_path):
-    try:
-        return ET.parse(urdf_path).getroot()
-    except (OSError, ET.ParseError) as exc:
-        raise UserError(f"{urdf_path}: cannot read the URDF: {exc}") from None
-
-
 def robot_links(urdf_path):
     """Every link name of the URDF at ``urdf_path``, plus the alias "base" of the root link."""
-    root = _urdf(urdf_path)
+    root = read_urdf(urdf_path)
     return ["base"] + [link.get("name") for link in root.iter("link") if link.get("name") != "base"]
 
 
@@ -47,7 +39,7 @@ def missing_meshes(urdf_path):
     """Problem lines for mesh files the URDF names (relative or file://) that do not exist."""
     urdf_path = pathlib.Path(urdf_path)
     problems = []
-    for mesh in _urdf(urdf_path).iter("mesh"):
+    for mesh in read_urdf(urdf_path).iter("mesh"):
         name = mesh.get("filename", "")
         if "://" in name.removeprefix("file://"):
             continue  # package:// and other URIs are resolved by PyBullet's search path

@@ -3,12 +3,10 @@
 import dataclasses
 import math
 import re
-import xml.etree.ElementTree as ET
-
 import numpy as np
 
 from legbot.errors import UserError
-from legbot.yamlio import file_problem
+from legbot.legs.urdf_file import read_urdf
 
 
 class UnreachableError(ValueError):
@@ -58,6 +56,12 @@ INERTIA_TOLERANCE = 1e-3
 
 JOINTS_THAT_MOVE = ("revolute", "continuous", "prismatic")
 
+#: The joint types PyBullet loads as written (it turns a "floating" joint into a fixed one).
+JOINT_TYPES = (*JOINTS_THAT_MOVE, "fixed", "planar")
+
+#: The most links a URDF may have: the largest real robots have a few hundred.
+MAX_LINKS = 1000
+
 
 def plain_float(text):
     """The number a URDF attribute's (stripped) text spells in plain notation, else NaN."""
@@ -66,13 +70,18 @@ def plain_float(text):
 
 def floats(text, default):
     """The numbers of a URDF attribute such as ``xyz="0 0.1 0"``, or ``default`` when absent."""
-    return tuple(plain_float(v) for v in text.split()) if text is not None else default
+    if text is None:
+        return default
+    return tuple(plain_float(v) for v in text.split(" ") if v)  # as PyBullet: spaces only, not any whitespace
 
 
 def close(a, b, tol=1e-6):
     """Whether two number sequences agree element-wise within ``tol``."""
     return all(abs(x - y) <= tol for x, y in zip(a, b))
 
+
+#: The geometry shapes PyBullet reads from a URDF.
+SHAPES = ("box", "sphere", "cylinder", "capsule", "mesh", "plane")
 
 #: The one-number dimensions of each URDF geometry shape (a box has its three-number size).
 SHAPE_DIMENSIONS = {"sphere": ("radius",), "cylinder": ("radius", "length"), "capsule": ("radius", "length")}
@@ -82,19 +91,16 @@ INERTIA_TERMS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")  # the six numbers of
 
 
 class Urdf:
-    """The parts of a URDF a robot card needs: joints, links, masses, foot radii, boxes."""
+    """The parts of a URDF a robot card needs: joints, links, masses, foot radii, boxes.
+
+    ``root``: the name of the root link (PyBullet's base)."""
 
     def __init__(self, path):
-        problem = file_problem(path)  # a FIFO would block the parse
-        if problem is not None:
-            raise UserError(f"{path}: cannot read the URDF: {problem}")
-        try:
-            root = ET.parse(path).getroot()
-        except (OSError, ET.ParseError) as exc:
-            raise UserError(f"{path}: cannot read the URDF: {exc}") from None
+        root = read_urdf(path)
         self.path = path
         self.joints = self._by_name(root, "joint")
         self.links = self._by_name(root, "link")
+        self._check_tree()
         for owner in [*self.links.values(), *self.joints.values()]:
             self._check_geometry(owner)
         self.mass_kg = sum(self.number(mass, "value", link) for link in self.links.values()
@@ -106,11 +112,46 @@ class Urdf:
         elements = {}
         for element in root.findall(tag):
             name = element.get("name")
+            if not name:
+                raise UserError(f"{self.path}: <{tag}> number {len(elements) + 1}: expected a name, found none")
             if name in elements:
                 raise UserError(f"{self.path}: {tag} {name!r} <{tag} name>: expected each {tag} name once, "
                                 f"found {name!r} twice")
             elements[name] = element
         return elements
+
+    def _check_tree(self):
+        """UserError unless the joints join the links into one tree, as PyBullet needs (it crashes
+        on a second root link and refuses a joint naming no link of the file): each joint of a type
+        PyBullet loads as written, with a parent and a child link of the file, each link the child
+        of one joint at most, and every link reached from the one root."""
+        if not 0 < len(self.links) <= MAX_LINKS:
+            raise UserError(f"{self.path}: expected 1 to {MAX_LINKS:,} <link> elements, found {len(self.links):,}")
+        parent_of, children = {}, {}
+        for name, joint in self.joints.items():
+            if joint.get("type") not in JOINT_TYPES:
+                raise UserError(f"{self._where(joint, joint, 'type')}: expected one of {', '.join(JOINT_TYPES)}, "
+                                f"found {joint.get('type')!r}")
+            parent, child = self.parent(joint), self.child(joint)
+            for role, link in (("parent", parent), ("child", child)):
+                if link not in self.links:
+                    raise UserError(f"{self._where(joint, joint.find(role), 'link')}: expected a link of the file, "
+                                    f"found {link!r}")
+            if child in parent_of:
+                raise UserError(f"{self._where(joint, joint.find('child'), 'link')}: expected a link that is the "
+                                f"child of no other joint, found {child!r}, the child of {parent_of[child][0]!r}")
+            parent_of[child] = (name, parent)
+            children.setdefault(parent, []).append(child)
+        roots = [link for link in self.links if link not in parent_of]
+        self.root = roots[0] if roots else None
+        reached = list(roots[:1])
+        for link in reached:
+            reached.extend(children.get(link, ()))
+        if len(roots) != 1 or len(reached) != len(self.links):
+            loose = roots[1:] or [link for link in self.links if link not in reached]
+            raise UserError(f"{self.path}: expected one root link with every other link below it, found "
+                            f"{'no root' if not roots else repr(roots[0])}; not below it: {', '.join(loose[:5])}"
+                            f"{' ...' if len(loose) > 5 else ''}")
 
     def _check_geometry(self, owner):
         """UserError naming the file, the element and the attribute when an origin or a shape of
@@ -123,17 +164,31 @@ class Urdf:
             if mass is None:
                 raise UserError(f"{self._where(owner, inertial)}: expected a <mass> element, found none")
             self._positive(mass, "value", owner, "a mass >= 0", zero_ok=True)
+            if inertial.find("inertia") is None:
+                raise UserError(f"{self._where(owner, inertial)}: expected an <inertia> element, found none")
             for inertia in inertial.iter("inertia"):
                 self._check_inertia(inertia, owner)
         for dynamics in owner.iter("dynamics"):
+            if dynamics.get("damping") is None and dynamics.get("friction") is None:
+                raise UserError(f"{self._where(owner, dynamics)}: expected a damping or friction attribute "
+                                f"(PyBullet refuses the file without), found neither")
             for attribute in ("damping", "friction"):
                 if dynamics.get(attribute) is not None:
-                    self.number(dynamics, attribute, owner)
-        if owner.tag == "joint" and owner.find("limit") is not None:
-            self._check_limit(owner, owner.find("limit"))
+                    self._positive(dynamics, attribute, owner, f"a {attribute} >= 0", zero_ok=True)
+        if owner.tag == "joint":
+            self._check_joint(owner)
+        for part in (*owner.findall("visual"), *owner.findall("collision")):
+            shapes = list(part.find("geometry") if part.find("geometry") is not None else ())
+            if len(shapes) != 1 or shapes[0].tag not in SHAPES:
+                found = ", ".join(f"<{shape.tag}>" for shape in shapes) or "none"
+                raise UserError(f"{self._where(owner, part)}: expected a <geometry> of one {', '.join(SHAPES)}, "
+                                f"found {found}")
         for shape in owner.findall("*/geometry/*"):
             if shape.tag == "mesh" and not shape.get("filename"):
                 raise UserError(f"{self._where(owner, shape, 'filename')}: expected a file name, found none")
+            if shape.tag == "mesh" and 0 in self.vector(shape, "scale", owner, (1.0,) * 3):
+                raise UserError(f"{self._where(owner, shape, 'scale')}: expected 3 non-zero scale factors, "
+                                f"found {shape.get('scale')!r}")
             if shape.tag == "box" and min(self.vector(shape, "size", owner)) <= 0:
                 raise UserError(f"{self._where(owner, shape, 'size')}: expected 3 sizes > 0, "
                                 f"found {shape.get('size')!r}")
@@ -153,6 +208,17 @@ class Urdf:
             if value > trace - value + INERTIA_TOLERANCE * trace:
                 raise UserError(f"{self._where(owner, inertia, attribute)}: expected at most {others} "
                                 f"({trace - value:g}), as for any rigid body, found {inertia.get(attribute)!r}")
+
+    def _check_joint(self, joint):
+        """UserError when a joint that moves has an axis that is not 3 numbers, not all zero, or
+        when a revolute or prismatic joint has no <limit> (PyBullet refuses the file)."""
+        if joint.get("type") in ("revolute", "prismatic"):
+            self._check_limit(joint, self._required(joint, "limit"))
+        elif joint.find("limit") is not None:
+            self._check_limit(joint, joint.find("limit"))
+        if joint.get("type") in JOINTS_THAT_MOVE and not any(self.axis(joint)):
+            raise UserError(f"{self._where(joint, joint.find('axis'), 'xyz')}: expected a non-zero axis, "
+                            f"found {joint.find('axis').get('xyz')!r}")
 
     def _check_limit(self, joint, limit):
         """UserError when a joint's <limit> has an effort < 0, a velocity <= 0 on a joint that
