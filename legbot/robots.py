@@ -13,6 +13,7 @@ angles in rad. A leg's kind (legbot.legs) fixes its joint layout and kinematics:
 import dataclasses
 import functools
 import pathlib
+import re
 
 
 from legbot import config
@@ -26,6 +27,8 @@ from legbot.yamlio import load_yaml
 __all__ = ["ROBOTS", "ROBOTS_DIR", "RobotCard", "UnreachableError", "load_robot"]
 
 ROBOTS_DIR = pathlib.Path(__file__).resolve().parents[1] / "robots"
+#: A leg's name: it names channels (hyq's /sensors/heightmap_<leg>), so the sensor names' rule.
+LEG_NAME_PATTERN = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_-]{0,63}")
 
 @dataclasses.dataclass(frozen=True)
 class RobotCard:
@@ -158,6 +161,46 @@ def _check_stance(card, urdf, problems):
                             f"the ground; it is {ground:+.4f} m off")
 
 
+def _resolved(path, where):
+    """``path`` made absolute with its symlinks resolved; UserError (``where``: file and field) for
+    a symlink loop or a name the system cannot take (a NUL byte)."""
+    try:
+        return pathlib.Path(path).resolve()
+    except (OSError, RuntimeError, ValueError) as exc:  # RuntimeError: a symlink loop (Python 3.11)
+        raise UserError(f"{where}: expected a file name, found {str(path)!r} ({exc})") from None
+
+
+def _check_base(spec, path, urdf):
+    """UserError unless the card's base link is the URDF's root link (PyBullet's base, whose pose
+    the sensors report) and that link is not of mass 0 (PyBullet fixes such a base in the world)."""
+    if spec.base_link != urdf.root:
+        raise UserError(f"{path}: base_link: expected the root link of {urdf.path}, {urdf.root!r}, "
+                        f"found {spec.base_link!r}")
+    mass = urdf.links[urdf.root].find("inertial/mass")
+    if mass is not None and urdf.number(mass, "value", urdf.links[urdf.root]) == 0:
+        raise UserError(f"{path}: base_link: expected a link with a mass > 0 in {urdf.path} (PyBullet fixes a "
+                        f"base of mass 0 in the world), found {spec.base_link!r} of mass 0")
+
+
+def _shared(spec, path):
+    """One line per leg that names a joint or link an earlier leg named (the two would command
+    one joint, or read one foot or plate): its first such field."""
+    problems, first = [], {}
+    for i, leg in enumerate(spec.legs):
+        fields = [(role, "joint") for role in LEG_KINDS[leg.kind].ROLES] + [("foot_link", "link"),
+                                                                             ("tactile_link", "link")]
+        named = [(name, kind, getattr(leg, name)) for name, kind in fields if getattr(leg, name) is not None]
+        for name, kind, value in named:
+            earlier = first.get((kind, value))
+            if earlier is not None:
+                problems.append(f"{path}: legs.{i}.{name}: expected a {kind} no other leg names, found "
+                                f"{value!r}, which {earlier} names")
+                break
+        for name, kind, value in named:
+            first.setdefault((kind, value), f"legs.{i}.{name}")
+    return problems
+
+
 def _load_card(path):
     """Load and check the card file at ``path``; UserError listing every problem."""
     data = load_yaml(path, "robot card fields").data  # bounded against hostile YAML like scenario files
@@ -167,15 +210,19 @@ def _load_card(path):
         raise UserError(found.lines)
     if spec.name != path.stem:
         raise UserError(f"{path}: name: expected the file's stem {path.stem!r}, found {spec.name!r}")
-    urdf_path = (path.parent / spec.urdf).resolve()
-    urdf = Urdf(urdf_path)
-    problems = []
-    if spec.base_link not in urdf.links:
-        problems.append(f"{path}: base_link: expected a link of {urdf_path}, found {spec.base_link!r}")
+    if not spec.urdf:
+        raise UserError(f"{path}: urdf: expected a URDF file name, found ''")
+    urdf = Urdf(_resolved(path.parent / spec.urdf, f"{path}: urdf"))
+    urdf_path = urdf.path
+    _check_base(spec, path, urdf)
+    problems = [f"{path}: legs.{i}.name: expected letters, digits, '_' or '-' (at most 64; it names channels, "
+                f"such as hyq's per-leg heightmaps), found {leg.name[:60]!r}"
+                for i, leg in enumerate(spec.legs) if not LEG_NAME_PATTERN.fullmatch(leg.name)]
     names = [leg.name for leg in spec.legs]
     if not names or len(set(names)) != len(names):
         problems.append(f"{path}: legs: expected at least one leg and unique leg names, found {names}")
     legs = [_leg(leg, f"{path}: legs.{i}", urdf, spec.base_link, problems) for i, leg in enumerate(spec.legs)]
+    problems += _shared(spec, path) if not problems else []
     if problems:
         raise UserError(problems)
     card = RobotCard(name=spec.name, card_path=path, urdf_path=urdf_path, base_link=spec.base_link,
@@ -208,7 +255,7 @@ def load_robot(name_or_path):
     if text in ROBOTS:
         return _cached(ROBOTS.get(text))
     if text.endswith((".yaml", ".yml")):
-        path = pathlib.Path(text).resolve()
+        path = _resolved(text, "robot.name")
         if not path.is_file():
             raise UserError(f"{path}: robot card file not found")
         return _cached(path)

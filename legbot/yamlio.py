@@ -147,13 +147,16 @@ def file_problem(path, lookup_errors=True):
 
     A directory, FIFO or device would fail or block in read(); a symlink loop or a name longer
     than the system allows is an OSError, given here as its reason, or taken for no problem
-    when not ``lookup_errors`` (for a caller whose own open() names it)."""
+    when not ``lookup_errors`` (for a caller whose own open() names it). A NUL byte, which no
+    file name can hold, is always a problem."""
     try:
         mode = os.stat(path).st_mode
     except FileNotFoundError:
         return "file not found"
     except OSError as exc:
         return f"cannot open the file ({exc.strerror})" if lookup_errors else None
+    except ValueError:  # os.stat refuses a name with a NUL byte before asking the system
+        return "cannot open the file (a NUL byte in its name)"
     if stat.S_ISDIR(mode):
         return "expected a regular file, found a directory"
     return None if stat.S_ISREG(mode) else "expected a regular file"

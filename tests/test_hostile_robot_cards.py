@@ -153,6 +153,62 @@ def test_a_hostile_urdf_is_one_line_from_validate(tmp_path, label, urdf, expecte
     assert expected in problems[0], problems
 
 
+def test_a_base_of_mass_0_is_one_line(tmp_path):
+    # PyBullet fixes a base of mass 0 in the world: the robot would hang in the air, walking on nothing
+    urdf = re.sub(r'<mass value="[^"]*"/>', '<mass value="0"/>', HEXAPOD_URDF)
+    assert validate_problems(write_robot(tmp_path, urdf)) == [
+        f"{tmp_path / 'c.yaml'}: base_link: expected a link with a mass > 0 in {tmp_path / 'c.urdf'} (PyBullet "
+        f"fixes a base of mass 0 in the world), found 'base' of mass 0"]
+
+
+#: (label, card edits, what the one line says after "c.yaml: ")
+CARDS = [
+    ("a base link that is not the URDF's root", [("base_link: base", "base_link: LF_tibia")],
+     "base_link: expected the root link of {urdf}, 'base', found 'LF_tibia'"),
+    ("an empty leg name", [("{name: LF,", "{name: '',")],
+     "legs.0.name: expected letters, digits, '_' or '-' (at most 64; it names channels, such as hyq's per-leg "
+     "heightmaps), found ''"),
+    ("a leg name with a slash", [("{name: LF,", "{name: L/F,")], "legs.0.name: expected letters, digits"),
+    ("two legs on one leg's joints", [("coxa: LM_coxa, femur: LM_femur, tibia: LM_tibia, foot_link: LM_foot, "
+                                       "tactile_link: LM_tactile,\n     neutral_foot_xyz: [0.0, 0.145, -0.085]",
+                                       "coxa: LF_coxa, femur: LF_femur, tibia: LF_tibia, foot_link: LF_foot,\n"
+                                       "     neutral_foot_xyz: [0.13, 0.1266, -0.085]")],
+     "legs.1.coxa: expected a joint no other leg names, found 'LF_coxa', which legs.0.coxa names"),
+    ("the plate of another leg", [("tactile_link: LF_tactile", "tactile_link: LM_tactile")],
+     "legs.0.tactile_link: expected a link fixed to one of the leg's links (LF_coxa, LF_femur, LF_tibia) in {urdf}, "
+     "other than its foot, found 'LM_tactile'"),
+    ("the body as a plate", [("tactile_link: LF_tactile", "tactile_link: base")],
+     "legs.0.tactile_link: expected a link fixed to one of the leg's links"),
+    ("the foot as a plate", [("tactile_link: LF_tactile", "tactile_link: LF_foot")],
+     "legs.0.tactile_link: expected a link fixed to one of the leg's links"),
+    ("an empty urdf name", [("urdf: c.urdf", "urdf: ''")], "urdf: expected a URDF file name, found ''"),
+    ("a NUL byte in the urdf name (a traceback before)", [("urdf: c.urdf", 'urdf: "c\\0.urdf"')],
+     "urdf: expected a file name, found '{tmp}/c\\x00.urdf' (embedded null byte)"),
+]
+
+
+@pytest.mark.parametrize("label,edits,expected", CARDS, ids=[case[0] for case in CARDS])
+def test_a_hostile_card_is_one_line_from_validate(tmp_path, label, edits, expected):
+    problems = validate_problems(write_robot(tmp_path, card_edits=edits))
+    expected = expected.format(urdf=tmp_path / "c.urdf", tmp=tmp_path)
+    assert len(problems) == 1 and problems[0].startswith(f"{tmp_path / 'c.yaml'}: {expected}"), problems
+
+
+def test_a_urdf_symlink_loop_is_one_line(tmp_path):
+    scenario = write_robot(tmp_path)
+    os.remove(tmp_path / "c.urdf")
+    os.symlink("c.urdf", tmp_path / "c.urdf")
+    assert validate_problems(scenario) == [f"{tmp_path / 'c.yaml'}: urdf: expected a file name, found "
+                                           f"'{tmp_path / 'c.urdf'}' (Symlink loop from '{tmp_path / 'c.urdf'}')"]
+
+
+def test_a_nul_byte_in_a_card_path_is_one_line(tmp_path):
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(SCENARIO.format(card='"c\\0.yaml"'))
+    assert validate_problems(scenario) == [f"{scenario}:3: robot.name: robot card: cannot open the file (a NUL byte "
+                                           f"in its name): {tmp_path}/c\\x00.yaml"]
+
+
 @pytest.mark.parametrize("command", ["validate", "run"])
 def test_a_second_root_link_is_exit_2_not_a_crash(tmp_path, command):
     scenario = write_robot(tmp_path, edited("</robot>", '<link name="orphan"/></robot>'))

@@ -378,10 +378,17 @@ def foot_below(spec, where, urdf, last_link, problems):
     return foot_xyz
 
 
-def check_tactile(spec, where, urdf, problems):
-    """Record a problem when the card names a tactile link the URDF lacks; True when fine."""
-    if spec.tactile_link is not None and spec.tactile_link not in urdf.links:
-        problems.append(f"{where}.tactile_link: expected a link of {urdf.path}, found {spec.tactile_link!r}")
+def check_tactile(spec, where, urdf, joints, problems):
+    """Record a problem unless the card's tactile link, if it names one, is fixed to a link of the
+    leg (the child of one of its joint elements ``joints``) and is not its foot; True when fine.
+    The plate of another leg or the body would report this leg's touches wrongly."""
+    if spec.tactile_link is None:
+        return True
+    links = [urdf.child(joint) for joint in joints]
+    if spec.tactile_link == spec.foot_link or not any(urdf.fixed_child_joint(link, spec.tactile_link) is not None
+                                                      for link in links):
+        problems.append(f"{where}.tactile_link: expected a link fixed to one of the leg's links ({', '.join(links)}) "
+                        f"in {urdf.path}, other than its foot, found {spec.tactile_link!r}")
         return False
     return True
 

@@ -111,7 +111,7 @@ def build(spec, where, urdf, base_link, problems):
                             f"offset along x only; found axis {urdf.axis(joint)}, origin {xyz} rpy {rpy}")
             return None
     foot_xyz = foot_below(spec, where, urdf, urdf.child(joints[-1]), problems)
-    if foot_xyz is None or not check_tactile(spec, where, urdf, problems):
+    if foot_xyz is None or not check_tactile(spec, where, urdf, joints, problems):
         return None
     hip_xyz, hip_rpy = urdf.origin(joints[0])
     return CoxaFemurTibiaLeg(

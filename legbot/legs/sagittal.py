@@ -148,7 +148,7 @@ def build(spec, where, urdf, base_link, problems):
                             f"{urdf.axis(joint)}, origin {xyz} rpy {rpy}")
             return None
     foot_xyz = foot_below(spec, where, urdf, urdf.child(joints[-1]), problems)
-    if foot_xyz is None or not check_tactile(spec, where, urdf, problems):
+    if foot_xyz is None or not check_tactile(spec, where, urdf, joints, problems):
         return None
     return SagittalLeg(
         name=spec.name, joints=tuple(getattr(spec, role) for role in ROLES), foot_link=spec.foot_link,

@@ -421,7 +421,7 @@ def build(spec, where, urdf, base_link, problems):
         problems.append(f"{where}.foot_link: expected a link fixed to {fork!r} at the wheel's contact point "
                         f"(0, 0, {axle[2] - radius:.4f}), found {spec.foot_link!r} at {foot_xyz}")
         return None
-    if not check_tactile(spec, where, urdf, problems):
+    if not check_tactile(spec, where, urdf, [*joints, wheel], problems):
         return None
     origins = [urdf.origin(j)[0] for j in joints]
     roles = link_roles([*joints, wheel], LINK_ROLES, urdf, spec)
