@@ -11,10 +11,12 @@ UserError in a constructor that does not call PyBullet).
 """
 
 import math
+import os
 import pathlib
 from legbot.errors import UserError
 from legbot.legs.urdf_file import read_urdf
 from legbot.robots import load_robot
+from legbot.yamlio import file_problem
 
 #: Throughput of this kind of machine (2 cores; PLATFORM-FACTS.md): PyBullet rayTestBatch and
 #: TinyRenderer RGB-D frames. Used only for the cost estimate line.
@@ -36,15 +38,20 @@ def robot_links(urdf_path):
 
 
 def missing_meshes(urdf_path):
-    """Problem lines for mesh files the URDF names (relative or file://) that do not exist."""
+    """Problem lines for mesh files the URDF names (relative or file://) that do not exist, are
+    no regular file (a FIFO would block PyBullet) or are empty (PyBullet loads no shape from one)."""
     urdf_path = pathlib.Path(urdf_path)
     problems = []
     for mesh in read_urdf(urdf_path).iter("mesh"):
         name = mesh.get("filename", "")
         if "://" in name.removeprefix("file://"):
             continue  # package:// and other URIs are resolved by PyBullet's search path
-        if not (urdf_path.parent / name.removeprefix("file://")).is_file():
-            problems.append(f"{urdf_path}: mesh filename {name!r}: file not found")
+        path = urdf_path.parent / name.removeprefix("file://")
+        problem = file_problem(path)
+        if problem is None and os.path.getsize(path) == 0:
+            problem = "expected a mesh, found an empty file"
+        if problem is not None:
+            problems.append(f"{urdf_path}: mesh filename {name!r}: {problem}")
     return problems
 
 

@@ -209,6 +209,16 @@ def test_a_nul_byte_in_a_card_path_is_one_line(tmp_path):
                                            f"in its name): {tmp_path}/c\\x00.yaml"]
 
 
+@pytest.mark.parametrize("label,make,expected", [
+    ("empty", lambda path: path.write_text(""), "expected a mesh, found an empty file"),
+    ("a FIFO (PyBullet would block on it)", os.mkfifo, "expected a regular file"),
+])
+def test_a_mesh_file_pybullet_cannot_read_is_one_line(tmp_path, label, make, expected):
+    scenario = write_robot(tmp_path, edited('<box size="0.16 0.1 0.03"/>', '<mesh filename="m.obj"/>'))
+    make(tmp_path / "m.obj")
+    assert validate_problems(scenario) == [f"{tmp_path / 'c.urdf'}: mesh filename 'm.obj': {expected}"]
+
+
 @pytest.mark.parametrize("command", ["validate", "run"])
 def test_a_second_root_link_is_exit_2_not_a_crash(tmp_path, command):
     scenario = write_robot(tmp_path, edited("</robot>", '<link name="orphan"/></robot>'))
@@ -216,4 +226,15 @@ def test_a_second_root_link_is_exit_2_not_a_crash(tmp_path, command):
     code, err = legbot(command, scenario, *extra)
     assert code == 2 and err.strip() == (f"error: {tmp_path / 'c.urdf'}: expected one root link with every other "
                                          f"link below it, found 'base'; not below it: orphan"), err
+    assert not (tmp_path / "x.mcap").exists()
+
+
+def test_a_urdf_pybullet_refuses_after_the_checks_is_exit_2_without_a_log(tmp_path):
+    # a package:// mesh is found on PyBullet's search path, so only loading the URDF shows it missing
+    scenario = write_robot(tmp_path, edited('<sphere radius="0.01"/>', '<mesh filename="package://gone/x.stl"/>'))
+    check_runnable(load_scenario(scenario))
+    code, err = legbot("run", scenario, "--out", tmp_path / "x.mcap")
+    assert code == 2 and err.strip() == (f"error: {tmp_path / 'c.urdf'}: PyBullet cannot load the URDF (Cannot load "
+                                         f"URDF file.); check the mesh files it names (package:// ones are not "
+                                         f"checked before the run)"), err
     assert not (tmp_path / "x.mcap").exists()

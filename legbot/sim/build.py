@@ -103,11 +103,16 @@ def _name_maps(robot_id, client):
 
 
 def add_robot(card, start, client):
-    """Load the robot URDF standing in its neutral posture at the start pose."""
+    """Load the robot URDF standing in its neutral posture at the start pose; a UserError when
+    PyBullet refuses a URDF that legbot's checks passed (a package:// mesh it cannot find, say)."""
     yaw = math.radians(start.yaw_deg)
     orientation = p.getQuaternionFromEuler([0, 0, yaw])
-    robot_id = p.loadURDF(str(card.urdf_path), [start.x, start.y, card.standing_height_m], orientation,
-                          flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=client)
+    try:
+        robot_id = p.loadURDF(str(card.urdf_path), [start.x, start.y, card.standing_height_m], orientation,
+                              flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=client)
+    except p.error as exc:
+        raise UserError(f"{card.urdf_path}: PyBullet cannot load the URDF ({exc}); check the mesh files it "
+                        f"names (package:// ones are not checked before the run)") from None
     links, joints = _name_maps(robot_id, client)
     for name, angle in card.neutral_joint_positions().items():
         if name not in joints:
@@ -120,12 +125,16 @@ def build_world(scenario, card):
     """A new PyBullet DIRECT session holding the scenario's world; returns a World."""
     client = p.connect(p.DIRECT)
     physics = scenario.physics
-    p.setPhysicsEngineParameter(fixedTimeStep=physics.timestep_s, numSolverIterations=physics.solver_iterations,
-                                deterministicOverlappingPairs=1, physicsClientId=client)
-    p.setGravity(0, 0, -physics.gravity_mps2, physicsClientId=client)
-    ground = add_ground(scenario.terrain, client)
-    obstacle_ids = add_obstacles(scenario.obstacles, client)
-    robot_id, links, joints = add_robot(card, scenario.robot.start, client)
+    try:
+        p.setPhysicsEngineParameter(fixedTimeStep=physics.timestep_s, numSolverIterations=physics.solver_iterations,
+                                    deterministicOverlappingPairs=1, physicsClientId=client)
+        p.setGravity(0, 0, -physics.gravity_mps2, physicsClientId=client)
+        ground = add_ground(scenario.terrain, client)
+        obstacle_ids = add_obstacles(scenario.obstacles, client)
+        robot_id, links, joints = add_robot(card, scenario.robot.start, client)
+    except BaseException:
+        p.disconnect(client)  # a sweep runs on in this process
+        raise
     return World(client=client, robot_id=robot_id, card=card, links=links, joints=joints, ground_id=ground,
                  obstacle_ids=obstacle_ids)
 
