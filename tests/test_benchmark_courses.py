@@ -244,7 +244,7 @@ def test_a_suite_caps_the_rates_of_the_sensor_types_it_names(tmp_path):
     suite = load_suite(_write(tmp_path, "s.yaml", _suite_text(**{"max_rate_hz": "{camera: 5}"})))
     rates = {s["name"]: s["rate_hz"] for s in cell_scenario(suite, Cell("walk", "hyq", "low-bar"), 1000)["sensors"]}
     assert rates["head_camera"] == 5 and rates["feet"] == 120 and rates["pose"] == 240
-    with pytest.raises(UserError, match="max_rate_hz: camera: expected a rate in Hz > 0"):
+    with pytest.raises(UserError, match="max_rate_hz: camera: expected a finite rate in Hz >= 1e-05"):
         load_suite(_write(tmp_path, "bad.yaml", _suite_text(**{"max_rate_hz": "{camera: 0}"})))
 
 

@@ -13,6 +13,7 @@ import pytest
 import yaml
 
 from legbot.benchmark.courses import load_course
+from legbot.benchmark.suite import load_suite
 from legbot.errors import UserError
 from legbot.recording.reader import LogReader
 from legbot.scenario import load_scenario, parse_override
@@ -258,6 +259,47 @@ def test_benchmark_mistakes_name_the_file_and_field(tmp_path, suite, courses, ex
     path.write_text(suite)
     one_line_exit_2(["benchmark", str(path), "--out", str(tmp_path / "out")], [f"{tmp_path}/", *expected])
     assert not list((tmp_path / "out").glob("*.mcap"))
+
+
+SEEDS = "seeds: [" + ", ".join(str(seed) for seed in range(8400)) + "]"
+
+#: fuzz4: suite values that were ignored or taken as NaN without a word, or a traceback
+SUITE_MISTAKES = [
+    ("units_m with scale relative (it was ignored)", SUITE + "units_m: 0.5\n",
+     "suite.yaml:8: units_m: expected no units_m with scale relative (it sizes each course to each robot), "
+     "found 0.5; set scale: absolute to play the courses in metres"),
+    ("a NaN units_m (every course laid out at NaN)", SUITE + "scale: absolute\nunits_m: .nan\n",
+     "suite.yaml:9: units_m: expected metres > 0, found nan"),
+    ("a NaN rate cap (no cap)", SUITE + "max_rate_hz: {camera: .nan}\n",
+     "suite.yaml:8: max_rate_hz: camera: expected a finite rate in Hz >= 1e-05 (one per 100,000 s, the longest "
+     "run), found nan"),
+    ("an infinite rate cap", SUITE + "max_rate_hz: {camera: .inf}\n", "suite.yaml:8: max_rate_hz: camera: "),
+    ("a courses_dir that is a file", SUITE + "courses_dir: suite.yaml\n",
+     "suite.yaml:8: courses_dir: expected a directory of course files, found 'suite.yaml' (not a directory: "),
+    ("a NUL byte in courses_dir (a traceback)", SUITE + 'courses_dir: "a\\0b"\n',
+     "suite.yaml:8: courses_dir: expected a directory of course files, found 'a\\x00b' (embedded null byte)"),
+    ("a symlink loop as courses_dir (a traceback)", SUITE + "courses_dir: loop\n",
+     "suite.yaml:8: courses_dir: expected a directory of course files, found 'loop' (Symlink loop from "),
+    ("a course file that is a FIFO (it was 'file not found')", SUITE.replace("[flat]", "[fifo]"),
+     "suite.yaml:4: courses: course 'fifo': expected a regular file: "),
+    ("more runs than a sweep may have (planning them took hours)",
+     SUITE.replace("[walk]", "[walk, tactile]").replace("[hexapod]", "[hexapod, titan8]")
+     .replace("[flat]", "[flat, scattered, low-bar]").replace("seeds: [1]", SEEDS),
+     "suite.yaml:5: seeds: expected at most 100,000 runs (methods x robots x courses x seeds), found 100,800"),
+]
+
+
+@pytest.mark.parametrize("label,text,expected", SUITE_MISTAKES, ids=[case[0] for case in SUITE_MISTAKES])
+def test_suite_mistakes_are_one_line(tmp_path, label, text, expected):
+    shutil.copytree(REPO / "scenarios" / "benchmark" / "courses", tmp_path / "courses")
+    os.mkfifo(tmp_path / "courses" / "fifo.yaml")
+    (tmp_path / "loop").symlink_to("loop")
+    path = tmp_path / "suite.yaml"
+    path.write_text(text)
+    with pytest.raises(UserError) as caught:
+        load_suite(path)
+    assert len(caught.value.problems) == 1 and caught.value.problems[0].startswith(f"{tmp_path}/{expected}"), \
+        caught.value.problems
 
 
 def test_a_negative_spacing_is_named_as_such(tmp_path):

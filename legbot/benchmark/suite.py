@@ -10,14 +10,16 @@ Bad input is one line naming the file, the field and what was expected (UserErro
 """
 
 import dataclasses
+import math
 import pathlib
 import re
 
 from legbot import config
-from legbot.config import MAX_DURATION_S, PERIOD_LIMIT_DOC, field
+from legbot.config import MAX_DURATION_S, MIN_RATE_HZ, PERIOD_LIMIT_DOC, field
 from legbot.errors import UserError
 from legbot.scenario import NAME_PATTERN, Recording
-from legbot.yamlio import load_yaml
+from legbot.sweep import MAX_RUNS
+from legbot.yamlio import file_problem, load_yaml
 
 SCALES = ("relative", "absolute")
 NAME_CHARS = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]*")  # those of a scenario name (legbot.scenario)
@@ -134,17 +136,34 @@ class Suite:
         return self.courses_dir / f"{course}.yaml"
 
 
+def _metres(value):
+    """Whether ``value`` is a finite number of metres > 0 (a YAML .nan or .inf is not)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and 0 < value < math.inf
+
+
 def _units(value, where):
     if value is None:
         return None
     if isinstance(value, (int, float)) and not isinstance(value, bool):
-        if value <= 0:
+        if not _metres(value):
             raise UserError(f"{where}: expected metres > 0, found {value!r}")
         return {"*": float(value)}
-    if isinstance(value, dict) and all(isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0
-                                       for v in value.values()):
+    if isinstance(value, dict) and all(_metres(v) for v in value.values()):
         return {str(k): float(v) for k, v in value.items()}
     raise UserError(f"{where}: expected metres per course unit, a number > 0 or a mapping unit -> metres > 0")
+
+
+def _courses_dir(path, name, where):
+    """The absolute directory ``name`` (relative to suite file ``path``); UserError (``where``:
+    file and field) when it is no directory or no name the system can resolve."""
+    try:
+        courses_dir = (path.parent / name).resolve()
+    except (OSError, RuntimeError, ValueError) as exc:  # RuntimeError: a symlink loop; ValueError: a NUL byte
+        raise UserError(f"{where}: expected a directory of course files, found {name!r} ({exc})") from None
+    if not courses_dir.is_dir():
+        raise UserError(f"{where}: expected a directory of course files, found {name!r} "
+                        f"({'not found' if not courses_dir.exists() else 'not a directory'}: {courses_dir})")
+    return courses_dir
 
 
 def load_suite(path):
@@ -176,23 +195,31 @@ def load_suite(path):
             lines.append(f"{where(key)}: expected a non-empty list")
         elif len(set(values)) != len(values):
             lines.append(f"{where(key)}: expected each entry once, found {list(values)}")
-    courses_dir = (path.parent / spec.courses_dir).resolve()
+    if len(spec.methods) * len(spec.robots) * len(spec.courses) * len(spec.seeds) > MAX_RUNS:
+        lines.append(f"{where('seeds')}: expected at most {MAX_RUNS:,} runs (methods x robots x courses x seeds), "
+                     f"found {len(spec.methods) * len(spec.robots) * len(spec.courses) * len(spec.seeds):,}")
+    courses_dir = _courses_dir(path, spec.courses_dir, where("courses_dir"))
     for course in spec.courses:
-        if not (courses_dir / f"{course}.yaml").is_file():
-            lines.append(f"{where('courses')}: course {course!r}: file not found: {courses_dir / course}.yaml")
+        problem = file_problem(courses_dir / f"{course}.yaml")
+        if problem is not None:
+            lines.append(f"{where('courses')}: course {course!r}: {problem}: {courses_dir / course}.yaml")
     for robot in spec.robots:
         if robot in ROBOTS and not kit_path(robot).is_file():
             lines.append(f"{where('robots')}: robot {robot!r} has no sensor kit {kit_path(robot)}")
     if spec.scale == "absolute" and units_m is None:
         lines.append(f"{where('units_m')}: scale absolute needs units_m (metres per course unit)")
+    if spec.scale == "relative" and units_m is not None:
+        lines.append(f"{where('units_m')}: expected no units_m with scale relative (it sizes each course to "
+                     f"each robot), found {units_m!r}; set scale: absolute to play the courses in metres")
     from legbot.sensors import SENSORS
 
     for kind, rate in spec.max_rate_hz.items():
         if kind not in SENSORS:
             lines.append(f"{where('max_rate_hz')}: unknown sensor type {kind!r}{SENSORS.suggestion(str(kind))}; "
                          f"expected one of {', '.join(SENSORS.names())}")
-        elif isinstance(rate, bool) or not isinstance(rate, (int, float)) or rate <= 0:
-            lines.append(f"{where('max_rate_hz')}: {kind}: expected a rate in Hz > 0, found {rate!r}")
+        elif isinstance(rate, bool) or not isinstance(rate, (int, float)) or not MIN_RATE_HZ <= rate < math.inf:
+            lines.append(f"{where('max_rate_hz')}: {kind}: expected a finite rate in Hz >= {MIN_RATE_HZ:g} "
+                         f"(one per {MAX_DURATION_S:,.0f} s, the longest run), found {rate!r}")
     if spec.duration.min_s > spec.duration.max_s:
         lines.append(f"{where('duration')}: expected min_s <= max_s")
     if lines:
