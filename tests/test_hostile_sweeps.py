@@ -250,6 +250,14 @@ def course(name, body):
                                                                 "obstacle_width: [0.12, 0.38], "
                                                                 "attempts: 9223372036854775807}\n")},
      ["courses/many.yaml:4: scattered.attempts: "]),
+    # fuzz4: a goal within its tolerance of the start counted every run a success at t = 0
+    (SUITE.replace("goal_scale: 0.1", "goal_scale: 0.001"), {},
+     ["suite.yaml: goal_scale: expected a goal farther from the start than its tolerance, found 0.0013 m from the start "
+      "with a tolerance of 0.104 m (robot hexapod): every run would succeed at once"]),
+    (SUITE.replace("goal_scale: 0.1", "goal_scale: 1.0").replace("[flat]", "[near]"),
+     {"near": "name: near\nunits: {height: standing_height, length: stance_length}\n"
+              "goal: {distance: 0.3, tolerance: 0.4}\n"},
+     ["courses/near.yaml: goal: expected a goal farther from the start than its tolerance"]),
 ])
 def test_benchmark_mistakes_name_the_file_and_field(tmp_path, suite, courses, expected):
     shutil.copytree(REPO / "scenarios" / "benchmark" / "courses", tmp_path / "courses")

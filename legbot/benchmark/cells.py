@@ -87,6 +87,21 @@ def cell_data(suite, cell, seed):
             "sensors": sensors, "termination": termination, "recording": dict(suite.recording)}
 
 
+def _check_goal_away(suite, cell, data):
+    """UserError when the goal of cell scenario ``data`` lies within its tolerance of the start:
+    every run would succeed at once. The suite's goal_scale (or free_scale) is blamed when it
+    shortens the course, else the course."""
+    goal = data["goal"]
+    distance = math.dist(goal["position"], (data["robot"]["start"]["x"], 0.0))
+    if distance > goal["tolerance_m"]:
+        return
+    shortened = "goal_scale" if suite.goal_scale < 1 else "free_scale" if suite.free_scale < 1 else None
+    where = f"{suite.path}: {shortened}" if shortened else f"{suite.course_path(cell.course)}: goal"
+    raise UserError(f"{where}: expected a goal farther from the start than its tolerance, found {distance:.3g} m "
+                    f"from the start with a tolerance of {goal['tolerance_m']:.3g} m (robot {cell.robot}): every "
+                    f"run would succeed at once")
+
+
 def start_offset(jitter, seed):
     """The start's offset along the path for ``seed``: uniform in [-jitter, jitter], in the
     course's length unit (0 when ``jitter`` is 0)."""
@@ -116,6 +131,7 @@ def cell_scenario(suite, cell, seed):
         if all(line.startswith("controller.") for line in exc.problems):
             return reason_line(exc.problems[0], source)
         raise UserError([_from_file(suite, cell, line) for line in exc.problems]) from None
+    _check_goal_away(suite, cell, data)
     problems = CONTROLLERS.get(method_controller(cell)).check(scenario, load_robot(cell.robot))
     if problems:
         return reason_line(problems[0], source)
