@@ -2,6 +2,7 @@
 report inputs, log metadata): one line naming the file and exit 2, never a traceback."""
 
 import json
+import math
 import os
 import subprocess
 import sys
@@ -202,6 +203,10 @@ TABLE = {"name": "t", "suite": "s.yaml", "methods": ["walk"], "robots": ["hexapo
          "cells": [{"method": "walk", "robot": "hexapod", "course": "flat", "reason": "cannot"}]}
 
 
+METRICS = {"n": 1, "success_rate": 1.0, "time_to_goal_s": 9.0, "cost_of_transport": None, "final_error_m": 0.1,
+           "falls": 0, "collisions": None, "step_time_s": None}
+
+
 def without(mapping, key):
     return {k: v for k, v in mapping.items() if k != key}
 
@@ -242,6 +247,21 @@ REPORT_INPUTS = [
      'methods.0: expected a string, found ["walk"]'),
     ("an unknown baseline", "benchmark", "cells.json", json.dumps({**TABLE, "baseline": "wlak"}),
      "baseline: expected 'walk' or one of the methods (walk), found \"wlak\""),
+    # fuzz4: each of these made a report with exit 0: of nothing, of the last of two cells, of a NaN or
+    # negative success rate (tables, ranking and heat maps), or linking a log outside the directory
+    ("an empty summary", "hexapod", "summary.json", "[]",
+     "expected the runs of a sweep of scenarios/hexapod/sweep.yaml, found none"),
+    ("a cell twice", "benchmark", "cells.json", json.dumps({**TABLE, "cells": TABLE["cells"] * 2}),
+     "cells: expected one cell per method, robot and course, found ('walk', 'hexapod', 'flat') twice"),
+    ("a NaN success rate", "benchmark", "cells.json", json.dumps({**TABLE, "cells": [
+        {**TABLE["cells"][0], "reason": None, "metrics": {**METRICS, "success_rate": math.nan}}]}),
+     "cells.0.metrics: expected n >= 0 and a success_rate from 0 to 1, found n 1 and success_rate nan"),
+    ("a success rate of -5", "benchmark", "cells.json", json.dumps({**TABLE, "cells": [
+        {**TABLE["cells"][0], "reason": None, "metrics": {**METRICS, "success_rate": -5}}]}),
+     "cells.0.metrics: expected n >= 0 and a success_rate from 0 to 1, found n 1 and success_rate -5"),
+    ("a log outside the directory", "benchmark", "cells.json", json.dumps({**TABLE, "cells": [
+        {**TABLE["cells"][0], "reason": None, "representative_log": "../../etc/passwd"}]}),
+     'cells.0.representative_log: expected the name of a log in the directory, found "../../etc/passwd"'),
 ]
 
 
@@ -289,18 +309,29 @@ REPORT_OUTS = [
 ]
 
 
+def write_titan8_run(path):
+    """write_run's log, recorded as a run of controller titan8 (the titan8 report reads only those)."""
+    import test_analysis
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setitem(test_analysis.METADATA, "scenario_yaml", "name: straight\ncontroller: {name: titan8}\n")
+        write_run(path)
+
+
 @pytest.mark.parametrize("label,out,expected", REPORT_OUTS, ids=[c[0] for c in REPORT_OUTS])
 def test_a_report_that_cannot_be_written_is_one_line(tmp_path, label, out, expected):
     (tmp_path / "logs").mkdir()
-    write_run(tmp_path / "logs" / "run.mcap")
+    write_titan8_run(tmp_path / "logs" / "run.mcap")
     write_run(tmp_path / "run.mcap")
     (tmp_path / "out" / "report.md").mkdir(parents=True)
     code, stdout, err = legbot("report", "titan8", tmp_path / "logs", "--out", out(tmp_path))
     assert_one_line(code, err, expected)
 
 
-#: fuzz3 F6: a directory of another paper's logs gave a centauro report of "paper's plans: yes" (exit 0)
-@pytest.mark.parametrize("paper,wanted", [("centauro", "controller centauro"), ("aquro", "robot aquro")])
+#: fuzz3 F6: a directory of another paper's logs gave a centauro report of "paper's plans: yes" (exit 0);
+#: fuzz4: and a titan8 report of "0 titan8 experiment runs", a hyq report of the hexapod's runs
+@pytest.mark.parametrize("paper,wanted", [("centauro", "controller centauro"), ("aquro", "robot aquro"),
+                                          ("titan8", "controller titan8"), ("hyq", "controller hyq")])
 def test_a_report_of_another_papers_logs_is_one_line(tmp_path, paper, wanted):
     (tmp_path / "logs").mkdir()
     write_run(tmp_path / "logs" / "run.mcap")

@@ -78,7 +78,8 @@ def write_titan8_run(path, scenario_name, plan, contacts=(), raised=None, status
     raised = raised or {}
     cycles = timeline(plan)
     end = len(cycles) * CYCLE_S + 0.5
-    metadata = {"scenario_name": scenario_name, "seed": "0", "scenario_yaml": f"name: {scenario_name}\n",
+    metadata = {"scenario_name": scenario_name, "seed": "0",
+                "scenario_yaml": f"name: {scenario_name}\ncontroller: {{name: titan8}}\n",
                 "legbot_version": "0.1.0", "git_commit": "abc123"}
     events = sorted([(t, "begin", link) for t, link in contacts] + [(t + 0.1, "end", link) for t, link in contacts])
     decisions = []

@@ -65,15 +65,37 @@ def load_table(source):
                 check_fields(source, f"cells.{i}.failed.{j}", failed, {"error": (str, type(None))})
             for j, run in enumerate(cell.get("runs") or []):
                 check_fields(source, f"cells.{i}.runs.{j}", run, {})
+            _check_log_name(source, f"cells.{i}.representative_log", cell.get("representative_log"))
             if cell.get("metrics") is not None:
                 metrics = check_fields(source, f"cells.{i}.metrics", cell["metrics"], METRIC_FIELDS)
                 check_fields(source, f"cells.{i}.metrics.collisions", metrics["collisions"] or {},
                              dict.fromkeys(COLLISION_KINDS, OPTIONAL_NUMBER), required=False)
+                _check_rate(source, f"cells.{i}.metrics", metrics)
     cells = _cell_map(table)
+    if len(cells) != len(table["cells"]):
+        keys = [(c["method"], c["robot"], c["course"]) for c in table["cells"]]
+        twice = next(key for key in keys if keys.count(key) > 1)
+        raise UserError(f"{source}: cells: expected one cell per method, robot and course, found {twice} twice")
     for key in itertools.product(table["methods"], table["robots"], table["courses"]):
         if key not in cells:
             raise UserError(f"{source}: cells: expected a cell for method, robot and course {key}, found none")
     return table
+
+
+def _check_rate(source, where, metrics):
+    """UserError unless ``metrics`` (entry ``where`` of ``source``) counts n >= 0 runs with a
+    success rate from 0 to 1 (NaN is neither): the tables, ranking and heat maps divide by them."""
+    if metrics["n"] < 0 or not 0 <= metrics["success_rate"] <= 1:
+        raise UserError(f"{source}: {where}: expected n >= 0 and a success_rate from 0 to 1, found n "
+                        f"{metrics['n']} and success_rate {metrics['success_rate']}")
+
+
+def _check_log_name(source, where, name):
+    """UserError unless ``name`` (entry ``where`` of ``source``) is None or the name of a log in
+    the benchmark directory (the report links it; a path could point anywhere)."""
+    if name is not None and (not name or os.path.basename(name) != name or name in (".", "..")):
+        raise UserError(f"{source}: {where}: expected the name of a log in the directory, found "
+                        f"{json.dumps(name)[:80]}")
 
 
 def _cell_map(table):

@@ -27,6 +27,8 @@ def load_rows(sweep_dir):
     if not path.exists():
         raise UserError(f"{path}: no sweep summary here; run `legbot sweep` first")
     rows = check_list(path, "the file", read_json(path))
+    if not rows:
+        raise UserError(f"{path}: expected the runs of a sweep of scenarios/hexapod/sweep.yaml, found none")
     for i, row in enumerate(rows):
         check_fields(path, str(i), row, {})
     missing = [k for k in (GAIT, DENSITY, HEIGHT, DISTANCE, ENABLED) if rows and k not in rows[0]]

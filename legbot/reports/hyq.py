@@ -13,10 +13,10 @@ import pathlib
 import numpy as np
 
 from legbot.analysis.analyze import analyze
-from legbot.errors import UserError
 from legbot.perception.foothold import WEIGHTS_PATH
 from legbot.recording import channels
 from legbot.recording.reader import open_log
+from legbot.reports.inputs import logs_of
 
 PAPER = {
     "pallet": "With vision the trunk velocity stays stable; blind, it drops below zero and the robot sometimes "
@@ -120,11 +120,10 @@ def _sum(trials, key):
 
 
 def write_report(log_dir, out):
-    """Write ``out``/report.md and its PNGs from the hyq logs under ``log_dir``; returns the path."""
+    """Write ``out``/report.md and its PNGs from the logs of controller hyq under ``log_dir``; returns the path."""
     log_dir, out = pathlib.Path(log_dir), pathlib.Path(out)
-    paths = sorted(log_dir.rglob("*.mcap")) if log_dir.is_dir() else []
-    if not paths:
-        raise UserError(f"{log_dir}: no .mcap logs found; run `legbot sweep scenarios/hyq/sweep.yaml` first")
+    paths = logs_of(log_dir, lambda scenario: (scenario.get("controller") or {}).get("name") == "hyq",
+                    "controller hyq", "run `legbot sweep scenarios/hyq/sweep.yaml` first", recursive=True)
     out.mkdir(parents=True, exist_ok=True)
     trials = [load_trial(path) for path in paths]
     lines = ["# HyQ reproduction: reactive trot with heightmap foothold classification", "",

@@ -79,12 +79,12 @@ def check_strings(path, where, value):
     return value
 
 
-def logs_of(log_dir, wanted, what, hint):
-    """The .mcap logs of directory ``log_dir`` whose scenario (a dict) ``wanted`` accepts, sorted
-    (a log that cannot be read stays in: the report names it); UserError naming the directory,
-    ``what`` the report wants and ``hint`` (how to make such logs) when there is none, so that
-    another paper's logs do not make a report of nothing."""
-    paths = sorted(log_dir.glob("*.mcap")) if log_dir.is_dir() else []
+def logs_of(log_dir, wanted, what, hint, recursive=False):
+    """The .mcap logs of directory ``log_dir`` (and its subdirectories when ``recursive``) whose
+    scenario (a dict) ``wanted`` accepts, sorted (a log that cannot be read stays in: the report
+    names it); UserError naming the directory, ``what`` the report wants and ``hint`` (how to make
+    such logs) when there is none, so that another paper's logs do not make a report of nothing."""
+    paths = sorted(log_dir.rglob("*.mcap") if recursive else log_dir.glob("*.mcap")) if log_dir.is_dir() else []
     kept = [path for path in paths if _accepts(wanted, path)]
     if not kept:
         found = (f"{len(paths)} .mcap log{'' if len(paths) == 1 else 's'}, none of {what}" if paths

@@ -7,20 +7,21 @@ import pathlib
 from legbot.analysis import paper_values as paper
 from legbot.analysis.titan8 import LEG_NUMBERS, LEGS, analyze_titan8, sequence_pattern
 from legbot.errors import UserError
+from legbot.reports.inputs import logs_of
 
 _NUMBER_OF_LEG = {leg: number for number, leg in LEG_NUMBERS.items()}
 
 
 def load_runs(log_dir):
-    """Analyse every .mcap in ``log_dir``: (experiment -> [Titan8Analysis] sorted by log name,
-    [Titan8Analysis of other scenarios], [(log path, error line)] of unreadable logs); a
-    UserError with the error lines when no log is readable."""
+    """Analyse every .mcap of controller titan8 in ``log_dir``: (experiment -> [Titan8Analysis]
+    sorted by log name, [Titan8Analysis of other scenarios], [(log path, error line)] of unreadable
+    logs); a UserError naming the directory when it holds no titan8 log, or with the error lines
+    when no log is readable."""
     log_dir = pathlib.Path(log_dir)
     if not log_dir.is_dir():
         raise UserError(f"{log_dir}: no such directory of logs")
-    paths = sorted(log_dir.glob("*.mcap"))
-    if not paths:
-        raise UserError(f"{log_dir}: no .mcap logs in this directory; run the titan8 scenarios first")
+    paths = logs_of(log_dir, lambda scenario: (scenario.get("controller") or {}).get("name") == "titan8",
+                    "controller titan8", "run the titan8 scenarios first")
     runs, others, failed = {}, [], []
     for path in paths:
         try:
