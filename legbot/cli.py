@@ -7,7 +7,7 @@ import sys
 
 import click
 
-from legbot.cli_paths import NonEmptyPath, echo
+from legbot.cli_paths import NonEmptyPath, check_output_files, check_writable_dir, echo
 from legbot.cli_sweeps import benchmark, sweep
 from legbot.cli_training import train_error_model, train_foothold_classifier
 from legbot.errors import UserError, one_line
@@ -128,7 +128,7 @@ def _check_log_path(out):
         if not _starts_as_mcap(out):
             raise UserError(f"--out {out}: the file exists and is not an MCAP log; expected a new or log file path "
                             f"(it would be overwritten)")
-    _check_writable_dir(out.parent, f"--out {out}")
+    check_writable_dir(out.parent, f"--out {out}")
 
 
 def _starts_as_mcap(path):
@@ -142,17 +142,6 @@ def _starts_as_mcap(path):
     except OSError:
         return True
     return not head or MCAP0_MAGIC.startswith(head)
-
-
-def _check_writable_dir(directory, origin):
-    """Create ``directory`` if needed; a UserError naming ``origin`` if that fails or it is
-    not writable (caught before a run, not as a traceback after it)."""
-    try:
-        directory.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"{origin}: cannot create the directory {directory} ({exc.strerror})") from None
-    if not os.access(directory, os.W_OK):
-        raise UserError(f"{origin}: the directory {directory} is not writable")
 
 
 def _expand_logs(paths):
@@ -312,7 +301,8 @@ def report(paper, sweep_dir, out):
         from legbot.reports.hexapod import write_report
 
     out = out or pathlib.Path("reports") / paper
-    _check_writable_dir(out, f"--out {out}")
+    check_writable_dir(out, f"--out {out}")
+    check_output_files([out / "report.md"], f"--out {out}")
     try:
         path = write_report(sweep_dir, out)
     except OSError as exc:  # a full disk, or a file of the report that is a directory

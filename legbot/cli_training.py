@@ -5,7 +5,7 @@ import pathlib
 
 import click
 
-from legbot.cli_paths import NonEmptyPath
+from legbot.cli_paths import NonEmptyPath, check_output_files, check_writable_dir
 from legbot.errors import UserError
 
 MAX_FOOTHOLD_RENDERINGS = 200_000  # heightmaps train-foothold-classifier renders and keeps; the paper's 7,700
@@ -39,11 +39,13 @@ def train_error_model(sweep_dir, out, epochs, seed):
     Example:
       legbot train-error-model sweeps/hexapod
     """
-    from legbot.learning.train import format_report, train_error_model as train
+    from legbot.learning.train import SPEC_FILE, WEIGHTS_FILE, format_report, train_error_model as train
 
     _check_positive("--epochs", epochs)
     _check_seed(seed)
     out = out or sweep_dir / "learned"
+    check_writable_dir(out, f"--out {out}")
+    check_output_files([out / WEIGHTS_FILE, out / SPEC_FILE, out / "report.md"], f"--out {out}")
     trained = train(sweep_dir, out, epochs=epochs, seed=seed)
     text = format_report(trained)
     (out / "report.md").write_text(text)
@@ -87,5 +89,7 @@ def train_foothold_classifier(robot, out, n_train, n_holdout, samples, seed):
         raise UserError(f"--out {out}: expected a file name ending in .npz (numpy adds .npz to any other, and the "
                         f"accuracies are written beside it as {out.with_suffix('.json').name})")
     out = out or WEIGHTS_PATH
+    check_writable_dir(out.parent, f"--out {out}")
+    check_output_files([out, out.with_suffix(".json")], f"--out {out}")
     trained = train(load_robot(robot), out, n_train=n_train, n_holdout=n_holdout, samples=samples, seed=seed)
     click.echo(format_report(trained), nl=False)

@@ -138,7 +138,8 @@ def _scenario_on_urdf(tmp_path, name):
 
 
 LOG_PATHS = [
-    ("a missing directory of /proc", "/proc/x.mcap", "/proc/x.mcap: cannot write the log: No such file or directory"),
+    ("a missing directory of /proc", "/proc/x.mcap",
+     "--out /proc/x.mcap: cannot write files in the directory /proc (No such file or directory)"),
     ("a device", "/dev/full", "--out /dev/full: expected a regular file"),
     ("a FIFO (opening it would block)", "fifo.mcap", "fifo.mcap: expected a regular file"),
     ("a symlink loop", "loop.mcap", "loop.mcap: cannot write the log: Too many levels of symbolic links"),
@@ -305,7 +306,7 @@ def test_a_suite_without_the_baseline_still_loads(tmp_path):
 REPORT_OUTS = [
     ("under /proc", lambda tmp: "/proc/xx", "--out /proc/xx: cannot create the directory"),
     ("under a file", lambda tmp: tmp / "run.mcap" / "sub", "cannot create the directory"),
-    ("report.md a directory", lambda tmp: tmp / "out", "report.md: cannot write the report: Is a directory"),
+    ("report.md a directory", lambda tmp: tmp / "out", "out/report.md: expected a regular file, found a directory"),
 ]
 
 
@@ -458,8 +459,55 @@ def test_a_bad_training_option_is_one_line_at_once(tmp_path, label, args, expect
     assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.yaml"]
 
 
+def fifo(path):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    os.mkfifo(path)
+
+
+def directory(path):
+    path.mkdir(parents=True)
+
+
+#: fuzz4: an output file that is a FIFO blocked the command for ever after its work; one that is
+#: a directory, or an output under /proc, was a traceback after it (train-error-model trains first)
+OUTPUTS = [
+    ("foothold weights a FIFO", ["train-foothold-classifier", "--out", "{tmp}/w.npz"], "w.npz", fifo,
+     "--out {tmp}/w.npz: {tmp}/w.npz: expected a regular file"),
+    ("foothold accuracies a directory", ["train-foothold-classifier", "--out", "{tmp}/w.npz"], "w.json", directory,
+     "--out {tmp}/w.npz: {tmp}/w.json: expected a regular file, found a directory"),
+    ("foothold weights under /proc", ["train-foothold-classifier", "--out", "/proc/w.npz"], None, None,
+     "--out /proc/w.npz: cannot write files in the directory /proc (No such file or directory)"),
+    ("error model weights a directory", ["train-error-model", "{tmp}", "--out", "{tmp}/learned"],
+     "learned/error_model.pt", directory,
+     "--out {tmp}/learned: {tmp}/learned/error_model.pt: expected a regular file, found a directory"),
+    ("error model report a FIFO", ["train-error-model", "{tmp}"], "learned/report.md", fifo,
+     "--out {tmp}/learned: {tmp}/learned/report.md: expected a regular file"),
+    ("error model under /proc", ["train-error-model", "{tmp}", "--out", "/proc/learned"], None, None,
+     "--out /proc/learned: cannot create the directory /proc/learned"),
+    ("report.md a FIFO", ["report", "benchmark", "{tmp}", "--out", "{tmp}/out"], "out/report.md", fifo,
+     "--out {tmp}/out: {tmp}/out/report.md: expected a regular file"),
+]
+
+
+@pytest.mark.parametrize("label,args,name,make,expected", OUTPUTS, ids=[c[0] for c in OUTPUTS])
+def test_an_output_that_cannot_be_written_is_one_line_before_the_work(tmp_path, label, args, name, make, expected):
+    (tmp_path / "cells.json").write_text(json.dumps(TABLE))
+    if make is not None:
+        make(tmp_path / name)
+    args = [arg.format(tmp=tmp_path) for arg in args]
+    extra = ["--patterns", "1", "--holdout", "1", "--samples", "1"] if args[0] == "train-foothold-classifier" else []
+    code, out, err = legbot(*args, *extra, timeout=30)
+    assert_one_line(code, err, expected.format(tmp=tmp_path))
+
+
 def test_train_error_model_of_only_bad_logs_names_each_once(tmp_path):
     (tmp_path / "d.mcap").write_bytes(b"")
     code, out, err = legbot("train-error-model", tmp_path)
     assert_one_line(code, err, f"{tmp_path}: no usable runs for training ({tmp_path / 'd.mcap'}: the file is empty")
     assert err.count(str(tmp_path / "d.mcap")) == 1, err
+
+
+def test_train_error_model_of_an_empty_summary_says_so(tmp_path):
+    (tmp_path / "summary.json").write_text("[]")  # fuzz4: it said "no usable runs for training ()"
+    code, out, err = legbot("train-error-model", tmp_path)
+    assert_one_line(code, err, f"{tmp_path}: no usable runs for training (none listed)")

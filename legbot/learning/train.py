@@ -258,7 +258,7 @@ def train_error_model(sweep_dir, out_dir, epochs=50, lr=1e-3, holdout_fraction=0
     if not sequences:
         # a reason from a UserError names its log already
         reasons = "; ".join(why if str(why).startswith(str(log)) else f"{log}: {why}" for log, why in skipped[:3])
-        raise UserError(f"{sweep_dir}: no usable runs for training ({reasons})")
+        raise UserError(f"{sweep_dir}: no usable runs for training ({reasons or 'none listed'})")
     train_seeds, heldout_seeds = dataset.split_by_seed([s.seed for s in sequences], holdout_fraction)
     train = [s for s in sequences if s.seed in train_seeds]
     heldout = [s for s in sequences if s.seed in heldout_seeds]
