@@ -100,7 +100,11 @@ URDFS = [
      "expected a <robot name=...> element at the top, found <robot> without a name"),
     ("a link without a name (a traceback before)", edited('<link name="LF_foot">', "<link>"),
      "<link> number 5: expected a name, found none"),
-    ("no links", '<robot name="r"></robot>\n', "expected 1 to 1,000 <link> elements, found 0"),
+    ("no links", '<robot name="r"></robot>\n', "expected 1 to 128 <link> elements, found 0"),
+    ("129 links (PyBullet reads no joint state of a body of 128 joints)",
+     edited("</robot>", "".join(f'<link name="x{i}"/><joint name="jx{i}" type="fixed"><parent link="base"/>'
+                                f'<child link="x{i}"/></joint>\n' for i in range(98)) + "</robot>"),
+     "expected 1 to 128 <link> elements, found 129"),
     ("a second root link (PyBullet crashed)", edited("</robot>", '<link name="orphan"/></robot>'),
      "expected one root link with every other link below it, found 'base'; not below it: orphan"),
     ("a joint whose child is no link", edited(PLATE_JOINT, PLATE_JOINT.replace('child link="LF_tactile"',

@@ -59,8 +59,9 @@ JOINTS_THAT_MOVE = ("revolute", "continuous", "prismatic")
 #: The joint types PyBullet loads as written (it turns a "floating" joint into a fixed one).
 JOINT_TYPES = (*JOINTS_THAT_MOVE, "fixed", "planar")
 
-#: The most links a URDF may have: the largest real robots have a few hundred.
-MAX_LINKS = 1000
+#: The most links a URDF may have: PyBullet reads no joint state of a body of 128 joints or more
+#: ("getJointState failed" at the first step), and every link but the root hangs from one joint.
+MAX_LINKS = 128
 
 
 def plain_float(text):
