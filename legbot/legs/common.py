@@ -179,7 +179,8 @@ class Urdf:
         if owner.tag == "joint":
             self._check_joint(owner)
         for part in (*owner.findall("visual"), *owner.findall("collision")):
-            shapes = list(part.find("geometry") if part.find("geometry") is not None else ())
+            geometry = part.find("geometry")
+            shapes = list(geometry) if geometry is not None else []
             if len(shapes) != 1 or shapes[0].tag not in SHAPES:
                 found = ", ".join(f"<{shape.tag}>" for shape in shapes) or "none"
                 raise UserError(f"{self._where(owner, part)}: expected a <geometry> of one {', '.join(SHAPES)}, "
@@ -211,8 +212,8 @@ class Urdf:
                                 f"({trace - value:g}), as for any rigid body, found {inertia.get(attribute)!r}")
 
     def _check_joint(self, joint):
-        """UserError when a joint that moves has an axis that is not 3 numbers, not all zero, or
-        when a revolute or prismatic joint has no <limit> (PyBullet refuses the file)."""
+        """UserError when a revolute or prismatic joint has no <limit> (PyBullet refuses the file),
+        its limit is unsound, or a joint that moves has an axis of zeros (PyBullet normalises it to NaN)."""
         if joint.get("type") in ("revolute", "prismatic"):
             self._check_limit(joint, self._required(joint, "limit"))
         elif joint.find("limit") is not None:
