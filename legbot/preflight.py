@@ -11,11 +11,12 @@ UserError in a constructor that does not call PyBullet).
 """
 
 import math
+import os
 import pathlib
-import xml.etree.ElementTree as ET
-
 from legbot.errors import UserError
+from legbot.legs.urdf_file import read_urdf
 from legbot.robots import load_robot
+from legbot.yamlio import file_problem
 
 #: Throughput of this kind of machine (2 cores; PLATFORM-FACTS.md): PyBullet rayTestBatch and
 #: TinyRenderer RGB-D frames. Used only for the cost estimate line.
@@ -30,29 +31,27 @@ SLOW_WALL_S_PER_SIM_S = 0.5
 MAX_RAYS_PER_READ = 1024 * 1024
 
 
-def _urdf(urdf_path):
-    try:
-        return ET.parse(urdf_path).getroot()
-    except (OSError, ET.ParseError) as exc:
-        raise UserError(f"{urdf_path}: cannot read the URDF: {exc}") from None
-
-
 def robot_links(urdf_path):
     """Every link name of the URDF at ``urdf_path``, plus the alias "base" of the root link."""
-    root = _urdf(urdf_path)
+    root = read_urdf(urdf_path)
     return ["base"] + [link.get("name") for link in root.iter("link") if link.get("name") != "base"]
 
 
 def missing_meshes(urdf_path):
-    """Problem lines for mesh files the URDF names (relative or file://) that do not exist."""
+    """Problem lines for mesh files the URDF names (relative or file://) that do not exist, are
+    no regular file (a FIFO would block PyBullet) or are empty (PyBullet loads no shape from one)."""
     urdf_path = pathlib.Path(urdf_path)
     problems = []
-    for mesh in _urdf(urdf_path).iter("mesh"):
+    for mesh in read_urdf(urdf_path).iter("mesh"):
         name = mesh.get("filename", "")
         if "://" in name.removeprefix("file://"):
             continue  # package:// and other URIs are resolved by PyBullet's search path
-        if not (urdf_path.parent / name.removeprefix("file://")).is_file():
-            problems.append(f"{urdf_path}: mesh filename {name!r}: file not found")
+        path = urdf_path.parent / name.removeprefix("file://")
+        problem = file_problem(path)
+        if problem is None and os.path.getsize(path) == 0:
+            problem = "expected a mesh, found an empty file"
+        if problem is not None:
+            problems.append(f"{urdf_path}: mesh filename {name!r}: {problem}")
     return problems
 
 

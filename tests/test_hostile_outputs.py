@@ -2,6 +2,7 @@
 report inputs, log metadata): one line naming the file and exit 2, never a traceback."""
 
 import json
+import math
 import os
 import subprocess
 import sys
@@ -137,7 +138,8 @@ def _scenario_on_urdf(tmp_path, name):
 
 
 LOG_PATHS = [
-    ("a missing directory of /proc", "/proc/x.mcap", "/proc/x.mcap: cannot write the log: No such file or directory"),
+    ("a missing directory of /proc", "/proc/x.mcap",
+     "--out /proc/x.mcap: cannot write files in the directory /proc (No such file or directory)"),
     ("a device", "/dev/full", "--out /dev/full: expected a regular file"),
     ("a FIFO (opening it would block)", "fifo.mcap", "fifo.mcap: expected a regular file"),
     ("a symlink loop", "loop.mcap", "loop.mcap: cannot write the log: Too many levels of symbolic links"),
@@ -202,6 +204,10 @@ TABLE = {"name": "t", "suite": "s.yaml", "methods": ["walk"], "robots": ["hexapo
          "cells": [{"method": "walk", "robot": "hexapod", "course": "flat", "reason": "cannot"}]}
 
 
+METRICS = {"n": 1, "success_rate": 1.0, "time_to_goal_s": 9.0, "cost_of_transport": None, "final_error_m": 0.1,
+           "falls": 0, "collisions": None, "step_time_s": None}
+
+
 def without(mapping, key):
     return {k: v for k, v in mapping.items() if k != key}
 
@@ -242,6 +248,21 @@ REPORT_INPUTS = [
      'methods.0: expected a string, found ["walk"]'),
     ("an unknown baseline", "benchmark", "cells.json", json.dumps({**TABLE, "baseline": "wlak"}),
      "baseline: expected 'walk' or one of the methods (walk), found \"wlak\""),
+    # fuzz4: each of these made a report with exit 0: of nothing, of the last of two cells, of a NaN or
+    # negative success rate (tables, ranking and heat maps), or linking a log outside the directory
+    ("an empty summary", "hexapod", "summary.json", "[]",
+     "expected the runs of a sweep of scenarios/hexapod/sweep.yaml, found none"),
+    ("a cell twice", "benchmark", "cells.json", json.dumps({**TABLE, "cells": TABLE["cells"] * 2}),
+     "cells: expected one cell per method, robot and course, found ('walk', 'hexapod', 'flat') twice"),
+    ("a NaN success rate", "benchmark", "cells.json", json.dumps({**TABLE, "cells": [
+        {**TABLE["cells"][0], "reason": None, "metrics": {**METRICS, "success_rate": math.nan}}]}),
+     "cells.0.metrics: expected n >= 0 and a success_rate from 0 to 1, found n 1 and success_rate nan"),
+    ("a success rate of -5", "benchmark", "cells.json", json.dumps({**TABLE, "cells": [
+        {**TABLE["cells"][0], "reason": None, "metrics": {**METRICS, "success_rate": -5}}]}),
+     "cells.0.metrics: expected n >= 0 and a success_rate from 0 to 1, found n 1 and success_rate -5"),
+    ("a log outside the directory", "benchmark", "cells.json", json.dumps({**TABLE, "cells": [
+        {**TABLE["cells"][0], "reason": None, "representative_log": "../../etc/passwd"}]}),
+     'cells.0.representative_log: expected the name of a log in the directory, found "../../etc/passwd"'),
 ]
 
 
@@ -308,22 +329,33 @@ def test_a_suite_without_the_baseline_still_loads(tmp_path):
 REPORT_OUTS = [
     ("under /proc", lambda tmp: "/proc/xx", "--out /proc/xx: cannot create the directory"),
     ("under a file", lambda tmp: tmp / "run.mcap" / "sub", "cannot create the directory"),
-    ("report.md a directory", lambda tmp: tmp / "out", "report.md: cannot write the report: Is a directory"),
+    ("report.md a directory", lambda tmp: tmp / "out", "out/report.md: expected a regular file, found a directory"),
 ]
+
+
+def write_titan8_run(path):
+    """write_run's log, recorded as a run of controller titan8 (the titan8 report reads only those)."""
+    import test_analysis
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setitem(test_analysis.METADATA, "scenario_yaml", "name: straight\ncontroller: {name: titan8}\n")
+        write_run(path)
 
 
 @pytest.mark.parametrize("label,out,expected", REPORT_OUTS, ids=[c[0] for c in REPORT_OUTS])
 def test_a_report_that_cannot_be_written_is_one_line(tmp_path, label, out, expected):
     (tmp_path / "logs").mkdir()
-    write_run(tmp_path / "logs" / "run.mcap")
+    write_titan8_run(tmp_path / "logs" / "run.mcap")
     write_run(tmp_path / "run.mcap")
     (tmp_path / "out" / "report.md").mkdir(parents=True)
     code, stdout, err = legbot("report", "titan8", tmp_path / "logs", "--out", out(tmp_path))
     assert_one_line(code, err, expected)
 
 
-#: fuzz3 F6: a directory of another paper's logs gave a centauro report of "paper's plans: yes" (exit 0)
-@pytest.mark.parametrize("paper,wanted", [("centauro", "controller centauro"), ("aquro", "robot aquro")])
+#: fuzz3 F6: a directory of another paper's logs gave a centauro report of "paper's plans: yes" (exit 0);
+#: fuzz4: and a titan8 report of "0 titan8 experiment runs", a hyq report of the hexapod's runs
+@pytest.mark.parametrize("paper,wanted", [("centauro", "controller centauro"), ("aquro", "robot aquro"),
+                                          ("titan8", "controller titan8"), ("hyq", "controller hyq")])
 def test_a_report_of_another_papers_logs_is_one_line(tmp_path, paper, wanted):
     (tmp_path / "logs").mkdir()
     write_run(tmp_path / "logs" / "run.mcap")
@@ -450,8 +482,55 @@ def test_a_bad_training_option_is_one_line_at_once(tmp_path, label, args, expect
     assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.yaml"]
 
 
+def fifo(path):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    os.mkfifo(path)
+
+
+def directory(path):
+    path.mkdir(parents=True)
+
+
+#: fuzz4: an output file that is a FIFO blocked the command for ever after its work; one that is
+#: a directory, or an output under /proc, was a traceback after it (train-error-model trains first)
+OUTPUTS = [
+    ("foothold weights a FIFO", ["train-foothold-classifier", "--out", "{tmp}/w.npz"], "w.npz", fifo,
+     "--out {tmp}/w.npz: {tmp}/w.npz: expected a regular file"),
+    ("foothold accuracies a directory", ["train-foothold-classifier", "--out", "{tmp}/w.npz"], "w.json", directory,
+     "--out {tmp}/w.npz: {tmp}/w.json: expected a regular file, found a directory"),
+    ("foothold weights under /proc", ["train-foothold-classifier", "--out", "/proc/w.npz"], None, None,
+     "--out /proc/w.npz: cannot write files in the directory /proc (No such file or directory)"),
+    ("error model weights a directory", ["train-error-model", "{tmp}", "--out", "{tmp}/learned"],
+     "learned/error_model.pt", directory,
+     "--out {tmp}/learned: {tmp}/learned/error_model.pt: expected a regular file, found a directory"),
+    ("error model report a FIFO", ["train-error-model", "{tmp}"], "learned/report.md", fifo,
+     "--out {tmp}/learned: {tmp}/learned/report.md: expected a regular file"),
+    ("error model under /proc", ["train-error-model", "{tmp}", "--out", "/proc/learned"], None, None,
+     "--out /proc/learned: cannot create the directory /proc/learned"),
+    ("report.md a FIFO", ["report", "benchmark", "{tmp}", "--out", "{tmp}/out"], "out/report.md", fifo,
+     "--out {tmp}/out: {tmp}/out/report.md: expected a regular file"),
+]
+
+
+@pytest.mark.parametrize("label,args,name,make,expected", OUTPUTS, ids=[c[0] for c in OUTPUTS])
+def test_an_output_that_cannot_be_written_is_one_line_before_the_work(tmp_path, label, args, name, make, expected):
+    (tmp_path / "cells.json").write_text(json.dumps(TABLE))
+    if make is not None:
+        make(tmp_path / name)
+    args = [arg.format(tmp=tmp_path) for arg in args]
+    extra = ["--patterns", "1", "--holdout", "1", "--samples", "1"] if args[0] == "train-foothold-classifier" else []
+    code, out, err = legbot(*args, *extra, timeout=30)
+    assert_one_line(code, err, expected.format(tmp=tmp_path))
+
+
 def test_train_error_model_of_only_bad_logs_names_each_once(tmp_path):
     (tmp_path / "d.mcap").write_bytes(b"")
     code, out, err = legbot("train-error-model", tmp_path)
     assert_one_line(code, err, f"{tmp_path}: no usable runs for training ({tmp_path / 'd.mcap'}: the file is empty")
     assert err.count(str(tmp_path / "d.mcap")) == 1, err
+
+
+def test_train_error_model_of_an_empty_summary_says_so(tmp_path):
+    (tmp_path / "summary.json").write_text("[]")  # fuzz4: it said "no usable runs for training ()"
+    code, out, err = legbot("train-error-model", tmp_path)
+    assert_one_line(code, err, f"{tmp_path}: no usable runs for training (none listed)")
