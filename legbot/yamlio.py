@@ -162,19 +162,25 @@ def file_problem(path, lookup_errors=True):
     return None if stat.S_ISREG(mode) else "expected a regular file"
 
 
-def _read_text(path):
-    """The text of regular file ``path``, at most MAX_FILE_BYTES; a UserError otherwise."""
-    problem = file_problem(path)
+def read_bounded(path, limit_bytes, kind, prefix=""):
+    """The bytes of regular file ``path`` if it holds at most ``limit_bytes``; a UserError naming
+    ``path`` otherwise, its reason after ``prefix`` ("larger than the 4 MiB limit of a ``kind``")."""
+    problem = file_problem(path)  # a FIFO would block the read, /dev/zero never end it
     if problem is not None:
-        raise UserError(f"{path}: {problem}")
+        raise UserError(f"{path}: {prefix}{problem}")
     try:
         with open(path, "rb") as handle:
-            raw = handle.read(MAX_FILE_BYTES + 1)
-    except OSError as exc:
-        raise UserError(f"{path}: cannot read the file ({exc.__class__.__name__})") from None
-    if len(raw) > MAX_FILE_BYTES:
-        raise UserError(f"{path}: larger than the {MAX_FILE_BYTES // (1024 * 1024)} MiB limit of a scenario "
-                        f"or sweep file")
+            raw = handle.read(limit_bytes + 1)
+    except OSError as exc:  # no read permission
+        raise UserError(f"{path}: {prefix or 'cannot read the file: '}{exc.strerror or exc}") from None
+    if len(raw) > limit_bytes:
+        raise UserError(f"{path}: {prefix}larger than the {limit_bytes // (1024 * 1024)} MiB limit of a {kind}")
+    return raw
+
+
+def _read_text(path):
+    """The text of regular file ``path``, at most MAX_FILE_BYTES; a UserError otherwise."""
+    raw = read_bounded(path, MAX_FILE_BYTES, "scenario or sweep file")
     try:
         return raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:

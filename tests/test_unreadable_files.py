@@ -70,14 +70,14 @@ def lock(path):
 def test_an_unreadable_scenario_or_sweep_file_is_one_line(workdir, command):
     lock(workdir / command[1])
     line = one_error_line(*legbot(*command, cwd=workdir)[::2])
-    assert line.startswith(f"error: {command[1]}: cannot read the file") and "PermissionError" in line, line
+    assert line == f"error: {command[1]}: cannot read the file: Permission denied", line
 
 
 def test_an_unreadable_base_scenario_names_the_extends_line(workdir):
     (workdir / "child.yaml").write_text("extends: s.yaml\nname: child\n")
     lock(workdir / "s.yaml")
     line = one_error_line(*legbot("validate", "child.yaml", cwd=workdir)[::2])
-    assert line.startswith("error: child.yaml:1: extends: s.yaml: cannot read the file"), line
+    assert line == "error: child.yaml:1: extends: s.yaml: cannot read the file: Permission denied", line
 
 
 def test_an_unreadable_log_is_one_line(workdir):

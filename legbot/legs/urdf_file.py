@@ -14,7 +14,7 @@ import xml.etree.ElementTree as ET
 from xml.parsers import expat
 
 from legbot.errors import UserError
-from legbot.yamlio import file_problem
+from legbot.yamlio import read_bounded
 
 MAX_URDF_BYTES = 4 * 1024 * 1024  # the shipped URDFs are < 30 kB
 MAX_LINE_BYTES = 8191  # PyBullet's fgets into an 8,192-byte buffer
@@ -54,17 +54,7 @@ def read_urdf(path):
 
 def _read_bytes(path):
     """The bytes of regular file ``path``: at most MAX_URDF_BYTES, valid UTF-8."""
-    problem = file_problem(path)  # a FIFO would block the read, /dev/zero never end it
-    if problem is not None:
-        raise UserError(f"{path}: cannot read the URDF: {problem}")
-    try:
-        with open(path, "rb") as handle:
-            raw = handle.read(MAX_URDF_BYTES + 1)
-    except OSError as exc:
-        raise UserError(f"{path}: cannot read the URDF: {exc}") from None
-    if len(raw) > MAX_URDF_BYTES:
-        raise UserError(f"{path}: cannot read the URDF: larger than the {MAX_URDF_BYTES // (1024 * 1024)} MiB "
-                        f"limit of a URDF")
+    raw = read_bounded(path, MAX_URDF_BYTES, "URDF", prefix="cannot read the URDF: ")
     try:
         raw.decode("utf-8")
     except UnicodeDecodeError as exc:
