@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from legbot.perception.cloud_map import CloudMap
-from legbot.perception.segmentation import (SegmentationParams, crop_ahead, fit_plane, highest_per_cell,
-                                            segment)
+from legbot.perception.segmentation import crop_ahead, fit_plane, highest_per_cell, segment
+from legbot.perception.segmentation_params import SegmentationParams
 from legbot.readings import Reading
 
 PARAMS = SegmentationParams()

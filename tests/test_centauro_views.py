@@ -11,7 +11,8 @@ import pytest
 from legbot.planning.detour import path_back
 from legbot.perception.cloud_map import CloudMap
 from legbot.perception.edge_evidence import edge_coverage, ray_crossings, refine_box
-from legbot.perception.segmentation import SegmentationParams, segment
+from legbot.perception.segmentation import segment
+from legbot.perception.segmentation_params import SegmentationParams
 from legbot.readings import Reading
 from legbot.sensors.rays import spin_directions
 

@@ -18,8 +18,6 @@ import cv2
 import numpy as np
 import open3d as o3d
 
-from legbot.perception.segmentation_params import SegmentationParams
-
 
 @dataclasses.dataclass(frozen=True)
 class Box:
