@@ -120,6 +120,19 @@ class Cpg(Controller):
         """The DD-GNG map, with perception on."""
         return (MAP_CHANNEL,) if params.perception_hz > 0 else ()
 
+    @classmethod
+    def check(cls, scenario, robot):
+        """Also: a non-empty ``params.contact_sensor`` names a foot_contact sensor of the scenario
+        (another name left the CPG without feedback or stopped the run at its first step)."""
+        problems = super().check(scenario, robot)
+        name = scenario.controller.params.contact_sensor
+        if name and not any(s.name == name and s.type == "foot_contact" for s in scenario.sensors):
+            feet = [s.name for s in scenario.sensors if s.type == "foot_contact"]
+            problems.append(f"{scenario.source}: controller.params.contact_sensor: expected the name of a "
+                            f"foot_contact sensor ({', '.join(feet) or 'there is none'}) or \"\" for the first, "
+                            f"found {name!r}")
+        return problems
+
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)
         missing = [n for n in LEG_ORDER if n not in robot.leg_names]
