@@ -60,9 +60,10 @@ class Camera(Sensor):
                                 max=170.0)
         vfov_deg: float = field(45.0, doc="vertical field of view", unit="deg", gt=0.0,
                                 max=170.0)
-        near_m: float = field(0.05, doc="near clipping plane", unit="m", gt=0.0)
-        far_m: float = field(5.0, doc="far clipping plane; farther pixels have depth 0",
-                             unit="m", gt=0.0)
+        # TinyRenderer's float z-buffer: a near plane below 1 mm or a far one beyond 1 km gave NaN depths
+        near_m: float = field(0.05, doc="near clipping plane, at least 1 mm", unit="m", min=0.001)
+        far_m: float = field(5.0, doc="far clipping plane, at most 1 km; farther pixels have depth 0",
+                             unit="m", gt=0.0, max=1000.0)
         depth_noise_std_m: float = field(0.002, doc="std of Gaussian noise on each depth pixel",
                                          unit="m", min=0.0)
 
