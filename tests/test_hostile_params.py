@@ -7,6 +7,7 @@ from test_hostile_scenario_fields import assert_one_line, validate
 
 AQURO = "scenarios/aquro/base.yaml"
 DEMO = "scenarios/demo.yaml"
+CENTAURO = "scenarios/centauro/A.yaml"
 
 BAD = [
     # a name of another sensor's type stopped the run at its first step (KeyError 'force'), a name no
@@ -19,6 +20,40 @@ BAD = [
     # the float z-buffer: NaN depths in every image
     ("camera near 1e-300", DEMO, "sensors.6.near_m=1.0e-300", "sensors.6.near_m: expected a value >= 0.001 m"),
     ("camera far 1e23", DEMO, "sensors.6.far_m=99999999999999999999999", "sensors.6.far_m: expected a value <= 1000.0 m"),
+    # centauro: an empty list of tries, an IndexError at the first plan
+    ("centauro no tucks", CENTAURO, "controller.params.planner.tucks_m=[]",
+     "controller.params.planner: tucks_m: expected a list of at least one distance, found an empty list"),
+    ("centauro no top rollbacks", CENTAURO, "controller.params.planner.top_rollbacks_m=[]",
+     "controller.params.planner: top_rollbacks_m: expected a list of at least one distance"),
+    ("centauro no pelvis heights", CENTAURO, "controller.params.planner.body_heights_m=[]",
+     "controller.params.planner: body_heights_m: expected a list of at least one distance"),
+    ("centauro negative tuck", CENTAURO, "controller.params.planner.tucks_m=[-1]",
+     "controller.params.planner.tucks_m: expected a value >= 0 m, found -1.0"),
+    # a pelvis too high for the legs: NaN swing paths, no step ever planned
+    ("centauro pelvis out of reach", CENTAURO, "controller.params.planner.body_heights_m=[0.719, 1.0]",
+     "scenarios/centauro/A.yaml: controller.params.planner.body_heights_m.1: expected a pelvis height at which "
+     "the legs reach the ground at step_half_track_m 0.35 m, found 1 m"),
+    ("centauro negative pelvis", CENTAURO, "controller.params.planner.body_heights_m=[-1]",
+     "controller.params.planner.body_heights_m: expected a value > 0 m, found -1.0"),
+    # the segmentation: a reversed crop kept no point (the robot drove blind into the obstacle)
+    ("centauro reversed crop ahead", CENTAURO, "controller.params.segmentation.crop_ahead_m=[2, 1]",
+     "controller.params.segmentation: crop_ahead_m: expected a range [min, max] with min < max, found [2, 1]"),
+    ("centauro empty crop z", CENTAURO, "controller.params.segmentation.crop_z_m=[1, 1]",
+     "controller.params.segmentation: crop_z_m: expected a range [min, max] with min < max, found [1, 1]"),
+    ("centauro crop beyond 100 m", CENTAURO, "controller.params.segmentation.crop_side_m=1.0e+200",
+     "controller.params.segmentation.crop_side_m: expected a value <= 100.0 m"),
+    # tiny cells: Open3D's 'voxel_size is too small', an int64 overflow of the height map, DBSCAN's
+    # 'negative elements', numpy's 'Maximum allowed dimension exceeded' in the occupancy grid
+    ("centauro voxel 1e-300", CENTAURO, "controller.params.segmentation.voxel_m=1.0e-300",
+     "controller.params.segmentation.voxel_m: expected a value >= 0.001 m, found 1e-300"),
+    ("centauro map cell 1e-300", CENTAURO, "controller.params.segmentation.cell_m=1.0e-300",
+     "controller.params.segmentation.cell_m: expected a value >= 0.001 m"),
+    ("centauro cluster eps 1e-300", CENTAURO, "controller.params.segmentation.cluster_eps_m=1.0e-300",
+     "controller.params.segmentation.cluster_eps_m: expected a value >= 0.001 m"),
+    ("centauro grid cell 1e-300", CENTAURO, "controller.params.grid_cell_m=1.0e-300",
+     "controller.params.grid_cell_m: expected a value >= 0.01 m"),
+    ("centauro inflation 1e23", CENTAURO, "controller.params.inflation_margin_m=99999999999999999999999",
+     "controller.params.inflation_margin_m: expected a value <= 1.0 m"),
 ]
 
 

@@ -80,8 +80,10 @@ class CentauroParams:
     drive_speed_mps: float = field(0.25, doc="driving speed", unit="m/s", gt=0)
     roll_speed_mps: float = field(0.12, doc="speed of a wheel rolling under a standing body (Reshape)",
                                   unit="m/s", gt=0)
-    grid_cell_m: float = field(0.08, doc="occupancy grid cell", unit="m", gt=0)
-    inflation_margin_m: float = field(0.12, doc="occupancy inflation beyond the wheel footprint", unit="m", min=0)
+    # a 1e-300 m cell or a 1e23 m margin: "Maximum allowed dimension exceeded" at the first detour
+    grid_cell_m: float = field(0.08, doc="occupancy grid cell, 1 cm to 1 m", unit="m", min=0.01, max=1.0)
+    inflation_margin_m: float = field(0.12, doc="occupancy inflation beyond the wheel footprint, at most 1 m",
+                                      unit="m", min=0, max=1.0)
     planner: PlannerParams = field(doc="thresholds of the primitive planner", factory=PlannerParams)
     segmentation: SegmentationParams = field(doc="the Open3D segmentation pipeline", factory=SegmentationParams)
 
@@ -127,6 +129,7 @@ class Centauro(Controller):
         self.stance = motion.Stance(robot)
         self.geometry = Geometry(robot)
         self.geometry.precompute(params.planner)
+        _check_heights(self.geometry, params.planner)
         self.map = CloudMap(params.map_scans, params.scans_per_view, params.map_keyframes, params.map_keyframe_m)
         self.dt = context.control_dt
         self.heading = math.atan2(context.goal_xy[1] - context.start_xy[1], context.goal_xy[0] - context.start_xy[0])
@@ -435,6 +438,17 @@ class Centauro(Controller):
     def _half_sizes(self):
         """Half length and width (m) of the home stance's wheel footprint."""
         return around.half_sizes(self.geometry.home, self.geometry.radius, self.params.planner.wheel_width_m / 2)
+
+
+def _check_heights(geometry, planner):
+    """UserError for a pelvis height of ``planner.body_heights_m`` at which a leg pair reaches no
+    ground point at the stepping wheel y (its plans' swings were NaN paths that never stepped)."""
+    for i, height in enumerate(planner.body_heights_m):
+        if any(math.isnan(geometry.reach_x(name, planner.step_half_track_m, -height)[0])
+               for name in (geometry.front[0], geometry.rear[0])):
+            raise UserError(f"controller.params.planner.body_heights_m.{i}: expected a pelvis height at which the "
+                            f"legs reach the ground at step_half_track_m {planner.step_half_track_m:g} m, "
+                            f"found {height:g} m")
 
 
 def _inflated_map(grid, z):

@@ -66,22 +66,28 @@ class PlannerParams:
                                               doc="pelvis heights tried for stepping, lowest first (a taller "
                                               "stance frees the knee for high lifts, a lower one reaches "
                                               "farther; the leg lifts a wheel to ~0.50 m below the pelvis at "
-                                              "most)", unit="m")
+                                              "most), at least one", unit="m", gt=0)
     tucks_m: tuple[float, ...] = field((0.0, 0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45),
                                        doc="distances tried, least first, for the rear wheels to roll forward while "
                                        "the front pair steps and, apart, for the front wheels to roll back while the "
                                        "rear pair steps (the stepping pair stands far out to reach over the obstacle, "
-                                       "the centre of mass away from it)", unit="m")
+                                       "the centre of mass away from it), at least one", unit="m", min=0)
     top_rollbacks_m: tuple[float, ...] = field((0.0, 0.05, 0.1), doc="StepOn/StepDown: distances "
                                                "tried, least first (each over all pelvis heights), for the front "
                                                "wheels to roll back on the top before they step down, so that they "
-                                               "step on from farther out with the set-down still in reach",
-                                               unit="m", min=0)
+                                               "step on from farther out with the set-down still in reach; "
+                                               "at least one", unit="m", min=0)
     min_swing_margin_m: float = field(0.005, doc="the centre of mass stays this far inside the support "
                                       "triangle while the lifted leg swings (its mass moves the centre of mass)",
                                       unit="m", min=0)
     min_support_margin_m: float = field(0.03, doc="lift a wheel only with the centre of mass this far inside "
                                         "the other wheels' support triangle", unit="m", min=0)
+
+    def __post_init__(self):
+        # an empty list left the planner nothing to try: an IndexError at the first plan
+        for name in ("body_heights_m", "tucks_m", "top_rollbacks_m"):
+            if not getattr(self, name):
+                raise ValueError(f"{name}: expected a list of at least one distance, found an empty list")
 
 
 @dataclasses.dataclass(frozen=True)
