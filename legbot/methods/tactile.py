@@ -30,7 +30,7 @@ import math
 
 import numpy as np
 
-from legbot.config import field
+from legbot.config import MAX_DURATION_S, field
 from legbot.errors import UserError
 from legbot.locomotion.gaits import GAITS
 from legbot.locomotion.walker import Walker
@@ -96,6 +96,10 @@ class TactileController(Controller):
         self.gait = GAITS.get(params.gait, where="controller.params.gait").for_robot(robot)
         speed, steps_per_m = paper_gait(params)
         self.period_s, self.l_i = step_geometry(self.gait, speed, steps_per_m)
+        if self.period_s > MAX_DURATION_S:  # speed_mps 1e-300: a gait cycle of 1e298 s, a run that never stepped
+            raise UserError(f"controller.params.speed_mps: expected a speed that completes a gait cycle within "
+                            f"{MAX_DURATION_S:,.0f} s (the longest run) at {steps_per_m:g} steps per metre, "
+                            f"at least {1.0 / (steps_per_m * MAX_DURATION_S):.3g} m/s, found {speed:g} m/s")
         self.h_i = params.step_height_m
         self.l_k = LENGTH_FACTOR * self.l_i  # eq 6
         self.h_k = params.max_obstacle_height_m + OBSTACLE_CLEARANCE_M  # eq 7
