@@ -8,6 +8,8 @@ from test_hostile_scenario_fields import assert_one_line, validate
 AQURO = "scenarios/aquro/base.yaml"
 DEMO = "scenarios/demo.yaml"
 CENTAURO = "scenarios/centauro/A.yaml"
+HEXAPOD = "scenarios/hexapod/wave-low-small-1m.yaml"
+HYQ = "scenarios/hyq/bars.yaml"
 
 BAD = [
     # a name of another sensor's type stopped the run at its first step (KeyError 'force'), a name no
@@ -20,6 +22,17 @@ BAD = [
     # the float z-buffer: NaN depths in every image
     ("camera near 1e-300", DEMO, "sensors.6.near_m=1.0e-300", "sensors.6.near_m: expected a value >= 0.001 m"),
     ("camera far 1e23", DEMO, "sensors.6.far_m=99999999999999999999999", "sensors.6.far_m: expected a value <= 1000.0 m"),
+    # a gait cycle longer than the longest run: a walk that never took a step, exit 0
+    ("tactile speed 1e-300", HEXAPOD, "controller.params.speed_mps=1.0e-300",
+     "scenarios/hexapod/wave-low-small-1m.yaml: controller.params.speed_mps: expected a speed that completes a gait "
+     "cycle within 100,000 s (the longest run) at 20 steps per metre, at least 5e-07 m/s, found 1e-300 m/s"),
+    # hyq: a step frequency beyond the control rate samples the gait clock at random phases; a vision cap
+    # below the blind step height lowers every swing it corrects
+    ("hyq frequency 1e23", HYQ, "controller.params.frequency_hz=99999999999999999999999",
+     "controller.params.frequency_hz: expected at most half the control rate (120 Hz, a stance and a swing of one "
+     "control step each), found 1e+23 Hz"),
+    ("hyq cap below step height", HYQ, "controller.params.max_step_height_m=0.05",
+     "controller.params.max_step_height_m: expected at least step_height_m (0.12 m), found 0.05 m"),
     # centauro: an empty list of tries, an IndexError at the first plan
     ("centauro no tucks", CENTAURO, "controller.params.planner.tucks_m=[]",
      "controller.params.planner: tucks_m: expected a list of at least one distance, found an empty list"),

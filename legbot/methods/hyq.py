@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from legbot.config import MAX_DURATION_S, MIN_RATE_HZ, PERIOD_LIMIT_DOC, RATE_LIMIT_DOC, field
+from legbot.errors import UserError
 from legbot.locomotion.elliptic_trot import EllipticTrot
 from legbot.locomotion.gaits import GAITS
 from legbot.methods.base import CONTROLLERS, Command, Controller
@@ -118,6 +119,13 @@ class Hyq(Controller):
 
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)
+        if params.frequency_hz > 0.5 / context.control_dt:  # 1e23 Hz: a gait clock sampled at random phases
+            raise UserError(f"controller.params.frequency_hz: expected at most half the control rate "
+                            f"({0.5 / context.control_dt:g} Hz, a stance and a swing of one control step each), "
+                            f"found {params.frequency_hz:g} Hz")
+        if params.step_height_m > params.max_step_height_m:  # vision capped every swing below the blind one
+            raise UserError(f"controller.params.max_step_height_m: expected at least step_height_m "
+                            f"({params.step_height_m:g} m), found {params.max_step_height_m:g} m")
         gait = GAITS.get("trot")
         gait.check_legs(robot.name, robot.leg_names)
         feet = {leg.name: leg.neutral_foot_xyz for leg in robot.legs}
