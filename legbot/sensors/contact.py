@@ -17,10 +17,12 @@ from legbot.sensors.frames import check_link
 def resolve_links(robot_name, robot_links, links, suffix, where):
     """Robot link names to sense: ``links`` as given, or when empty every one of robot
     ``robot_name``'s ``robot_links`` whose name ends with ``suffix``; a UserError when a name is unknown or none
-    is found."""
+    is found or named twice."""
     if links:
         for i, link in enumerate(links):
             check_link(robot_links, link, f"{where}.links.{i}")
+            if link in links[:i]:
+                raise UserError(f"{where}.links.{i}: expected each link once, found {link!r} again")
         return tuple(links)
     found = tuple(name for name in robot_links if name.endswith(suffix))
     if not found:
