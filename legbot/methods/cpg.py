@@ -126,11 +126,20 @@ class Cpg(Controller):
         (another name left the CPG without feedback or stopped the run at its first step)."""
         problems = super().check(scenario, robot)
         name = scenario.controller.params.contact_sensor
-        if name and not any(s.name == name and s.type == "foot_contact" for s in scenario.sensors):
-            feet = [s.name for s in scenario.sensors if s.type == "foot_contact"]
+        feet = [s for s in scenario.sensors if s.type == "foot_contact"]
+        if name and not any(s.name == name for s in feet):
             problems.append(f"{scenario.source}: controller.params.contact_sensor: expected the name of a "
-                            f"foot_contact sensor ({', '.join(feet) or 'there is none'}) or \"\" for the first, "
-                            f"found {name!r}")
+                            f"foot_contact sensor ({', '.join(s.name for s in feet) or 'there is none'}) or \"\" "
+                            f"for the first, found {name!r}")
+        sensor = next((s for s in feet if s.name == name or not name), None)
+        if sensor is not None:  # a foot it does not sense read as swinging with no force for the whole run
+            sensed = sensor.params.links or [leg.foot_link for leg in robot.legs
+                                             if leg.foot_link.endswith(sensor.params.suffix)]
+            unsensed = [leg.foot_link for leg in robot.legs if leg.name in LEG_ORDER and leg.foot_link not in sensed]
+            if unsensed:
+                problems.append(f"{scenario.source}: sensors.{sensor.name}.links: expected the foot links of every "
+                                f"leg the cpg controller steps ({', '.join(unsensed)} missing), found "
+                                f"{list(sensor.params.links) or 'the links ending with ' + repr(sensor.params.suffix)}")
         return problems
 
     def __init__(self, params, robot, context):
