@@ -19,9 +19,27 @@ BAD = [
      "(feet) or \"\" for the first, found 'pose'"),
     ("cpg contact_sensor unknown", AQURO, "controller.params.contact_sensor=nosuch",
      "controller.params.contact_sensor: expected the name of a foot_contact sensor (feet)"),
+    # feet the contact sensor does not sense read as swinging with no force for the whole run
+    ("cpg contact sensor on one foot", AQURO, "sensors.0.links=[LF_foot]",
+     "scenarios/aquro/base.yaml: sensors.feet.links: expected the foot links of every leg the cpg controller steps "
+     "(RF_foot, LH_foot, RH_foot missing), found ['LF_foot']"),
+    ("cpg contact sensor on shins", AQURO, "sensors.0.suffix=_shin",
+     "sensors.feet.links: expected the foot links of every leg the cpg controller steps (LF_foot, RF_foot, LH_foot, "
+     "RH_foot missing), found the links ending with '_shin'"),
+    ("duplicate foot link", AQURO, "sensors.0.links=[LF_foot, RF_foot, LH_foot, RH_foot, LF_foot]",
+     "sensors.feet.links.4: expected each link once, found 'LF_foot' again"),
+    ("duplicate plate link", AQURO, "sensors.1.links=[LF_tactile, LF_tactile]",
+     "sensors.hooks.links.1: expected each link once, found 'LF_tactile' again"),
     # the float z-buffer: NaN depths in every image
     ("camera near 1e-300", DEMO, "sensors.6.near_m=1.0e-300", "sensors.6.near_m: expected a value >= 0.001 m"),
     ("camera far 1e23", DEMO, "sensors.6.far_m=99999999999999999999999", "sensors.6.far_m: expected a value <= 1000.0 m"),
+    # walk: a turn per stroke the legs cannot follow stopped the run (UnreachableError, exit 1); 1e23 deg
+    # wrapped to a random angle
+    ("walk turn 1e23 deg", DEMO, "controller.params.max_turn_deg=99999999999999999999999",
+     "controller.params.max_turn_deg: expected a value <= 180 deg, found 1e+23"),
+    ("walk turn beyond reach", DEMO, "controller.params.max_turn_deg=60",
+     "scenarios/demo.yaml: controller.params.max_turn_deg: expected a turn per stroke the legs of robot 'hexapod' "
+     "reach with step_length_m 0.05 m, found 60 deg: leg "),
     # a gait cycle longer than the longest run: a walk that never took a step, exit 0
     ("tactile speed 1e-300", HEXAPOD, "controller.params.speed_mps=1.0e-300",
      "scenarios/hexapod/wave-low-small-1m.yaml: controller.params.speed_mps: expected a speed that completes a gait "

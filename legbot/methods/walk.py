@@ -8,6 +8,7 @@ paper's baseline runs do, and stops wherever it is.
 """
 
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -36,7 +37,8 @@ class WalkParams:
                                      f"{PERIOD_LIMIT_DOC}", unit="s", min=0.1, max=MAX_DURATION_S)
     feedback: bool = field(True, doc="steer to the goal from the body_pose sensor and stop inside it")
     turn_gain: float = field(1.0, doc="body turn per stroke per rad of heading error (feedback only)", min=0)
-    max_turn_deg: float = field(10.0, doc="largest body turn per stroke (feedback only)", unit="deg", min=0)
+    max_turn_deg: float = field(10.0, doc="largest body turn per stroke (feedback only), at most 180 deg and within "
+                                          "the legs' reach", unit="deg", min=0, max=180)
     approach_m: float = field(0.15, doc="distance to the goal over which the stroke shortens (feedback only)",
                               unit="m", gt=0)
     approach_floor: float = field(0.3, doc="shortest stroke while approaching, as a fraction of step_length_m "
@@ -60,6 +62,29 @@ def check_reach(robot, gait, params):
                     raise UserError(f"controller.params: step_length_m {params.step_length_m} m with "
                                     f"step_height_m {params.step_height_m} m is beyond the reach of robot "
                                     f"{robot.name!r}: {exc}") from None
+    if params.feedback:
+        check_turn_reach(robot, params)
+
+
+def check_turn_reach(robot, params):
+    """UserError unless every leg reaches its neutral foothold turned by the largest turn either
+    way and shifted half a stroke in any direction. A turning stroke sets a foot down and lifts it
+    half a turn from neutral; the whole turn is the margin for the support motion and for a turn
+    that changes mid-stroke (60 deg on the hexapod passed a check at half the turn and stopped the
+    run with a foot target outside the joint limits; 1e23 deg with a large turn_gain did too)."""
+    turn = math.radians(params.max_turn_deg)
+    for leg in robot.legs:
+        x, y, z = leg.neutral_foot_xyz
+        for angle, direction in itertools.product((-turn, turn), np.linspace(-math.pi, math.pi, 8, endpoint=False)):
+            shift = params.step_length_m / 2
+            target = (x * math.cos(angle) - y * math.sin(angle) + shift * math.cos(direction),
+                      x * math.sin(angle) + y * math.cos(angle) + shift * math.sin(direction), z)
+            try:
+                leg.ik(np.array(target))
+            except UnreachableError as exc:
+                raise UserError(f"controller.params.max_turn_deg: expected a turn per stroke the legs of robot "
+                                f"{robot.name!r} reach with step_length_m {params.step_length_m:g} m, found "
+                                f"{params.max_turn_deg:g} deg: {exc}") from None
 
 
 def _clip(value, lower, upper):
