@@ -19,6 +19,9 @@ BAD = [
      "(feet) or \"\" for the first, found 'pose'"),
     ("cpg contact_sensor unknown", AQURO, "controller.params.contact_sensor=nosuch",
      "controller.params.contact_sensor: expected the name of a foot_contact sensor (feet)"),
+    # a ramp starting above its cap began at the cap: start was silently ignored
+    ("cpg ramp start above max", AQURO, "controller.params.stimulus={start: 5, per_step: 0.001, max: 4}",
+     "controller.params.stimulus: max: expected a value >= start (5) for a ramp, found 4"),
     # feet the contact sensor does not sense read as swinging with no force for the whole run
     ("cpg contact sensor on one foot", AQURO, "sensors.0.links=[LF_foot]",
      "scenarios/aquro/base.yaml: sensors.feet.links: expected the foot links of every leg the cpg controller steps "

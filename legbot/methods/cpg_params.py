@@ -12,7 +12,11 @@ class StimulusParams:
 
     start: float = field(1.5, doc="S_STIM at CPG step 0", min=0)
     per_step: float = field(0.0, doc="S_STIM added per CPG step (the paper's ramp: 1/1200 = 0.000833)", min=0)
-    max: float = field(4.0, doc="largest S_STIM of a ramp", gt=0)
+    max: float = field(4.0, doc="largest S_STIM of a ramp, at least start", gt=0)
+
+    def __post_init__(self):
+        if self.per_step and self.max < self.start:  # the ramp began at max: start was ignored
+            raise ValueError(f"max: expected a value >= start ({self.start:g}) for a ramp, found {self.max:g}")
 
 
 @dataclasses.dataclass(frozen=True)
