@@ -43,6 +43,10 @@ BAD = [
     ("walk turn beyond reach", DEMO, "controller.params.max_turn_deg=60",
      "scenarios/demo.yaml: controller.params.max_turn_deg: expected a turn per stroke the legs of robot 'hexapod' "
      "reach with step_length_m 0.05 m, found 60 deg: leg "),
+    # a stroke ramp longer than the longest run: a walk that never got going, exit 0
+    ("walk ramp 1e23 cycles", DEMO, "controller.params.ramp_cycles=99999999999999999999999",
+     "scenarios/demo.yaml:16: controller.params: ramp_cycles: expected at most 26001 cycles of period_s 3.846 s "
+     "(100,000 s, the longest run), found 1e+23"),
     # a gait cycle longer than the longest run: a walk that never took a step, exit 0
     ("tactile speed 1e-300", HEXAPOD, "controller.params.speed_mps=1.0e-300",
      "scenarios/hexapod/wave-low-small-1m.yaml: controller.params.speed_mps: expected a speed that completes a gait "

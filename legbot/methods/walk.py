@@ -45,8 +45,13 @@ class WalkParams:
                                         "(feedback only)", gt=0, max=1)
     stop_fraction: float = field(0.2, doc="stop once closer to the goal than this fraction of its tolerance",
                                  gt=0, max=1)
-    ramp_cycles: float = field(1.0, doc="cycles over which the stroke grows from zero at the start",
-                               unit="cycles", min=0)
+    ramp_cycles: float = field(1.0, doc="cycles over which the stroke grows from zero at the start, lasting "
+                                        f"{PERIOD_LIMIT_DOC}", unit="cycles", min=0)
+
+    def __post_init__(self):
+        if self.ramp_cycles * self.period_s > MAX_DURATION_S:  # 1e23 cycles: a stroke that never grew, exit 0
+            raise ValueError(f"ramp_cycles: expected at most {math.floor(MAX_DURATION_S / self.period_s)} cycles of period_s "
+                             f"{self.period_s:g} s ({MAX_DURATION_S:,.0f} s, the longest run), found {self.ramp_cycles:g}")
 
 
 def check_reach(robot, gait, params):
