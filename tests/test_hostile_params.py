@@ -19,6 +19,11 @@ BAD = [
      "(feet) or \"\" for the first, found 'pose'"),
     ("cpg contact_sensor unknown", AQURO, "controller.params.contact_sensor=nosuch",
      "controller.params.contact_sensor: expected the name of a foot_contact sensor (feet)"),
+    # an injury after the longest run never came; a leg injured twice
+    ("cpg injury past the longest run", AQURO, "controller.params.injured=[{leg: RF, at_step: 4611686018427387904}]",
+     "controller.params.injured.0.at_step: expected a value <= 10000000, found 4611686018427387904"),
+    ("cpg leg injured twice", AQURO, "controller.params.injured=[{leg: RF, at_step: 1}, {leg: RF, at_step: 5}]",
+     "scenarios/aquro/base.yaml: controller.params.injured.1.leg: expected each leg once, found 'RF' again"),
     # a ramp starting above its cap began at the cap: start was silently ignored
     ("cpg ramp start above max", AQURO, "controller.params.stimulus={start: 5, per_step: 0.001, max: 4}",
      "controller.params.stimulus: max: expected a value >= start (5) for a ramp, found 4"),

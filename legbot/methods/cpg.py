@@ -152,6 +152,9 @@ class Cpg(Controller):
             if injury.leg not in LEG_ORDER:
                 raise UserError(f"controller.params.injured.{i}.leg: expected one of {', '.join(LEG_ORDER)}, "
                                 f"found {injury.leg!r}")
+            if injury.leg in [earlier.leg for earlier in params.injured[:i]]:
+                raise UserError(f"controller.params.injured.{i}.leg: expected each leg once, found {injury.leg!r} "
+                                f"again")
         self.legs = [robot.leg(n) for n in LEG_ORDER]
         self._check_reach()
         self.constants = CpgConstants()

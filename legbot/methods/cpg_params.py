@@ -4,6 +4,7 @@ the speed stimulus S_STIM they describe (the AQuRo paper, Table 6 and sec. 3).""
 import dataclasses
 
 from legbot.config import MAX_DURATION_S, MIN_RATE_HZ, PERIOD_LIMIT_DOC, RATE_LIMIT_DOC, field
+from legbot.locomotion.cpg_network import CpgConstants
 
 
 @dataclasses.dataclass(frozen=True)
@@ -19,12 +20,17 @@ class StimulusParams:
             raise ValueError(f"max: expected a value >= start ({self.start:g}) for a ramp, found {self.max:g}")
 
 
+MAX_INJURY_STEP = round(MAX_DURATION_S / CpgConstants.dt)  # the CPG steps of the longest run
+
+
 @dataclasses.dataclass(frozen=True)
 class InjuryParams:
     """One leg injured from a CPG step on."""
 
     leg: str = field(doc="leg name of the robot card (the paper: RF at step 1380, LH at 1400)")
-    at_step: int = field(doc="CPG step (0.01 s each) at which the leg is injured", min=0)
+    # a step past the longest run never came: an injury experiment without the injury, exit 0
+    at_step: int = field(doc=f"CPG step (0.01 s each) at which the leg is injured, at most {MAX_INJURY_STEP:,} "
+                             f"(the longest run)", min=0, max=MAX_INJURY_STEP)
 
 
 @dataclasses.dataclass(frozen=True)
