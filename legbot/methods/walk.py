@@ -49,7 +49,8 @@ class WalkParams:
                                         f"{PERIOD_LIMIT_DOC}", unit="cycles", min=0)
 
     def __post_init__(self):
-        if self.ramp_cycles * self.period_s > MAX_DURATION_S:  # 1e23 cycles: a stroke that never grew, exit 0
+        # 1e23 cycles: a stroke that never grew, exit 0 (a period_s beyond its own limit is reported alone)
+        if self.period_s <= MAX_DURATION_S and self.ramp_cycles * self.period_s > MAX_DURATION_S:
             raise ValueError(f"ramp_cycles: expected at most {math.floor(MAX_DURATION_S / self.period_s)} cycles of period_s "
                              f"{self.period_s:g} s ({MAX_DURATION_S:,.0f} s, the longest run), found {self.ramp_cycles:g}")
 
