@@ -120,6 +120,28 @@ class Cpg(Controller):
         """The DD-GNG map, with perception on."""
         return (MAP_CHANNEL,) if params.perception_hz > 0 else ()
 
+    @classmethod
+    def check(cls, scenario, robot):
+        """Also: a non-empty ``params.contact_sensor`` names a foot_contact sensor of the scenario
+        (another name left the CPG without feedback or stopped the run at its first step)."""
+        problems = super().check(scenario, robot)
+        name = scenario.controller.params.contact_sensor
+        feet = [s for s in scenario.sensors if s.type == "foot_contact"]
+        if name and not any(s.name == name for s in feet):
+            problems.append(f"{scenario.source}: controller.params.contact_sensor: expected the name of a "
+                            f"foot_contact sensor ({', '.join(s.name for s in feet) or 'there is none'}) or \"\" "
+                            f"for the first, found {name!r}")
+        sensor = next((s for s in feet if s.name == name or not name), None)
+        if sensor is not None:  # a foot it does not sense read as swinging with no force for the whole run
+            sensed = sensor.params.links or [leg.foot_link for leg in robot.legs
+                                             if leg.foot_link.endswith(sensor.params.suffix)]
+            unsensed = [leg.foot_link for leg in robot.legs if leg.name in LEG_ORDER and leg.foot_link not in sensed]
+            if unsensed:
+                problems.append(f"{scenario.source}: sensors.{sensor.name}.links: expected the foot links of every "
+                                f"leg the cpg controller steps ({', '.join(unsensed)} missing), found "
+                                f"{list(sensor.params.links) or 'the links ending with ' + repr(sensor.params.suffix)}")
+        return problems
+
     def __init__(self, params, robot, context):
         super().__init__(params, robot, context)
         missing = [n for n in LEG_ORDER if n not in robot.leg_names]
@@ -130,6 +152,9 @@ class Cpg(Controller):
             if injury.leg not in LEG_ORDER:
                 raise UserError(f"controller.params.injured.{i}.leg: expected one of {', '.join(LEG_ORDER)}, "
                                 f"found {injury.leg!r}")
+            if injury.leg in [earlier.leg for earlier in params.injured[:i]]:
+                raise UserError(f"controller.params.injured.{i}.leg: expected each leg once, found {injury.leg!r} "
+                                f"again")
         self.legs = [robot.leg(n) for n in LEG_ORDER]
         self._check_reach()
         self.constants = CpgConstants()

@@ -4,6 +4,7 @@ the speed stimulus S_STIM they describe (the AQuRo paper, Table 6 and sec. 3).""
 import dataclasses
 
 from legbot.config import MAX_DURATION_S, MIN_RATE_HZ, PERIOD_LIMIT_DOC, RATE_LIMIT_DOC, field
+from legbot.locomotion.cpg_network import CpgConstants
 
 
 @dataclasses.dataclass(frozen=True)
@@ -12,7 +13,14 @@ class StimulusParams:
 
     start: float = field(1.5, doc="S_STIM at CPG step 0", min=0)
     per_step: float = field(0.0, doc="S_STIM added per CPG step (the paper's ramp: 1/1200 = 0.000833)", min=0)
-    max: float = field(4.0, doc="largest S_STIM of a ramp", gt=0)
+    max: float = field(4.0, doc="largest S_STIM of a ramp, at least start", gt=0)
+
+    def __post_init__(self):
+        if self.per_step and self.max < self.start:  # the ramp began at max: start was ignored
+            raise ValueError(f"max: expected a value >= start ({self.start:g}) for a ramp, found {self.max:g}")
+
+
+MAX_INJURY_STEP = round(MAX_DURATION_S / CpgConstants.dt)  # the CPG steps of the longest run
 
 
 @dataclasses.dataclass(frozen=True)
@@ -20,7 +28,9 @@ class InjuryParams:
     """One leg injured from a CPG step on."""
 
     leg: str = field(doc="leg name of the robot card (the paper: RF at step 1380, LH at 1400)")
-    at_step: int = field(doc="CPG step (0.01 s each) at which the leg is injured", min=0)
+    # a step past the longest run never came: an injury experiment without the injury, exit 0
+    at_step: int = field(doc=f"CPG step (0.01 s each) at which the leg is injured, at most {MAX_INJURY_STEP:,} "
+                             f"(the longest run)", min=0, max=MAX_INJURY_STEP)
 
 
 @dataclasses.dataclass(frozen=True)
