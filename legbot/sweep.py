@@ -17,8 +17,8 @@ import math
 import os
 import pathlib
 import re
-import tempfile
 
+from legbot.cli_paths import check_writable_dir
 from legbot.config import unknown_key_message
 from legbot.errors import UserError
 from legbot.sweep_check import check_runs
@@ -322,7 +322,7 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
     from legbot.sweep_backends import StopRequests, run_local
     from legbot.sweep_identity import IDENTITY_FILE, claim
 
-    _check_writable(out_dir)
+    check_writable_dir(out_dir, f"--out {out_dir}")  # one line before the first run, not a traceback after all
     check_out_files(out_dir, ["summary.json", "summary.csv", IDENTITY_FILE], runs)
     claim(out_dir, source, runs)  # before a log is skipped as done or the summary overwritten
     todo = [run for run in runs if not run_is_done(run.log_path)]
@@ -345,20 +345,6 @@ def run_planned(source, runs, out_dir, jobs=1, progress=None, backend="processes
     if stop.requested:
         raise SweepInterrupted(rows)
     return rows
-
-
-def _check_writable(out_dir):
-    """Create ``out_dir`` if needed and make sure a file can be written there (a read-only or
-    immutable directory), so that a mistake is one line before the first run, not a traceback
-    when the summary is written after all of them."""
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"--out {out_dir}: cannot create the directory ({exc.strerror})") from None
-    try:
-        tempfile.TemporaryFile(dir=out_dir).close()
-    except OSError as exc:
-        raise UserError(f"--out {out_dir}: cannot write files in the directory ({exc.strerror})") from None
 
 
 def run_files(run):
